@@ -1,0 +1,49 @@
+#include "runtime/io/KageFile.h"
+
+#include "runtime/core/Text.h"
+#include "runtime/io/Schema.h"
+
+namespace kage::io {
+
+std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path, std::string_view expectedRoot,
+                                        core::Diagnostics& diagnostics) {
+    auto document = parseXml(text, path, diagnostics);
+    if (!document) return std::nullopt;
+    const SchemaSet& schemas = SchemaSet::shared();
+    const std::string& root = document->root.name;
+    if (!expectedRoot.empty() && root != expectedRoot) {
+        diagnostics.error(document->locate(document->root),
+                          "expected a <" + std::string(expectedRoot) + "> file, found <" + root + ">");
+        return std::nullopt;
+    }
+    if (!schemas.knows(root)) {
+        diagnostics.error(document->locate(document->root),
+                          "<" + root + "> is not a Kage file kind" + core::didYouMean(root, schemas.rootElements()));
+        return std::nullopt;
+    }
+    if (!schemas.validate(text, path, root, diagnostics)) return std::nullopt;
+    return document;
+}
+
+std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_view expectedRoot,
+                                        core::Diagnostics& diagnostics) {
+    std::string error;
+    auto text = readTextFile(path, XmlLimits{}.maxBytes, &error);
+    if (!text) {
+        diagnostics.error({path, 0, 0}, error);
+        return std::nullopt;
+    }
+    return loadKageText(*text, path, expectedRoot, diagnostics);
+}
+
+std::string extensionForRoot(std::string_view rootElement) {
+    if (rootElement == "project") return ".kproject";
+    if (rootElement == "package") return ".kpackage";
+    if (rootElement == "scene") return ".kscene";
+    if (rootElement == "template") return ".ktemplate";
+    if (rootElement == "SSMap") return ".ssmap";
+    if (rootElement == "material") return ".kmaterial";
+    return "";
+}
+
+} // namespace kage::io

@@ -1,0 +1,548 @@
+#include "runtime/io/Xml.h"
+
+#include <tinyxml2.h>
+
+#include <algorithm>
+#include <cctype>
+#include <cerrno>
+#include <cstdio>
+#include <cstring>
+#include <fcntl.h>
+#include <filesystem>
+#include <sys/stat.h>
+#include <unistd.h>
+
+namespace kage::io {
+
+using core::Diagnostics;
+using core::SourceLocation;
+
+// ---- XmlElement -------------------------------------------------------------------------------
+
+const XmlAttribute* XmlElement::attribute(std::string_view attributeName) const {
+    for (const XmlAttribute& a : attributes)
+        if (a.name == attributeName) return &a;
+    return nullptr;
+}
+
+std::optional<std::string> XmlElement::get(std::string_view attributeName) const {
+    if (const XmlAttribute* a = attribute(attributeName)) return a->value;
+    return std::nullopt;
+}
+
+std::string XmlElement::get(std::string_view attributeName, std::string_view fallback) const {
+    if (const XmlAttribute* a = attribute(attributeName)) return a->value;
+    return std::string(fallback);
+}
+
+void XmlElement::set(std::string_view attributeName, std::string value) {
+    for (XmlAttribute& a : attributes) {
+        if (a.name == attributeName) {
+            a.value = std::move(value);
+            return;
+        }
+    }
+    attributes.push_back({std::string(attributeName), std::move(value), 0, 0});
+}
+
+bool XmlElement::remove(std::string_view attributeName) {
+    for (auto it = attributes.begin(); it != attributes.end(); ++it) {
+        if (it->name == attributeName) {
+            attributes.erase(it);
+            return true;
+        }
+    }
+    return false;
+}
+
+std::vector<const XmlElement*> XmlElement::childrenNamed(std::string_view childName) const {
+    std::vector<const XmlElement*> result;
+    for (const XmlElement& c : children)
+        if (!c.isComment && c.name == childName) result.push_back(&c);
+    return result;
+}
+
+const XmlElement* XmlElement::firstChild(std::string_view childName) const {
+    for (const XmlElement& c : children)
+        if (!c.isComment && c.name == childName) return &c;
+    return nullptr;
+}
+
+XmlElement& XmlElement::addChild(std::string childName) {
+    XmlElement& child = children.emplace_back();
+    child.name = std::move(childName);
+    return child;
+}
+
+// ---- pre-parse checks -------------------------------------------------------------------------
+
+namespace {
+
+struct Position {
+    int line = 1;
+    int column = 1;
+};
+
+/** Line and column (1-based, columns in bytes) of a byte offset. */
+class LineIndex {
+public:
+    explicit LineIndex(std::string_view text) : m_text(text) {
+        m_starts.push_back(0);
+        for (std::size_t i = 0; i < text.size(); ++i)
+            if (text[i] == '\n') m_starts.push_back(i + 1);
+    }
+    Position at(std::size_t offset) const {
+        auto it = std::upper_bound(m_starts.begin(), m_starts.end(), offset);
+        std::size_t line = std::size_t(it - m_starts.begin());
+        return {int(line), int(offset - m_starts[line - 1] + 1)};
+    }
+    std::string_view lineText(int line) const {
+        if (line < 1 || std::size_t(line) > m_starts.size()) return {};
+        std::size_t start = m_starts[std::size_t(line) - 1];
+        std::size_t end = std::size_t(line) < m_starts.size() ? m_starts[std::size_t(line)] : m_text.size();
+        return m_text.substr(start, end - start);
+    }
+    int lineCount() const { return int(m_starts.size()); }
+
+private:
+    std::string_view m_text;
+    std::vector<std::size_t> m_starts;
+};
+
+/** Length of the UTF-8 sequence at text[i], or 0 when it is malformed. */
+std::size_t utf8Length(std::string_view text, std::size_t i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    if (length == 0 || i + length > text.size()) return 0;
+    for (std::size_t k = 1; k < length; ++k)
+        if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
+    if (length == 2 && c < 0xC2) return 0; // overlong
+    return length;
+}
+
+bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) {
+    return text.substr(at, prefix.size()) == prefix;
+}
+
+/**
+ * Checks what tinyxml2 would let through: bytes that are not UTF-8 text, DTD declarations and
+ * entity references it does not know. Comments and CDATA sections are skipped.
+ */
+bool checkText(std::string_view text, const std::string& path, const LineIndex& lines, int maxDepth,
+               Diagnostics& diagnostics) {
+    int depth = 0;
+    auto fail = [&](std::size_t offset, const std::string& message) {
+        Position p = lines.at(offset);
+        diagnostics.error({path, p.line, p.column}, message);
+        return false;
+    };
+    for (std::size_t i = 0; i < text.size();) {
+        char c = text[i];
+        if (c == '\0') return fail(i, "the file contains a NUL byte: it is not a text file");
+        if (static_cast<unsigned char>(c) >= 0x80) {
+            std::size_t n = utf8Length(text, i);
+            if (n == 0) return fail(i, "the file is not valid UTF-8");
+            i += n;
+            continue;
+        }
+        if (c == '<') {
+            if (startsWith(text, i, "<!--")) {
+                std::size_t end = text.find("-->", i + 4);
+                if (end == std::string_view::npos) return fail(i, "comment is never closed (missing `-->`)");
+                for (std::size_t k = i; k < end; ++k) {
+                    if (text[k] == '\0') return fail(k, "the file contains a NUL byte: it is not a text file");
+                }
+                i = end + 3;
+                continue;
+            }
+            if (startsWith(text, i, "<![CDATA[")) {
+                std::size_t end = text.find("]]>", i);
+                if (end == std::string_view::npos) return fail(i, "CDATA section is never closed");
+                i = end + 3;
+                continue;
+            }
+            if (startsWith(text, i, "<!DOCTYPE") || startsWith(text, i, "<!ENTITY") ||
+                startsWith(text, i, "<!ELEMENT") || startsWith(text, i, "<!ATTLIST")) {
+                return fail(i, "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
+            }
+            // tinyxml2 9 parses recursively with no depth limit: count depth here, before it runs.
+            if (i + 1 < text.size() && text[i + 1] == '/') {
+                --depth;
+            } else if (i + 1 < text.size() && (std::isalpha(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '_')) {
+                std::size_t k = i + 1;
+                char quote = 0;
+                // Stop at the next '<' too, so a run of unterminated tags stays linear.
+                while (k < text.size() && text[k] != '<' && (quote || text[k] != '>')) {
+                    if (quote && text[k] == quote) quote = 0;
+                    else if (!quote && (text[k] == '"' || text[k] == '\'')) quote = text[k];
+                    ++k;
+                }
+                bool selfClosing = k < text.size() && text[k] == '>' && text[k - 1] == '/';
+                if (!selfClosing && ++depth > maxDepth)
+                    return fail(i, "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
+            }
+        }
+        if (c == '&') {
+            static const char* known[] = {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"};
+            bool ok = false;
+            for (const char* k : known) ok = ok || startsWith(text, i, k);
+            if (!ok && startsWith(text, i, "&#")) {
+                std::size_t k = i + 2;
+                bool hex = k < text.size() && (text[k] == 'x' || text[k] == 'X');
+                if (hex) ++k;
+                std::size_t digits = 0;
+                while (k < text.size() && digits < 8 &&
+                       (std::isdigit(static_cast<unsigned char>(text[k])) ||
+                        (hex && std::isxdigit(static_cast<unsigned char>(text[k]))))) {
+                    ++k;
+                    ++digits;
+                }
+                ok = digits > 0 && k < text.size() && text[k] == ';';
+            }
+            if (!ok) {
+                std::size_t end = text.find_first_of("; \t\r\n<", i);
+                std::string name(text.substr(i, std::min<std::size_t>(end == std::string_view::npos ? 16 : end - i + 1, 32)));
+                return fail(i, "unknown entity reference `" + name +
+                                   "` (only &amp; &lt; &gt; &quot; &apos; and numeric references are allowed)");
+            }
+        }
+        ++i;
+    }
+    return true;
+}
+
+const char* tinyxmlErrorText(tinyxml2::XMLError error) {
+    using namespace tinyxml2;
+    switch (error) {
+    case XML_ERROR_PARSING_ELEMENT: return "malformed element";
+    case XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (values must be quoted)";
+    case XML_ERROR_PARSING_TEXT: return "malformed text";
+    case XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
+    case XML_ERROR_PARSING_COMMENT: return "malformed comment";
+    case XML_ERROR_PARSING_DECLARATION: return "malformed declaration";
+    case XML_ERROR_PARSING_UNKNOWN: return "malformed markup";
+    case XML_ERROR_EMPTY_DOCUMENT: return "the file is empty";
+    case XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
+    default: return "the file is not well-formed XML";
+    }
+}
+
+/** Finds columns for the line numbers tinyxml2 reports, scanning forward in document order. */
+class ColumnFinder {
+public:
+    explicit ColumnFinder(const LineIndex& lines) : m_lines(lines) {}
+
+    /** Column of `<name` on `line`, at or after the last element found on that line. */
+    int element(int line, const std::string& name) {
+        std::string_view text = m_lines.lineText(line);
+        std::size_t from = (line == m_lastLine) ? m_lastOffset : 0;
+        std::string needle = "<" + name;
+        std::size_t at = text.find(needle, from);
+        while (at != std::string_view::npos) {
+            std::size_t after = at + needle.size();
+            if (after >= text.size() || !isNameChar(text[after])) break;
+            at = text.find(needle, at + 1);
+        }
+        if (at == std::string_view::npos) return 1;
+        m_lastLine = line;
+        m_lastOffset = at + 1;
+        return int(at) + 1;
+    }
+
+    /** Line and column of `name=` in the tag that starts at (line, column). */
+    Position attribute(int line, int column, const std::string& name) {
+        for (int l = line; l <= m_lines.lineCount() && l < line + 64; ++l) {
+            std::string_view text = m_lines.lineText(l);
+            std::size_t from = (l == line) ? std::size_t(std::max(column, 1) - 1) : 0;
+            std::size_t at = text.find(name, from);
+            while (at != std::string_view::npos) {
+                bool startOk = at == 0 || !isNameChar(text[at - 1]);
+                std::size_t after = at + name.size();
+                while (after < text.size() && (text[after] == ' ' || text[after] == '\t')) ++after;
+                if (startOk && after < text.size() && text[after] == '=') return {l, int(at) + 1};
+                at = text.find(name, at + 1);
+            }
+        }
+        return {line, column};
+    }
+
+private:
+    static bool isNameChar(char c) {
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':';
+    }
+    const LineIndex& m_lines;
+    int m_lastLine = 0;
+    std::size_t m_lastOffset = 0;
+};
+
+struct Converter {
+    const std::string& path;
+    Diagnostics& diagnostics;
+    ColumnFinder columns;
+    int maxDepth;
+    bool ok = true;
+
+    void convert(const tinyxml2::XMLElement& source, XmlElement& target, int depth) {
+        target.name = source.Name();
+        target.line = source.GetLineNum();
+        target.column = columns.element(target.line, target.name);
+        if (depth > maxDepth) {
+            diagnostics.error({path, target.line, target.column},
+                              "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
+            ok = false;
+            return;
+        }
+        for (const tinyxml2::XMLAttribute* a = source.FirstAttribute(); a; a = a->Next()) {
+            Position p = columns.attribute(target.line, target.column, a->Name());
+            target.attributes.push_back({a->Name(), a->Value(), p.line, p.column});
+        }
+        bool hasElements = false;
+        std::string text;
+        for (const tinyxml2::XMLNode* node = source.FirstChild(); node && ok; node = node->NextSibling()) {
+            if (const tinyxml2::XMLElement* e = node->ToElement()) {
+                hasElements = true;
+                convert(*e, target.children.emplace_back(), depth + 1);
+            } else if (const tinyxml2::XMLComment* c = node->ToComment()) {
+                XmlElement& comment = target.children.emplace_back();
+                comment.isComment = true;
+                comment.text = c->Value();
+                comment.line = c->GetLineNum();
+            } else if (const tinyxml2::XMLText* t = node->ToText()) {
+                text += t->Value();
+            } else if (node->ToUnknown()) {
+                diagnostics.error({path, node->GetLineNum(), 1}, "unsupported markup `<!" +
+                                                                     std::string(node->Value()).substr(0, 20) + "`");
+                ok = false;
+            }
+        }
+        std::string_view trimmed = core_trim(text);
+        if (!trimmed.empty()) {
+            if (hasElements) {
+                diagnostics.error({path, target.line, target.column},
+                                  "<" + target.name + "> mixes text with child elements");
+                ok = false;
+            }
+            target.text = std::string(trimmed);
+        }
+    }
+
+    static std::string_view core_trim(std::string_view s) {
+        std::size_t a = s.find_first_not_of(" \t\r\n");
+        if (a == std::string_view::npos) return {};
+        std::size_t b = s.find_last_not_of(" \t\r\n");
+        return s.substr(a, b - a + 1);
+    }
+};
+
+} // namespace
+
+std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path, Diagnostics& diagnostics,
+                                    const XmlLimits& limits) {
+    if (text.size() > limits.maxBytes) {
+        diagnostics.error({path, 1, 1}, "the file is too large (" + std::to_string(text.size() / (1024 * 1024)) +
+                                            " MiB; the limit is " + std::to_string(limits.maxBytes / (1024 * 1024)) +
+                                            " MiB)");
+        return std::nullopt;
+    }
+    LineIndex lines(text);
+    if (!checkText(text, path, lines, limits.maxDepth, diagnostics)) return std::nullopt;
+
+    // Entities are processed so "&amp;" reads as "&"; checkText already refused unknown ones.
+    tinyxml2::XMLDocument decoded(true, tinyxml2::PRESERVE_WHITESPACE);
+    tinyxml2::XMLError status = decoded.Parse(text.data(), text.size());
+    if (status != tinyxml2::XML_SUCCESS) {
+        int line = std::max(decoded.ErrorLineNum(), 1);
+        std::string detail = tinyxmlErrorText(status);
+        if (status == tinyxml2::XML_ERROR_EMPTY_DOCUMENT) line = 1;
+        diagnostics.error({path, line, 1}, detail);
+        return std::nullopt;
+    }
+    XmlDocument document;
+    document.path = path;
+    const tinyxml2::XMLElement* rootElement = nullptr;
+    for (const tinyxml2::XMLNode* node = decoded.FirstChild(); node; node = node->NextSibling()) {
+        if (const tinyxml2::XMLElement* e = node->ToElement()) {
+            if (rootElement) {
+                diagnostics.error({path, e->GetLineNum(), 1}, "a second root element <" + std::string(e->Name()) + ">");
+                return std::nullopt;
+            }
+            rootElement = e;
+        } else if (const tinyxml2::XMLComment* c = node->ToComment()) {
+            if (!rootElement) {
+                XmlElement& comment = document.prolog.emplace_back();
+                comment.isComment = true;
+                comment.text = c->Value();
+                comment.line = c->GetLineNum();
+            }
+        } else if (node->ToUnknown()) {
+            diagnostics.error({path, node->GetLineNum(), 1}, "unsupported markup before the root element");
+            return std::nullopt;
+        } else if (const tinyxml2::XMLText* t = node->ToText()) {
+            if (!Converter::core_trim(t->Value()).empty()) {
+                diagnostics.error({path, t->GetLineNum(), 1}, "text outside the root element");
+                return std::nullopt;
+            }
+        }
+    }
+    if (!rootElement) {
+        diagnostics.error({path, 1, 1}, "the file has no root element");
+        return std::nullopt;
+    }
+    Converter converter{path, diagnostics, ColumnFinder(lines), limits.maxDepth};
+    converter.convert(*rootElement, document.root, 1);
+    if (!converter.ok) return std::nullopt;
+    return document;
+}
+
+std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes, std::string* error) {
+    std::error_code ec;
+    if (std::filesystem::is_directory(path, ec)) {
+        if (error) *error = "is a directory";
+        return std::nullopt;
+    }
+    std::FILE* file = std::fopen(path.c_str(), "rb");
+    if (!file) {
+        if (error) *error = std::string("cannot open: ") + std::strerror(errno);
+        return std::nullopt;
+    }
+    std::string content;
+    char buffer[65536];
+    std::size_t n;
+    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
+        if (content.size() + n > maxBytes) {
+            std::fclose(file);
+            if (error)
+                *error = "the file is too large (the limit is " + std::to_string(maxBytes / (1024 * 1024)) + " MiB)";
+            return std::nullopt;
+        }
+        content.append(buffer, n);
+    }
+    bool failed = std::ferror(file);
+    std::fclose(file);
+    if (failed) {
+        if (error) *error = "read error";
+        return std::nullopt;
+    }
+    return content;
+}
+
+std::optional<XmlDocument> readXmlFile(const std::string& path, Diagnostics& diagnostics, const XmlLimits& limits) {
+    std::string error;
+    auto text = readTextFile(path, limits.maxBytes, &error);
+    if (!text) {
+        diagnostics.error({path, 0, 0}, error);
+        return std::nullopt;
+    }
+    return parseXml(*text, path, diagnostics, limits);
+}
+
+// ---- writer -----------------------------------------------------------------------------------
+
+namespace {
+
+void escapeInto(std::string& out, std::string_view text, bool attribute) {
+    for (char c : text) {
+        switch (c) {
+        case '&': out += "&amp;"; break;
+        case '<': out += "&lt;"; break;
+        case '>': out += "&gt;"; break;
+        case '"':
+            if (attribute) out += "&quot;";
+            else out += c;
+            break;
+        case '\n':
+            if (attribute) out += "&#10;";
+            else out += c;
+            break;
+        case '\t':
+            if (attribute) out += "&#9;";
+            else out += c;
+            break;
+        case '\r': out += "&#13;"; break;
+        default: out += c;
+        }
+    }
+}
+
+void writeElement(std::string& out, const XmlElement& element, int depth) {
+    std::string indent(std::size_t(depth) * 4, ' ');
+    if (element.isComment) {
+        out += indent + "<!--" + element.text + "-->\n";
+        return;
+    }
+    out += indent + "<" + element.name;
+    for (const XmlAttribute& a : element.attributes) {
+        out += ' ' + a.name + "=\"";
+        escapeInto(out, a.value, true);
+        out += '"';
+    }
+    if (element.children.empty() && element.text.empty()) {
+        out += "/>\n";
+        return;
+    }
+    out += '>';
+    if (element.children.empty()) {
+        escapeInto(out, element.text, false);
+        out += "</" + element.name + ">\n";
+        return;
+    }
+    out += '\n';
+    for (const XmlElement& child : element.children) writeElement(out, child, depth + 1);
+    out += indent + "</" + element.name + ">\n";
+}
+
+} // namespace
+
+std::string writeXml(const XmlDocument& document) {
+    std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
+    for (const XmlElement& comment : document.prolog) writeElement(out, comment, 0);
+    writeElement(out, document.root, 0);
+    return out;
+}
+
+bool writeFileAtomically(const std::string& path, std::string_view content, std::string* error) {
+    namespace fs = std::filesystem;
+    fs::path target(path);
+    fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
+    std::string temporary = (directory / ("." + target.filename().string() + ".kage-tmp-XXXXXX")).string();
+    int fd = ::mkstemp(temporary.data());
+    if (fd < 0) {
+        if (error) *error = std::string("cannot create a temporary file: ") + std::strerror(errno);
+        return false;
+    }
+    const char* data = content.data();
+    std::size_t left = content.size();
+    while (left > 0) {
+        ssize_t written = ::write(fd, data, left);
+        if (written < 0) {
+            if (errno == EINTR) continue;
+            if (error) *error = std::string("write failed: ") + std::strerror(errno);
+            ::close(fd);
+            ::unlink(temporary.c_str());
+            return false;
+        }
+        data += written;
+        left -= std::size_t(written);
+    }
+    struct stat existing {};
+    if (::stat(path.c_str(), &existing) == 0) ::fchmod(fd, existing.st_mode & 07777);
+    else ::fchmod(fd, 0644);
+    if (::fsync(fd) != 0 || ::close(fd) != 0) {
+        if (error) *error = std::string("flush failed: ") + std::strerror(errno);
+        ::unlink(temporary.c_str());
+        return false;
+    }
+    if (::rename(temporary.c_str(), path.c_str()) != 0) {
+        if (error) *error = std::string("rename failed: ") + std::strerror(errno);
+        ::unlink(temporary.c_str());
+        return false;
+    }
+    int dirFd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
+    if (dirFd >= 0) {
+        ::fsync(dirFd);
+        ::close(dirFd);
+    }
+    return true;
+}
+
+} // namespace kage::io

@@ -1,0 +1,98 @@
+#pragma once
+
+#include "runtime/core/Error.h"
+
+#include <cstddef>
+#include <optional>
+#include <string>
+#include <string_view>
+#include <vector>
+
+namespace kage::io {
+
+/** One attribute with where it was written. */
+struct XmlAttribute {
+    std::string name;
+    std::string value;
+    int line = 0;
+    int column = 0;
+};
+
+/**
+ * Kage's own XML tree: elements with ordered attributes, leaf text and comments, each with its
+ * source location. tinyxml2 reads the file (inside kage_io only); every loader works on this tree,
+ * so no other target sees tinyxml2. Mixed content (text beside child elements) is not part of
+ * any Kage format and is rejected when parsing.
+ */
+struct XmlElement {
+    std::string name;          // empty for a comment
+    std::vector<XmlAttribute> attributes;
+    std::vector<XmlElement> children;
+    std::string text;          // leaf text (trimmed), or the comment's text
+    bool isComment = false;
+    int line = 0;
+    int column = 0;
+
+    const XmlAttribute* attribute(std::string_view attributeName) const;
+    /** The attribute's value, or nullopt. */
+    std::optional<std::string> get(std::string_view attributeName) const;
+    std::string get(std::string_view attributeName, std::string_view fallback) const;
+    /** Sets (or appends, keeping order) an attribute. */
+    void set(std::string_view attributeName, std::string value);
+    bool remove(std::string_view attributeName);
+
+    /** Child elements with that name (comments skipped). */
+    std::vector<const XmlElement*> childrenNamed(std::string_view childName) const;
+    const XmlElement* firstChild(std::string_view childName) const;
+    XmlElement& addChild(std::string childName);
+};
+
+/** A parsed file: its path (for messages), root element, and comments before the root. */
+struct XmlDocument {
+    std::string path;
+    std::vector<XmlElement> prolog; // comments before the root
+    XmlElement root;
+
+    core::SourceLocation locate(const XmlElement& element) const { return {path, element.line, element.column}; }
+    core::SourceLocation locate(const XmlAttribute& attribute) const { return {path, attribute.line, attribute.column}; }
+};
+
+/** Hard limits that keep hostile input from costing memory or stack. */
+struct XmlLimits {
+    std::size_t maxBytes = 16u * 1024u * 1024u;
+    int maxDepth = 64;
+};
+
+/**
+ * Parses XML text. Rejects, with a located error: files over the size limit, NUL bytes and
+ * invalid UTF-8, DOCTYPE/ENTITY declarations (tinyxml2 ignores DTDs, which would let unknown
+ * entities pass silently), entity references other than the five predefined and numeric ones,
+ * nesting deeper than the limit, mixed content, and anything tinyxml2 cannot parse.
+ * Returns nullopt when there was an error; every problem is in `diagnostics`.
+ */
+std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path, core::Diagnostics& diagnostics,
+                                    const XmlLimits& limits = {});
+
+/** Reads a file (checking its size before reading it) and parses it. */
+std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostics& diagnostics,
+                                       const XmlLimits& limits = {});
+
+/**
+ * The canonical text of a document: `<?xml version="1.0" encoding="UTF-8"?>`, four-space
+ * indentation, one element per line, attributes in their stored order, leaf text inline,
+ * empty elements self-closed, LF line endings and a final newline. Writing a parsed canonical
+ * file reproduces it byte for byte.
+ */
+std::string writeXml(const XmlDocument& document);
+
+/** Reads a whole file; nullopt (with `error`) when it cannot be read or is over `maxBytes`. */
+std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes, std::string* error = nullptr);
+
+/**
+ * Replaces a file atomically: writes a temporary file beside it, flushes and fsyncs it, renames
+ * it over the target and fsyncs the directory. Returns false with `error` on failure, leaving the
+ * old file untouched.
+ */
+bool writeFileAtomically(const std::string& path, std::string_view content, std::string* error = nullptr);
+
+} // namespace kage::io
