@@ -1,6 +1,21 @@
 # `kage`: the command-line tool. Each subcommand is one file in commands/ that registers
 # itself with KAGE_COMMAND, so adding a command touches nothing else.
-file(GLOB kage_commands CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+file(GLOB kage_command_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
+# A command whose layer is left out of this build (KAGE_SKIP_LAYERS) is left out too.
+set(kage_commands "")
+foreach(file IN LISTS kage_command_files)
+    file(STRINGS ${file} includes REGEX "^#include \"runtime/[a-z]+/")
+    set(keep TRUE)
+    foreach(line IN LISTS includes)
+        string(REGEX MATCH "runtime/([a-z]+)/" ignored "${line}")
+        if(NOT TARGET kage_${CMAKE_MATCH_1} AND NOT CMAKE_MATCH_1 STREQUAL "app")
+            set(keep FALSE)
+        endif()
+    endforeach()
+    if(keep)
+        list(APPEND kage_commands ${file})
+    endif()
+endforeach()
 add_executable(kage main.cpp Command.cpp ${kage_commands})
 target_include_directories(kage PRIVATE ${PROJECT_SOURCE_DIR})
 target_compile_options(kage PRIVATE -Wall -Wextra)

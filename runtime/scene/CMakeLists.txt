@@ -1,3 +1,3 @@
 kage_library(kage_scene
-    SOURCES Registry.cpp Entity.cpp EntityManager.cpp Template.cpp Scene.cpp Console.cpp Module.cpp
+    SOURCES CoreTypes.cpp Registry.cpp Entity.cpp EntityManager.cpp Template.cpp Scene.cpp Console.cpp Module.cpp
     PUBLIC kage_io ${CMAKE_DL_LIBS})

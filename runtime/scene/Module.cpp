@@ -77,4 +77,17 @@ bool loadModule(Registries& registries, const std::string& name, core::Diagnosti
     return false;
 }
 
+void loadAllModules(Registries& registries, core::Diagnostics& diagnostics) {
+    const std::string prefix = "libkage_module_";
+    for (const std::string& folder : moduleSearchPath()) {
+        std::error_code ec;
+        for (const auto& entry : fs::directory_iterator(folder, ec)) {
+            std::string file = entry.path().filename().string();
+            if (file.rfind(prefix, 0) != 0 || entry.path().extension() != ".so") continue;
+            std::string name = file.substr(prefix.size(), file.size() - prefix.size() - 3);
+            loadModule(registries, name, diagnostics, {entry.path().string(), 0, 0});
+        }
+    }
+}
+
 } // namespace kage::scene

@@ -31,4 +31,7 @@ std::vector<std::string> moduleSearchPath();
 bool loadModule(Registries& registries, const std::string& name, core::Diagnostics& diagnostics,
                 const core::SourceLocation& where = {});
 
+/** Loads every module library in the search path (the context of `kage validate` without a project). */
+void loadAllModules(Registries& registries, core::Diagnostics& diagnostics);
+
 } // namespace kage::scene

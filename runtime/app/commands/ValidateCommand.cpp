@@ -1,0 +1,178 @@
+// kage validate [--project P] PATH… — schema, then the semantic checks a schema cannot express.
+
+#include "runtime/app/Command.h"
+#include "runtime/core/Text.h"
+#include "runtime/engine/Engine.h"
+#include "runtime/io/KageFile.h"
+#include "runtime/io/Schema.h"
+#include "runtime/scene/Module.h"
+#include "runtime/scene/Scene.h"
+#if __has_include("runtime/ai/Module.h")
+#    include "runtime/ai/Module.h"
+#    define KAGE_VALIDATE_TABLES 1
+#endif
+
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+namespace fs = std::filesystem;
+using namespace kage;
+
+namespace {
+
+const char* kUsage = R"(usage: kage validate [--project P] [--report json] PATH...
+
+Checks Kage files: each PATH is a file or a folder (searched recursively for .kproject,
+.kpackage, .kscene, .ktemplate, .ssmap and .kmaterial files). Every file is checked against
+the schema of its root element, then semantically: unknown component types, properties,
+templates and parents, values of the wrong type, missing assets, inheritance cycles,
+duplicate names, bad references, behaviour-table findings.
+
+Templates and scenes are checked in the context of --project P (its packages and modules);
+without it, of every package in the nearest packages/ folder above the first PATH.
+
+One line per finding on stderr: file:line:col: error: message (or warning/note).
+Exit status: 0 no errors (warnings allowed), 1 errors, 2 bad usage.
+)";
+
+const std::set<std::string> kExtensions = {".kproject", ".kpackage", ".kscene", ".ktemplate", ".ssmap", ".kmaterial"};
+
+std::string canonicalOf(const std::string& path) {
+    std::error_code ec;
+    fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
+    return p.string();
+}
+
+struct Context {
+    io::Project project;
+    io::PackageFileSystem files;
+    scene::Registries registries;
+    std::unique_ptr<scene::TemplateLibrary> templates;
+    core::Diagnostics diagnostics; // from loading the context; only findings in checked files are shown
+};
+
+void buildContext(Context& context, const std::optional<std::string>& project, const std::string& firstPath) {
+    context.templates = std::make_unique<scene::TemplateLibrary>(context.registries);
+    if (project) {
+        engine::loadProjectContext(*project, context.project, context.registries, *context.templates,
+                                   context.diagnostics);
+        context.files = context.project.fileSystem();
+        return;
+    }
+    std::error_code ec;
+    fs::path start = fs::is_directory(firstPath, ec) ? fs::path(firstPath) : fs::path(firstPath).parent_path();
+    if (start.empty()) start = ".";
+    std::string packages = io::findPackagesFolder(start.string());
+    if (!packages.empty()) context.files.addRoot(packages);
+    engine::registerBuiltinModules(context.registries);
+    scene::loadAllModules(context.registries, context.diagnostics);
+    context.templates->loadPackages(context.files, context.files.packages(), context.diagnostics);
+}
+
+int run(app::Arguments& args) {
+    auto project = args.value("--project");
+    auto report = args.value("--report");
+    if (report && *report != "json") throw app::UsageError{"--report takes `json`"};
+    std::vector<std::string> paths = args.positionals();
+    if (paths.empty()) throw app::UsageError{"no PATH given"};
+
+    // Expand folders; keep the user's spelling of each path for messages.
+    std::vector<std::string> files;
+    core::Diagnostics diagnostics;
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        if (fs::is_directory(path, ec)) {
+            std::vector<std::string> found;
+            for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
+                 it.increment(ec))
+                if (it->is_regular_file(ec) && kExtensions.count(it->path().extension().string()))
+                    found.push_back(it->path().string());
+            std::sort(found.begin(), found.end());
+            files.insert(files.end(), found.begin(), found.end());
+        } else if (fs::exists(path, ec)) {
+            files.push_back(path);
+        } else {
+            diagnostics.error({path, 0, 0}, "no such file or folder");
+        }
+    }
+
+    Context context;
+    buildContext(context, project, paths.front());
+    std::map<std::string, std::string> display; // canonical → as the user wrote it
+    for (const std::string& f : files) display[canonicalOf(f)] = f;
+    if (project) diagnostics.append(context.diagnostics); // a broken project is always worth saying
+
+    std::vector<const scene::SceneDescription*> scenes;
+    std::vector<std::unique_ptr<scene::SceneDescription>> sceneStore;
+    for (const std::string& file : files) {
+        core::Diagnostics local;
+        std::string canonical = canonicalOf(file);
+        auto document = io::loadKageFile(canonical, "", local);
+        if (document) {
+            const std::string& root = document->root.name;
+            if (root == "project") {
+                io::loadProject(canonical, local);
+            } else if (root == "template") {
+                auto packagePath = context.files.packagePathOf(canonical);
+                std::string package = packagePath ? io::PackageFileSystem::packageOf(*packagePath) : "Local";
+                if (auto t = scene::templateFromXml(*document, package, local)) {
+                    const scene::EntityTemplate* existing = context.templates->find(t->name);
+                    if (existing && canonicalOf(existing->file) != canonical)
+                        local.error(t->where, "template `" + t->name + "` is also defined in " + existing->file);
+                    else
+                        context.templates->put(std::move(*t));
+                }
+            } else if (root == "scene") {
+                if (auto s = scene::sceneFromXml(*document, local)) {
+                    sceneStore.push_back(std::make_unique<scene::SceneDescription>(std::move(*s)));
+                    scenes.push_back(sceneStore.back().get());
+                }
+            } else if (root == "SSMap") {
+#if KAGE_VALIDATE_TABLES
+                local = {};
+                ai::checkTableFile(canonical, local);
+#endif
+            }
+        }
+        diagnostics.append(local);
+    }
+    // Semantic checks that need every file: template inheritance and values, then scenes.
+    core::Diagnostics semantic;
+    context.templates->check(semantic);
+    for (const scene::SceneDescription* s : scenes) scene::checkScene(*s, *context.templates, &context.files, semantic);
+    semantic.append(context.diagnostics);
+
+    // Report each finding once, with the file named as the user named it.
+    core::Diagnostics shown;
+    std::set<std::string> seen;
+    auto show = [&](core::Diagnostic d, bool onlyCheckedFiles) {
+        std::string canonical = d.location.file.empty() ? "" : canonicalOf(d.location.file);
+        auto it = display.find(canonical);
+        if (onlyCheckedFiles && it == display.end()) return;
+        if (it != display.end()) d.location.file = it->second;
+        if (seen.insert(d.toString()).second) shown.add(d);
+    };
+    for (const core::Diagnostic& d : diagnostics.items()) show(d, false);
+    for (const core::Diagnostic& d : semantic.items()) show(d, true);
+
+    for (const core::Diagnostic& d : shown.items()) std::cerr << d.toString() << "\n";
+    if (report) {
+        std::cout << "{\"files\":" << files.size() << ",\"errors\":" << shown.errorCount()
+                  << ",\"warnings\":" << shown.warningCount() << ",\"findings\":[";
+        bool first = true;
+        for (const core::Diagnostic& d : shown.items()) {
+            std::cout << (first ? "" : ",") << "{\"file\":" << core::jsonQuote(d.location.file)
+                      << ",\"line\":" << d.location.line << ",\"column\":" << d.location.column
+                      << ",\"severity\":\"" << core::severityName(d.severity)
+                      << "\",\"message\":" << core::jsonQuote(d.message) << "}";
+            first = false;
+        }
+        std::cout << "]}\n";
+    }
+    return shown.hasErrors() ? app::kExitBadInput : app::kExitOk;
+}
+
+} // namespace
+
+KAGE_COMMAND({"validate", "check files against their schema and semantics", kUsage, run});

@@ -1,0 +1,1 @@
+kage_library(kage_audio SOURCES Module.cpp PUBLIC kage_scene)

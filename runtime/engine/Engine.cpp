@@ -1,0 +1,146 @@
+#include "runtime/engine/Engine.h"
+
+#include "runtime/audio/Module.h"
+#include "runtime/core/Profile.h"
+#include "runtime/core/Text.h"
+#include "runtime/gameplay/Module.h"
+#include "runtime/physics/Module.h"
+#include "runtime/render/Module.h"
+#include "runtime/scene/CoreTypes.h"
+#include "runtime/scene/Module.h"
+#if KAGE_HAS_AI
+#include "runtime/ai/Module.h"
+#endif
+
+namespace kage::engine {
+
+void registerBuiltinModules(scene::Registries& registries) {
+    scene::registerCoreTypes(registries);
+    render::registerModule(registries);
+    audio::registerModule(registries);
+    physics::registerModule(registries);
+    gameplay::registerModule(registries);
+#if KAGE_HAS_AI
+    ai::registerModule(registries);
+#endif
+}
+
+std::string PlayReport::toJson() const {
+    std::string json = "{";
+    json += "\"project\":" + core::jsonQuote(project);
+    json += ",\"scene\":" + core::jsonQuote(scene);
+    json += ",\"entities\":" + std::to_string(entities);
+    json += ",\"primary_entities\":" + std::to_string(primaryEntities);
+    json += ",\"ticks\":" + std::to_string(ticks);
+    json += ",\"seconds\":" + core::formatNumber(seconds);
+    json += ",\"components\":{";
+    bool first = true;
+    for (const auto& [type, count] : components) {
+        json += (first ? "" : ",") + core::jsonQuote(type) + ":" + std::to_string(count);
+        first = false;
+    }
+    json += "},\"errors\":[";
+    first = true;
+    for (const core::Diagnostic& d : errors) {
+        json += (first ? "" : ",") + core::jsonQuote(d.toString());
+        first = false;
+    }
+    json += "]}";
+    return json;
+}
+
+Engine::Engine()
+    : m_registries(std::make_unique<scene::Registries>()),
+      m_templates(std::make_unique<scene::TemplateLibrary>(*m_registries)),
+      m_entities(std::make_unique<scene::EntityManager>(*m_registries, *m_templates)) {}
+
+Engine::~Engine() {
+    // Entities first: their components may refer to the registries' types.
+    m_entities.reset();
+}
+
+bool loadProjectContext(const std::string& project, io::Project& out, scene::Registries& registries,
+                        scene::TemplateLibrary& templates, core::Diagnostics& diagnostics) {
+    std::string error;
+    auto file = io::findProjectFile(project, &error);
+    if (!file) {
+        diagnostics.error({project, 0, 0}, error);
+        return false;
+    }
+    auto loaded = io::loadProject(*file, diagnostics);
+    if (!loaded) return false;
+    out = std::move(*loaded);
+    registerBuiltinModules(registries);
+    for (const std::string& module : out.modules) scene::loadModule(registries, module, diagnostics, {out.file, 0, 0});
+    int before = diagnostics.errorCount();
+    templates.loadPackages(out.fileSystem(), out.packages, diagnostics);
+    templates.check(diagnostics);
+    return diagnostics.errorCount() == before && !diagnostics.hasErrors();
+}
+
+bool Engine::loadProject(const std::string& project, const std::string& scenePath, core::Diagnostics& diagnostics) {
+    core::ScopedTimer timer("engine.load");
+    if (!loadProjectContext(project, m_project, *m_registries, *m_templates, diagnostics)) return false;
+    m_files = m_project.fileSystem();
+    std::string path = scenePath.empty() ? m_project.startScene : scenePath;
+    std::string error;
+    auto file = m_files.tryResolve(path, &error);
+    if (!file) {
+        diagnostics.error({m_project.file, 0, 0}, error);
+        return false;
+    }
+    auto scene = scene::loadScene(*file, diagnostics);
+    if (!scene) return false;
+    scene->path = path;
+    return loadScene(*scene, diagnostics);
+}
+
+bool Engine::loadScene(const scene::SceneDescription& scene, core::Diagnostics& diagnostics) {
+    int before = diagnostics.errorCount();
+    scene::checkScene(scene, *m_templates, &m_files, diagnostics);
+    if (diagnostics.errorCount() > before) return false;
+    m_entities->clear();
+    m_scene = scene;
+    m_entities->instantiate(m_scene, diagnostics);
+    m_ticks = 0;
+    m_accumulator = 0;
+    if (diagnostics.errorCount() > before) {
+        m_entities->clear();
+        return false;
+    }
+    return true;
+}
+
+void Engine::tick(double dt) {
+    m_accumulator += dt;
+    // At most a quarter second of catch-up per call, so a stall does not spiral.
+    int budget = int(0.25 / fixedStep()) + 1;
+    while (m_accumulator >= fixedStep() && budget-- > 0) {
+        step();
+        m_accumulator -= fixedStep();
+    }
+    if (budget <= 0) m_accumulator = 0;
+}
+
+void Engine::step() {
+    // input → gameplay → physics → triggers → AI → audio → particles join here as they arrive.
+    m_entities->beginTick();
+    m_entities->endTick();
+    ++m_ticks;
+}
+
+PlayReport Engine::report() const {
+    PlayReport report;
+    report.project = m_project.name;
+    report.scene = m_scene.path;
+    report.ticks = m_ticks;
+    report.seconds = simulatedSeconds();
+    report.components = m_entities->componentCounts();
+    for (const scene::Entity* e : m_entities->entities()) {
+        ++report.entities;
+        if (e->isPrimary()) ++report.primaryEntities;
+    }
+    return report;
+}
+
+} // namespace kage::engine

@@ -1,0 +1,1 @@
+kage_library(kage_physics SOURCES Module.cpp PUBLIC kage_scene)

@@ -1,0 +1,48 @@
+#include "runtime/render/Module.h"
+
+#include "runtime/scene/Module.h"
+#include "runtime/scene/Registry.h"
+
+namespace kage::render {
+
+void registerModule(scene::Registries& registries) {
+    scene::registerModule(registries, "Render", [](scene::Registries& r) {
+        auto mesh = r.component("Mesh", "A visible mesh with up to three lower levels of detail switched by camera "
+                                        "distance. Drawn by the renderer (renderer work); LOD levels are generated "
+                                        "in the studio by runtime/geometry's decimation.");
+        mesh.property("mesh", "asset", "", "The full-detail mesh (OBJ, PLY, OFF, glTF).")
+            .property("material", "asset", "", "Material file; empty uses the mesh's own materials.")
+            .property("castShadows", "bool", "true", "Whether the mesh casts shadows.")
+            .property("visible", "bool", "true", "Whether the mesh is drawn.");
+        for (int level = 1; level <= 3; ++level) {
+            std::string n = std::to_string(level);
+            mesh.property("lod" + n + "Mesh", "asset", "", "Mesh used for LOD level " + n + "; empty: no such level.")
+                .property("lod" + n + "Distance", "float", std::to_string(20 * level),
+                          "Camera distance in metres from which LOD level " + n + " is drawn.")
+                .range(0, 100000);
+        }
+        mesh.property("lodHysteresis", "float", "0.1",
+                      "Fraction of a switch distance the camera must move back before the finer level returns.")
+            .range(0, 1)
+            .done();
+        r.component("Light", "A light source. Lighting arrives with the renderer work; the sound-visualisation "
+                             "halo light uses the box type.")
+            .property("type", "enum", "point", "point, box (an axis-aligned volume) or directional (moonlight).")
+            .values({"point", "box", "directional"})
+            .property("colour", "colour", "1 1 1 1", "Light colour.")
+            .property("intensity", "float", "1", "Brightness multiplier.").range(0, 1000)
+            .property("range", "float", "10", "Point light: distance at which the light fades to zero.").range(0, 10000)
+            .property("extents", "vec3", "1 1 1", "Box light: half-size of the lit box in metres.").range(0, 10000)
+            .property("direction", "vec3", "0 -1 0", "Directional light: direction the light travels.")
+            .property("castShadows", "bool", "false", "Whether the light casts shadows.")
+            .done();
+        r.component("Camera", "A viewpoint. The game camera and cut-scene cameras; used by the renderer work.")
+            .property("fieldOfView", "float", "60", "Vertical field of view in degrees.").range(1, 179)
+            .property("near", "float", "0.1", "Near clip distance in metres.").range(0.001, 1000)
+            .property("far", "float", "1000", "Far clip distance in metres.").range(0.01, 100000)
+            .property("active", "bool", "false", "Whether this camera is the one rendering.")
+            .done();
+    });
+}
+
+} // namespace kage::render
