@@ -39,7 +39,7 @@ function(kage_benchmark name)
     target_link_libraries(${name} PRIVATE ${ARG_LIBS} benchmark::benchmark)
     target_compile_definitions(${name} PRIVATE KAGE_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
     set_target_properties(${name} PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
-    add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001 --kage-smoke)
+    add_test(NAME ${name}_smoke COMMAND ${name} --benchmark_min_time=0.001)
     set_tests_properties(${name}_smoke PROPERTIES LABELS "bench" ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};KAGE_BENCH_SMOKE=1")
 endfunction()
 

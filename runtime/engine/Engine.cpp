@@ -64,14 +64,14 @@ bool loadProjectContext(const std::string& project, io::Project& out, scene::Reg
     std::string error;
     auto file = io::findProjectFile(project, &error);
     if (!file) {
-        diagnostics.error({project, 0, 0}, error);
+        diagnostics.error({project, 1, 1}, error);
         return false;
     }
     auto loaded = io::loadProject(*file, diagnostics);
     if (!loaded) return false;
     out = std::move(*loaded);
     registerBuiltinModules(registries);
-    for (const std::string& module : out.modules) scene::loadModule(registries, module, diagnostics, {out.file, 0, 0});
+    for (const std::string& module : out.modules) scene::loadModule(registries, module, diagnostics, {out.file, 1, 1});
     int before = diagnostics.errorCount();
     templates.loadPackages(out.fileSystem(), out.packages, diagnostics);
     templates.check(diagnostics);
@@ -86,7 +86,7 @@ bool Engine::loadProject(const std::string& project, const std::string& scenePat
     std::string error;
     auto file = m_files.tryResolve(path, &error);
     if (!file) {
-        diagnostics.error({m_project.file, 0, 0}, error);
+        diagnostics.error({m_project.file, 1, 1}, error);
         return false;
     }
     auto scene = scene::loadScene(*file, diagnostics);

@@ -30,7 +30,7 @@ std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_vie
     std::string error;
     auto text = readTextFile(path, XmlLimits{}.maxBytes, &error);
     if (!text) {
-        diagnostics.error({path, 0, 0}, error);
+        diagnostics.error({path, 1, 1}, error);
         return std::nullopt;
     }
     return loadKageText(*text, path, expectedRoot, diagnostics);

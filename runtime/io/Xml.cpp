@@ -430,7 +430,7 @@ std::optional<XmlDocument> readXmlFile(const std::string& path, Diagnostics& dia
     std::string error;
     auto text = readTextFile(path, limits.maxBytes, &error);
     if (!text) {
-        diagnostics.error({path, 0, 0}, error);
+        diagnostics.error({path, 1, 1}, error);
         return std::nullopt;
     }
     return parseXml(*text, path, diagnostics, limits);

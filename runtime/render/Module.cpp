@@ -41,6 +41,7 @@ void registerModule(scene::Registries& registries) {
             .property("near", "float", "0.1", "Near clip distance in metres.").range(0.001, 1000)
             .property("far", "float", "1000", "Far clip distance in metres.").range(0.01, 100000)
             .property("active", "bool", "false", "Whether this camera is the one rendering.")
+            .property("follow", "reference", "", "The component the camera follows, e.g. @Player.Transform; empty: fixed.")
             .done();
     });
 }

@@ -93,7 +93,7 @@ int run(app::Arguments& args) {
         } else if (fs::exists(path, ec)) {
             files.push_back(path);
         } else {
-            diagnostics.error({path, 0, 0}, "no such file or folder");
+            diagnostics.error({path, 1, 1}, "no such file or folder");
         }
     }
 

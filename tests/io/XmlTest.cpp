@@ -1,0 +1,111 @@
+#include "runtime/io/Xml.h"
+
+#include <gtest/gtest.h>
+
+using namespace std::string_literals;
+
+#include <filesystem>
+#include <fstream>
+
+using namespace kage;
+
+namespace {
+
+std::optional<io::XmlDocument> parse(std::string_view text, core::Diagnostics& d) {
+    return io::parseXml(text, "test.xml", d);
+}
+
+std::string firstError(std::string_view text) {
+    core::Diagnostics d;
+    auto document = parse(text, d);
+    EXPECT_FALSE(document) << text;
+    return d.empty() ? std::string() : d.items().front().toString();
+}
+
+} // namespace
+
+TEST(Xml, ElementsAndAttributesKnowWhereTheyAre) {
+    core::Diagnostics d;
+    auto doc = parse("<?xml version=\"1.0\"?>\n<scene name=\"A\">\n  <entity  name=\"B\"\n          template=\"T\"/>\n</scene>\n", d);
+    ASSERT_TRUE(doc) << d.toString();
+    const io::XmlElement& entity = doc->root.children.at(0);
+    EXPECT_EQ(entity.line, 3);
+    EXPECT_EQ(entity.column, 3);
+    const io::XmlAttribute* name = entity.attribute("name");
+    ASSERT_TRUE(name);
+    EXPECT_EQ(name->line, 3);
+    EXPECT_EQ(name->column, 12);
+    const io::XmlAttribute* tmpl = entity.attribute("template");
+    EXPECT_EQ(tmpl->line, 4);
+    EXPECT_EQ(tmpl->column, 11);
+}
+
+TEST(Xml, CanonicalWriterRoundTripsByteForByte) {
+    std::string canonical = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+                            "<!-- leading comment -->\n"
+                            "<scene name=\"A &amp; B\" z=\"1\" a=\"2\">\n"
+                            "    <description>Text &lt;here&gt;</description>\n"
+                            "    <!-- kept -->\n"
+                            "    <entities>\n"
+                            "        <entity name=\"Line&#10;break\"/>\n"
+                            "    </entities>\n"
+                            "</scene>\n";
+    core::Diagnostics d;
+    auto doc = parse(canonical, d);
+    ASSERT_TRUE(doc) << d.toString();
+    EXPECT_EQ(doc->root.get("name").value(), "A & B");
+    EXPECT_EQ(io::writeXml(*doc), canonical);
+}
+
+TEST(Xml, MessyInputBecomesCanonical) {
+    core::Diagnostics d;
+    auto doc = parse("<a\r\n   x='1'><b   y=\"2\"></b>\r\n\t<c>  t  </c></a>", d);
+    ASSERT_TRUE(doc);
+    EXPECT_EQ(io::writeXml(*doc), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a x=\"1\">\n    <b y=\"2\"/>\n    <c>t</c>\n</a>\n");
+}
+
+TEST(Xml, HostileInputIsRefusedWithALocation) {
+    EXPECT_EQ(firstError("<a>\n<!DOCTYPE x [<!ENTITY e \"boom\">]>\n</a>").rfind("test.xml:2:1: error: DTD", 0), 0u);
+    EXPECT_NE(firstError("<!DOCTYPE a><a/>").find("DTD declarations"), std::string::npos);
+    EXPECT_EQ(firstError("<a>\n  &lol;</a>"), "test.xml:2:3: error: unknown entity reference `&lol;` (only &amp; "
+                                                "&lt; &gt; &quot; &apos; and numeric references are allowed)");
+    EXPECT_NE(firstError("<a>\x01\x02\0</a>"s).find("NUL byte"), std::string::npos);
+    EXPECT_NE(firstError("<a>\xff\xfe</a>").find("not valid UTF-8"), std::string::npos);
+    EXPECT_NE(firstError("<a><b>text<c/></b></a>").find("mixes text"), std::string::npos);
+    EXPECT_NE(firstError("").find("empty"), std::string::npos);
+    EXPECT_NE(firstError("<a>").find("test.xml:1"), std::string::npos);
+    EXPECT_NE(firstError("<a></b>").find("error"), std::string::npos);
+    EXPECT_NE(firstError("<a/><b/>").find("second root"), std::string::npos);
+    std::string deep;
+    for (int i = 0; i < 100000; ++i) deep += "<d>";
+    EXPECT_NE(firstError(deep).find("nested deeper than 64"), std::string::npos);
+    std::string unclosed;
+    for (int i = 0; i < 200000; ++i) unclosed += "<a x=\"";
+    EXPECT_FALSE(firstError(unclosed).empty());
+}
+
+TEST(Xml, FilesOverTheLimitAreRefusedBeforeReading) {
+    std::string path = testing::TempDir() + "kage-huge.kscene";
+    {
+        std::ofstream out(path, std::ios::binary);
+        out << "<scene name=\"Huge\"><entities>";
+        std::string entity = "<entity name=\"E\" template=\"Base/StaticMesh\"/>";
+        for (std::size_t written = 0; written < 50u * 1024u * 1024u; written += entity.size()) out << entity;
+        out << "</entities></scene>";
+    }
+    core::Diagnostics d;
+    EXPECT_FALSE(io::readXmlFile(path, d));
+    ASSERT_TRUE(d.hasErrors());
+    EXPECT_NE(d.items().front().message.find("too large"), std::string::npos);
+    std::filesystem::remove(path);
+}
+
+TEST(Xml, AtomicWriteReplacesTheFile) {
+    std::string path = testing::TempDir() + "kage-atomic.txt";
+    std::string error;
+    ASSERT_TRUE(io::writeFileAtomically(path, "one", &error)) << error;
+    ASSERT_TRUE(io::writeFileAtomically(path, "two", &error)) << error;
+    EXPECT_EQ(io::readTextFile(path, 100).value(), "two");
+    EXPECT_FALSE(io::writeFileAtomically("/nonexistent-dir/x.txt", "x", &error));
+    EXPECT_FALSE(error.empty());
+}

@@ -1,0 +1,106 @@
+#include "TestWorld.h"
+
+#include "runtime/scene/Scene.h"
+
+using namespace kage;
+
+namespace {
+
+void addLamp(test::TestWorld& world) {
+    world.addTemplate("P", R"(<template name="Lamp">
+        <component name="Transform" type="Transform"/>
+        <component name="Light" type="Light"><property name="intensity" value="2"/></component>
+    </template>)");
+}
+
+} // namespace
+
+TEST(EntityManager, BuildsEntitiesFromTemplatesAndOverrides) {
+    test::TestWorld world;
+    addLamp(world);
+    scene::EntityManager entities(world.registries, world.templates);
+    scene::SceneEntity description;
+    description.name = "Lamp1";
+    description.templateName = "P/Lamp";
+    description.setOverride("Transform", "position", "1 2 3");
+    description.components.push_back({"Hum", "SoundSource", {}, {}});
+    scene::Entity& lamp = entities.create(description);
+    EXPECT_EQ(lamp.componentNames(), (std::vector<std::string>{"Transform", "Light", "Hum"}));
+    EXPECT_EQ(lamp.component("Transform")->value<glm::vec3>("position"), glm::vec3(1, 2, 3));
+    EXPECT_DOUBLE_EQ(lamp.component("Light")->value<double>("intensity"), 2);
+    EXPECT_DOUBLE_EQ(lamp.component("Light")->value<double>("range"), 10); // type default
+    EXPECT_THROW(entities.create(description), core::Error);                // name taken
+    EXPECT_EQ(entities.create("P/Lamp", "Lamp1").name(), "Lamp1_2");
+    EXPECT_EQ(entities.componentCounts().at("Light"), 2);
+}
+
+TEST(EntityManager, BadValuesAreLocatedErrors) {
+    test::TestWorld world;
+    addLamp(world);
+    scene::EntityManager entities(world.registries, world.templates);
+    scene::SceneEntity description;
+    description.name = "L";
+    description.templateName = "P/Lamp";
+    description.overrides.push_back({"Light", "intensity", "bright", {"s.kscene", 7, 30}});
+    try {
+        entities.create(description);
+        FAIL() << "expected an error";
+    } catch (const core::Error& e) {
+        EXPECT_EQ(e.location().line, 7);
+        EXPECT_NE(std::string(e.what()).find("`bright` is not a number"), std::string::npos);
+    }
+}
+
+TEST(EntityManager, CreationAndDestructionDuringATickAreDeferred) {
+    test::TestWorld world;
+    addLamp(world);
+    scene::EntityManager entities(world.registries, world.templates);
+    entities.create("P/Lamp", "A");
+    int created = 0;
+    std::vector<std::string> destroyed;
+    auto onCreate = entities.events().subscribe<scene::EntityCreated>([&](const scene::EntityCreated&) { ++created; });
+    auto onDestroy = entities.events().subscribe<scene::EntityDestroyed>(
+        [&](const scene::EntityDestroyed& e) { destroyed.push_back(e.name); });
+    entities.beginTick();
+    for (scene::Entity* e : entities.entities()) { // iterating while changing the world is safe
+        entities.create("P/Lamp", "B");
+        entities.destroy(e->name());
+    }
+    EXPECT_EQ(entities.size(), 1u);
+    EXPECT_TRUE(entities.find("A")->isPendingDestroy());
+    EXPECT_FALSE(entities.find("B"));
+    EXPECT_EQ(created, 0);
+    entities.endTick();
+    EXPECT_EQ(entities.names(), std::vector<std::string>{"B"});
+    EXPECT_EQ(created, 1);
+    EXPECT_EQ(destroyed, std::vector<std::string>{"A"});
+}
+
+TEST(Engine, PlaysTheDemoHeadless) {
+    engine::Engine engine;
+    core::Diagnostics d;
+    ASSERT_TRUE(engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d)) << d.toString();
+    for (int i = 0; i < 120; ++i) engine.step();
+    engine::PlayReport report = engine.report();
+    EXPECT_EQ(report.scene, "SilenceOfNight/scenes/Village.kscene");
+    EXPECT_EQ(report.ticks, 120);
+    EXPECT_DOUBLE_EQ(report.seconds, 2.0);
+    EXPECT_EQ(report.primaryEntities, 4);
+    EXPECT_GE(report.entities, 9);
+    EXPECT_EQ(report.components.at("Transform"), report.entities - report.primaryEntities);
+    scene::Entity* guard = engine.entities().find("Guard1");
+    ASSERT_TRUE(guard);
+    EXPECT_DOUBLE_EQ(guard->component("Health")->value<double>("maxHealth"), 80);
+    EXPECT_EQ(guard->component("Transform")->value<glm::vec3>("position"), glm::vec3(-6, 0, 0));
+}
+
+TEST(Engine, PlayingACopyLeavesTheDocumentAlone) {
+    engine::Engine engine;
+    core::Diagnostics d;
+    ASSERT_TRUE(engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d));
+    scene::SceneDescription document = engine.scene();
+    std::string before = io::writeXml(scene::sceneToXml(document));
+    ASSERT_TRUE(engine.loadScene(document, d)) << d.toString();
+    engine.entities().find("Guard1")->component("Health")->set("health", 1.0);
+    EXPECT_EQ(io::writeXml(scene::sceneToXml(document)), before);
+}
