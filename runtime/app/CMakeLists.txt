@@ -26,4 +26,7 @@ foreach(layer IN ITEMS core io scene geometry cutting physics navigation ai audi
     endif()
 endforeach()
 target_link_libraries(kage PRIVATE ${CMAKE_DL_LIBS})
+if(TARGET kage_ai)
+    target_compile_definitions(kage PRIVATE KAGE_HAS_AI=1)
+endif()
 set_target_properties(kage PROPERTIES ENABLE_EXPORTS ON)

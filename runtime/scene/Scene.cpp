@@ -141,10 +141,15 @@ io::XmlDocument sceneToXml(const SceneDescription& scene) {
     root.name = "scene";
     root.set("name", scene.name);
     if (!scene.description.empty()) root.addChild("description").text = scene.description;
-    io::XmlElement& primary = root.addChild("primary");
-    for (const SceneEntity& e : scene.primary) entityToXml(e, primary);
-    io::XmlElement& entities = root.addChild("entities");
-    for (const SceneEntity& e : scene.entities) entityToXml(e, entities);
+    // Empty sections are left out, so a scene without primary entities has no <primary/>.
+    if (!scene.primary.empty()) {
+        io::XmlElement& primary = root.addChild("primary");
+        for (const SceneEntity& e : scene.primary) entityToXml(e, primary);
+    }
+    if (!scene.entities.empty()) {
+        io::XmlElement& entities = root.addChild("entities");
+        for (const SceneEntity& e : scene.entities) entityToXml(e, entities);
+    }
     return document;
 }
 

@@ -7,9 +7,8 @@
 #include "runtime/io/Schema.h"
 #include "runtime/scene/Module.h"
 #include "runtime/scene/Scene.h"
-#if __has_include("runtime/ai/Module.h")
+#if KAGE_HAS_AI
 #    include "runtime/ai/Module.h"
-#    define KAGE_VALIDATE_TABLES 1
 #endif
 
 #include <filesystem>
@@ -129,7 +128,7 @@ int run(app::Arguments& args) {
                     scenes.push_back(sceneStore.back().get());
                 }
             } else if (root == "SSMap") {
-#if KAGE_VALIDATE_TABLES
+#if KAGE_HAS_AI
                 local = {};
                 ai::checkTableFile(canonical, local);
 #endif
