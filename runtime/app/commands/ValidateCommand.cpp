@@ -8,7 +8,7 @@
 #include "runtime/scene/Module.h"
 #include "runtime/scene/Scene.h"
 #if KAGE_HAS_AI
-#    include "runtime/ai/Module.h"
+#    include "runtime/ai/Validation.h"
 #endif
 
 #include <filesystem>
