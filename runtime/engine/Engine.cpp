@@ -9,7 +9,10 @@
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Module.h"
 #if KAGE_HAS_AI
+#include "runtime/ai/Agent.h"
+#include "runtime/ai/Library.h"
 #include "runtime/ai/Module.h"
+#include "runtime/ai/TableSet.h"
 #endif
 
 namespace kage::engine {
@@ -37,6 +40,12 @@ std::string PlayReport::toJson() const {
     bool first = true;
     for (const auto& [type, count] : components) {
         json += (first ? "" : ",") + core::jsonQuote(type) + ":" + std::to_string(count);
+        first = false;
+    }
+    json += "},\"agents\":{";
+    first = true;
+    for (const auto& [name, state] : agents) {
+        json += (first ? "" : ",") + core::jsonQuote(name) + ":" + core::jsonQuote(state);
         first = false;
     }
     json += "},\"errors\":[";
@@ -104,6 +113,7 @@ bool Engine::loadScene(const scene::SceneDescription& scene, core::Diagnostics& 
     m_entities->instantiate(m_scene, diagnostics);
     m_ticks = 0;
     m_accumulator = 0;
+    connectAgents(diagnostics);
     if (diagnostics.errorCount() > before) {
         m_entities->clear();
         return false;
@@ -122,9 +132,48 @@ void Engine::tick(double dt) {
     if (budget <= 0) m_accumulator = 0;
 }
 
+void Engine::connectAgents(core::Diagnostics& diagnostics) {
+#if KAGE_HAS_AI
+    // Each agent's table is a package path: compile each file once and share it.
+    const ai::Library& library = m_registries->extension<ai::Library>();
+    ai::TableCatalog catalog;
+    std::map<std::string, std::shared_ptr<const ai::TableSet>> compiled;
+    for (scene::Entity* entity : m_entities->entities()) {
+        for (const auto& component : entity->components()) {
+            auto* agent = dynamic_cast<ai::Agent*>(component.get());
+            if (!agent) continue;
+            const std::string& table = agent->value<core::AssetPath>("table").path;
+            if (table.empty()) continue;
+            const scene::SceneEntity* description = m_scene.find(entity->name());
+            core::SourceLocation where = description ? description->where : core::SourceLocation{m_scene.path, 1, 1};
+            std::string error;
+            auto file = m_files.tryResolve(table, &error);
+            if (!file) {
+                diagnostics.error(where, "`" + entity->name() + "." + agent->name() + ".table`: " + error);
+                continue;
+            }
+            auto& tables = compiled[*file];
+            if (!tables) {
+                auto set = ai::TableSet::compile(*file, catalog, library, diagnostics);
+                if (!set) continue;
+                tables = std::make_shared<const ai::TableSet>(std::move(*set));
+            }
+            agent->setTables(tables, diagnostics);
+        }
+    }
+#else
+    (void)diagnostics;
+#endif
+}
+
 void Engine::step() {
-    // input → gameplay → physics → triggers → AI → audio → particles join here as they arrive.
+    // input → gameplay → physics → triggers → AI → audio → particles; systems join as they arrive.
     m_entities->beginTick();
+#if KAGE_HAS_AI
+    for (scene::Entity* entity : m_entities->entities())
+        for (const auto& component : entity->components())
+            if (auto* agent = dynamic_cast<ai::Agent*>(component.get())) agent->update(fixedStep());
+#endif
     m_entities->endTick();
     ++m_ticks;
 }
@@ -139,6 +188,11 @@ PlayReport Engine::report() const {
     for (const scene::Entity* e : m_entities->entities()) {
         ++report.entities;
         if (e->isPrimary()) ++report.primaryEntities;
+#if KAGE_HAS_AI
+        for (const auto& component : e->components())
+            if (auto* agent = dynamic_cast<const ai::Agent*>(component.get()); agent && agent->brain())
+                report.agents[e->name()] = agent->currentState();
+#endif
     }
     return report;
 }

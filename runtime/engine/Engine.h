@@ -26,6 +26,7 @@ struct PlayReport {
     long long ticks = 0;
     double seconds = 0; // simulated time
     std::map<std::string, int> components;
+    std::map<std::string, std::string> agents; // entity → current state of its behaviour table
     std::vector<core::Diagnostic> errors;
 
     std::string toJson() const;
@@ -41,7 +42,9 @@ struct PlayReport {
  *     for (int i = 0; i < 600; ++i) engine.step();
  * }
  * \endcode
- * Loading order: registries (compiled-in modules, then the project's modules), templates of
+ * A step runs the systems in a fixed order (today: AI think ticks; physics, triggers, audio
+ * and particles join with their work); entities created or destroyed during it settle at its
+ * end. Loading order: registries (compiled-in modules, then the project's modules), templates of
  * every listed package, the scene (schema and semantic checks), then the entities, primary
  * ones first. A load with any error leaves the engine empty.
  */
@@ -74,6 +77,9 @@ public:
     PlayReport report() const;
 
 private:
+    /** Gives every Agent its compiled behaviour table (each file compiled once). */
+    void connectAgents(core::Diagnostics& diagnostics);
+
     io::Project m_project;
     io::PackageFileSystem m_files;
     std::unique_ptr<scene::Registries> m_registries;

@@ -65,7 +65,8 @@ TEST(Cli, PlayPrintsTheDemoReport) {
     auto r = runKage("play " + kSource + "/projects/SilenceOfNight --headless --ticks 30 --report json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     for (const char* key : {"\"scene\":\"SilenceOfNight/scenes/Village.kscene\"", "\"entities\":", "\"ticks\":30",
-                            "\"seconds\":0.5", "\"components\":{", "\"Transform\":", "\"errors\":[]"})
+                            "\"seconds\":0.5", "\"components\":{", "\"Transform\":", "\"errors\":[]",
+                            "\"agents\":{\"Guard1\":\"StatePatrol\",\"Guard2\":\"StatePatrol\"}"})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     auto file = runKage("play " + kSource + "/projects/SilenceOfNight/SilenceOfNight.kproject --scene Reference/scenes/Modules.kscene --headless --report json");
     EXPECT_EQ(file.exitCode, 0) << file.err;
