@@ -77,6 +77,7 @@ TEST(Cli, PlayPrintsTheDemoReport) {
 }
 
 TEST(Cli, MalformedInputGivesLocatedErrorsAndNeverASignal) {
+    static const char kBinary[] = "\x7f" "ELF\x02\x01\x01\0\0\0garbage\xff\xfe\x80";
     std::string header = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
     std::string good = kSource + "/packages/SilenceOfNight/scenes/Village.kscene";
     std::string goodText = kage::test::slurp(good);
@@ -95,7 +96,7 @@ TEST(Cli, MalformedInputGivesLocatedErrorsAndNeverASignal) {
         {"cycle-b.ktemplate", header + "<template name=\"CycleB\">\n    <parent name=\"Local/CycleA\"/>\n</template>\n"},
         {"doctype.kscene", header + "<!DOCTYPE scene [<!ENTITY boom \"x\">]>\n<scene name=\"&boom;\"/>\n"},
         {"entity.kscene", header + "<scene name=\"S\">&lol;</scene>\n"},
-        {"binary.kscene", std::string("\x7f" "ELF\x02\x01\x01\0\0\0garbage\xff\xfe\x80", 22)},
+        {"binary.kscene", std::string(kBinary, sizeof kBinary - 1)},
         {"empty.kscene", ""},
         {"bad-project.kproject", header + "<project name=\"P\" startScene=\"Base/scenes/none.kscene\">\n    <package name=\"Bsae\"/>\n</project>\n"},
     };
