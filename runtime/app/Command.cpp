@@ -1,6 +1,7 @@
 #include "runtime/app/Command.h"
 
 #include <algorithm>
+#include <filesystem>
 
 namespace kage::app {
 
@@ -60,6 +61,26 @@ std::vector<std::string> Arguments::positionals() {
         if (w.size() > 1 && w[0] == '-' && w != "-") throw UsageError{"unknown option " + w};
     }
     return m_words;
+}
+
+std::vector<std::string> expandPaths(const std::vector<std::string>& paths,
+                                     const std::function<bool(const std::string&)>& accept) {
+    namespace fs = std::filesystem;
+    std::vector<std::string> files;
+    for (const std::string& path : paths) {
+        std::error_code ec;
+        if (!fs::is_directory(path, ec)) {
+            files.push_back(path);
+            continue;
+        }
+        std::vector<std::string> found;
+        for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
+             it.increment(ec))
+            if (it->is_regular_file(ec) && accept(it->path().string())) found.push_back(it->path().string());
+        std::sort(found.begin(), found.end());
+        files.insert(files.end(), found.begin(), found.end());
+    }
+    return files;
 }
 
 } // namespace kage::app

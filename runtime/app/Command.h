@@ -52,6 +52,13 @@ struct CommandInfo {
 
 std::vector<CommandInfo>& commandRegistry();
 
+/**
+ * The files a list of PATH arguments names: files as given, folders searched recursively for
+ * files `accept` takes (sorted). A path that does not exist is left in, so the command reports it.
+ */
+std::vector<std::string> expandPaths(const std::vector<std::string>& paths,
+                                     const std::function<bool(const std::string&)>& accept);
+
 struct CommandRegistrar {
     explicit CommandRegistrar(CommandInfo info) { commandRegistry().push_back(std::move(info)); }
 };

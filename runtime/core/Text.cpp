@@ -8,7 +8,10 @@
 
 namespace kage::core {
 
-std::string formatNumber(double value) {
+namespace {
+
+/** Shortest round-trip text of a float or double, with Kage's spellings of the special values. */
+template <class T> std::string shortest(T value) {
     if (std::isnan(value)) return "nan";
     if (std::isinf(value)) return value < 0 ? "-inf" : "inf";
     if (value == 0) return std::signbit(value) ? "-0" : "0";
@@ -17,14 +20,11 @@ std::string formatNumber(double value) {
     return std::string(buffer, result.ptr);
 }
 
-std::string formatFloat(float value) {
-    if (std::isnan(value)) return "nan";
-    if (std::isinf(value)) return value < 0 ? "-inf" : "inf";
-    if (value == 0) return std::signbit(value) ? "-0" : "0";
-    char buffer[64];
-    auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-    return std::string(buffer, result.ptr);
-}
+} // namespace
+
+std::string formatNumber(double value) { return shortest(value); }
+
+std::string formatFloat(float value) { return shortest(value); }
 
 std::optional<double> parseDouble(std::string_view text) {
     text = trim(text);

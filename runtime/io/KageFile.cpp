@@ -3,6 +3,8 @@
 #include "runtime/core/Text.h"
 #include "runtime/io/Schema.h"
 
+#include <filesystem>
+
 namespace kage::io {
 
 std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path, std::string_view expectedRoot,
@@ -34,6 +36,19 @@ std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_vie
         return std::nullopt;
     }
     return loadKageText(*text, path, expectedRoot, diagnostics);
+}
+
+const std::vector<std::string>& kageFileExtensions() {
+    static const std::vector<std::string> extensions = {".kproject", ".kpackage", ".kscene",
+                                                        ".ktemplate", ".ssmap",   ".kmaterial"};
+    return extensions;
+}
+
+bool isKageFile(const std::string& path) {
+    std::string extension = std::filesystem::path(path).extension().string();
+    for (const std::string& known : kageFileExtensions())
+        if (extension == known) return true;
+    return false;
 }
 
 std::string extensionForRoot(std::string_view rootElement) {

@@ -5,6 +5,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace kage::io {
 
@@ -18,6 +19,10 @@ std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_vie
                                         core::Diagnostics& diagnostics);
 std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path, std::string_view expectedRoot,
                                         core::Diagnostics& diagnostics);
+
+/** The extensions of Kage's XML file kinds: .kproject .kpackage .kscene .ktemplate .ssmap .kmaterial. */
+const std::vector<std::string>& kageFileExtensions();
+bool isKageFile(const std::string& path);
 
 /** The file extension for files with this root element (".kscene" for <scene>), or "". */
 std::string extensionForRoot(std::string_view rootElement);

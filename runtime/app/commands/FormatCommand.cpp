@@ -1,13 +1,11 @@
 // kage format [--check] PATH… — rewrite files in their canonical form.
 
 #include "runtime/app/Command.h"
+#include "runtime/io/KageFile.h"
 #include "runtime/io/Xml.h"
 
-#include <filesystem>
 #include <iostream>
-#include <set>
 
-namespace fs = std::filesystem;
 using namespace kage;
 
 namespace {
@@ -25,28 +23,12 @@ gives the same bytes, so diffs show only real edits.
 A file that cannot be parsed is reported as file:line:col: error: message and gives exit 1.
 )";
 
-const std::set<std::string> kExtensions = {".kproject", ".kpackage", ".kscene", ".ktemplate", ".ssmap", ".kmaterial"};
-
 int run(app::Arguments& args) {
     bool check = args.flag("--check");
     std::vector<std::string> paths = args.positionals();
     if (paths.empty()) throw app::UsageError{"no PATH given"};
-    std::vector<std::string> files;
+    std::vector<std::string> files = app::expandPaths(paths, io::isKageFile);
     bool failed = false;
-    for (const std::string& path : paths) {
-        std::error_code ec;
-        if (fs::is_directory(path, ec)) {
-            std::vector<std::string> found;
-            for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-                 it.increment(ec))
-                if (it->is_regular_file(ec) && kExtensions.count(it->path().extension().string()))
-                    found.push_back(it->path().string());
-            std::sort(found.begin(), found.end());
-            files.insert(files.end(), found.begin(), found.end());
-        } else {
-            files.push_back(path);
-        }
-    }
     for (const std::string& file : files) {
         std::string error;
         auto text = io::readTextFile(file, io::XmlLimits{}.maxBytes, &error);

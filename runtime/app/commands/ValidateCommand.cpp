@@ -35,8 +35,6 @@ One line per finding on stderr: file:line:col: error: message (or warning/note).
 Exit status: 0 no errors (warnings allowed), 1 errors, 2 bad usage.
 )";
 
-const std::set<std::string> kExtensions = {".kproject", ".kpackage", ".kscene", ".ktemplate", ".ssmap", ".kmaterial"};
-
 std::string canonicalOf(const std::string& path) {
     std::error_code ec;
     fs::path p = fs::weakly_canonical(fs::absolute(path, ec), ec);
@@ -77,23 +75,12 @@ int run(app::Arguments& args) {
     if (paths.empty()) throw app::UsageError{"no PATH given"};
 
     // Expand folders; keep the user's spelling of each path for messages.
-    std::vector<std::string> files;
     core::Diagnostics diagnostics;
-    for (const std::string& path : paths) {
+    std::vector<std::string> files;
+    for (const std::string& file : app::expandPaths(paths, io::isKageFile)) {
         std::error_code ec;
-        if (fs::is_directory(path, ec)) {
-            std::vector<std::string> found;
-            for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-                 it.increment(ec))
-                if (it->is_regular_file(ec) && kExtensions.count(it->path().extension().string()))
-                    found.push_back(it->path().string());
-            std::sort(found.begin(), found.end());
-            files.insert(files.end(), found.begin(), found.end());
-        } else if (fs::exists(path, ec)) {
-            files.push_back(path);
-        } else {
-            diagnostics.error({path, 1, 1}, "no such file or folder");
-        }
+        if (fs::exists(file, ec)) files.push_back(file);
+        else diagnostics.error({file, 1, 1}, "no such file or folder");
     }
 
     Context context;
