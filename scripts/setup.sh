@@ -27,4 +27,8 @@ export CCACHE_BASEDIR="$here" CCACHE_NOHASHDIR=1
 ccache --max-size=8G >/dev/null 2>&1 || true
 cd "$here"
 cmake --preset "$preset" >/dev/null
-cmake --build --preset "$preset"
+if [ "$preset" = fuzz ]; then
+    cmake --build --preset fuzz --target kage_fuzzers   # the fuzz build needs only the fuzzers
+else
+    cmake --build --preset "$preset"
+fi
