@@ -1,0 +1,9 @@
+# kage_studio_ui: the main window and its docks (outliner, inspector, log, console).
+kage_library(kage_studio_ui
+    SOURCES MainWindow.cpp Outliner.cpp Inspector.cpp PropertyEditors.cpp LogView.cpp ConsoleView.cpp Studio.cpp
+    PUBLIC kage_studio_model Qt5::Widgets)
+set_target_properties(kage_studio_ui PROPERTIES AUTOMOC ON)
+if(TARGET kage_studio_viewport)
+    target_link_libraries(kage_studio_ui PUBLIC kage_studio_viewport)
+    target_compile_definitions(kage_studio_ui PUBLIC KAGE_STUDIO_HAS_VIEWPORT=1)
+endif()

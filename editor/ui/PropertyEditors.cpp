@@ -1,0 +1,279 @@
+#include "editor/ui/PropertyEditors.h"
+
+#include "runtime/core/Property.h"
+#include "runtime/io/PackageFileSystem.h"
+
+#include <QCheckBox>
+#include <QColorDialog>
+#include <QComboBox>
+#include <QDoubleSpinBox>
+#include <QElapsedTimer>
+#include <QHBoxLayout>
+#include <QInputDialog>
+#include <QLineEdit>
+#include <QPushButton>
+#include <QSignalBlocker>
+#include <QSpinBox>
+#include <QToolButton>
+
+#include <glm/gtc/quaternion.hpp>
+
+#include <cmath>
+#include <limits>
+
+namespace kage::studio::ui {
+
+namespace {
+
+/** Base of the editors: lays out its widgets in a row and tells drags from separate edits. */
+class RowEditor : public PropertyEditor {
+public:
+    explicit RowEditor(QWidget* parent) : PropertyEditor(parent), m_layout(new QHBoxLayout(this)) {
+        m_layout->setContentsMargins(0, 0, 0, 0);
+        m_layout->setSpacing(2);
+    }
+
+protected:
+    /** Changes of one editor less than a second apart (arrows held, wheel turned) are one step. */
+    void report(const QString& text) {
+        bool merge = m_lastEdit.isValid() && m_lastEdit.elapsed() < 1000;
+        m_lastEdit.start();
+        Q_EMIT edited(text, merge);
+    }
+    QHBoxLayout* m_layout;
+
+private:
+    QElapsedTimer m_lastEdit;
+};
+
+std::optional<core::PropertyValue> parse(const QString& text, core::PropertyKind kind) {
+    return core::parseValue(kind, text.toStdString());
+}
+
+QString number(double value) { return QString::number(value, 'g', 9); }
+
+QDoubleSpinBox* makeSpin(const scene::PropertyDesc& desc, QWidget* parent, int decimals = 3) {
+    auto* spin = new QDoubleSpinBox(parent);
+    // Enough decimals that the range survives the spin box's rounding (scale's minimum is 0.0001).
+    for (std::optional<double> bound : {desc.min, desc.max})
+        if (bound && *bound != 0.0 && std::abs(*bound) < 1.0)
+            decimals = std::max(decimals, int(std::ceil(-std::log10(std::abs(*bound)) - 1e-9)));
+    spin->setDecimals(decimals);
+    spin->setRange(desc.min.value_or(-1e9), desc.max.value_or(1e9));
+    spin->setSingleStep(0.1);
+    spin->setKeyboardTracking(false); // typing commits on Enter or focus out, not per keystroke
+    spin->setToolTip(QString::fromStdString(desc.doc));
+    spin->setMinimumWidth(40);
+    return spin;
+}
+
+class BoolEditor : public RowEditor {
+public:
+    BoolEditor(QWidget* parent) : RowEditor(parent), m_box(new QCheckBox(this)) {
+        m_layout->addWidget(m_box);
+        m_layout->addStretch();
+        connect(m_box, &QCheckBox::toggled, this, [this](bool on) { Q_EMIT edited(on ? "true" : "false", false); });
+    }
+    void setValueText(const QString& text) override {
+        QSignalBlocker block(m_box);
+        m_box->setChecked(text == "true");
+    }
+
+private:
+    QCheckBox* m_box;
+};
+
+class IntEditor : public RowEditor {
+public:
+    IntEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_spin(new QSpinBox(this)) {
+        auto bound = [](std::optional<double> v, int fallback) {
+            return v ? int(std::clamp(*v, -2e9, 2e9)) : fallback;
+        };
+        m_spin->setRange(bound(desc.min, -1000000000), bound(desc.max, 1000000000));
+        m_spin->setKeyboardTracking(false);
+        m_layout->addWidget(m_spin, 1);
+        connect(m_spin, qOverload<int>(&QSpinBox::valueChanged), this,
+                [this](int value) { report(QString::number(value)); });
+    }
+    void setValueText(const QString& text) override {
+        QSignalBlocker block(m_spin);
+        m_spin->setValue(text.toInt());
+    }
+
+private:
+    QSpinBox* m_spin;
+};
+
+/** float, vec2, vec3, vec4: one ranged spin box per component. */
+class VectorEditor : public RowEditor {
+public:
+    VectorEditor(const scene::PropertyDesc& desc, int size, QWidget* parent) : RowEditor(parent) {
+        for (int i = 0; i < size; ++i) {
+            QDoubleSpinBox* spin = makeSpin(desc, this);
+            m_spins.push_back(spin);
+            m_layout->addWidget(spin, 1);
+            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { report(text()); });
+        }
+    }
+    void setValueText(const QString& text) override {
+        QStringList parts = text.simplified().split(' ', Qt::SkipEmptyParts);
+        for (int i = 0; i < int(m_spins.size()); ++i) {
+            QSignalBlocker block(m_spins[std::size_t(i)]);
+            m_spins[std::size_t(i)]->setValue(i < parts.size() ? parts[i].toDouble() : 0.0);
+        }
+    }
+
+private:
+    QString text() const {
+        QStringList parts;
+        for (QDoubleSpinBox* spin : m_spins) parts << number(spin->value());
+        return parts.join(' ');
+    }
+    std::vector<QDoubleSpinBox*> m_spins;
+};
+
+/** A quaternion (w x y z in files) shown and edited as Euler angles in degrees. */
+class QuatEditor : public RowEditor {
+public:
+    QuatEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent) {
+        scene::PropertyDesc angles = desc;
+        angles.min = -360;
+        angles.max = 360;
+        for (int i = 0; i < 3; ++i) {
+            QDoubleSpinBox* spin = makeSpin(angles, this, 2);
+            spin->setSuffix(QStringLiteral("°"));
+            spin->setSingleStep(5);
+            spin->setToolTip(QStringLiteral("%1 (Euler angle about %2, degrees)")
+                                 .arg(QString::fromStdString(desc.doc), QString(QChar("XYZ"[i]))));
+            m_spins[i] = spin;
+            m_layout->addWidget(spin, 1);
+            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
+                glm::vec3 degrees(m_spins[0]->value(), m_spins[1]->value(), m_spins[2]->value());
+                glm::quat q(glm::radians(degrees));
+                report(QString::fromStdString(core::formatValue(q)));
+            });
+        }
+    }
+    void setValueText(const QString& text) override {
+        auto value = parse(text, core::PropertyKind::Quat);
+        glm::vec3 degrees(0);
+        if (value) degrees = glm::degrees(glm::eulerAngles(std::get<glm::quat>(*value)));
+        for (int i = 0; i < 3; ++i) {
+            QSignalBlocker block(m_spins[i]);
+            // -0 and 1e-6 noise would look like edits that never happened.
+            double d = std::round(double(degrees[i]) * 100.0) / 100.0;
+            m_spins[i]->setValue(d == 0.0 ? 0.0 : d);
+        }
+    }
+
+private:
+    QDoubleSpinBox* m_spins[3] = {};
+};
+
+class EnumEditor : public RowEditor {
+public:
+    EnumEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_combo(new QComboBox(this)) {
+        for (const std::string& value : desc.enumValues) m_combo->addItem(QString::fromStdString(value));
+        m_layout->addWidget(m_combo, 1);
+        connect(m_combo, &QComboBox::textActivated, this, [this](const QString& text) { Q_EMIT edited(text, false); });
+    }
+    void setValueText(const QString& text) override {
+        QSignalBlocker block(m_combo);
+        m_combo->setCurrentText(text);
+    }
+
+private:
+    QComboBox* m_combo;
+};
+
+class ColourEditor : public RowEditor {
+public:
+    ColourEditor(QWidget* parent) : RowEditor(parent), m_button(new QPushButton(this)) {
+        m_layout->addWidget(m_button, 1);
+        connect(m_button, &QPushButton::clicked, this, [this] {
+            QColor chosen = QColorDialog::getColor(m_colour, this, tr("Colour"), QColorDialog::ShowAlphaChannel);
+            if (!chosen.isValid()) return;
+            core::Colour c{float(chosen.redF()), float(chosen.greenF()), float(chosen.blueF()), float(chosen.alphaF())};
+            Q_EMIT edited(QString::fromStdString(core::formatValue(c)), false);
+        });
+    }
+    void setValueText(const QString& text) override {
+        auto value = parse(text, core::PropertyKind::Colour);
+        core::Colour c = value ? std::get<core::Colour>(*value) : core::Colour{};
+        m_colour = QColor::fromRgbF(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f),
+                                    std::clamp(c.a, 0.f, 1.f));
+        m_button->setText(text);
+        m_button->setStyleSheet(QStringLiteral("background-color: %1; color: %2")
+                                    .arg(m_colour.name(), m_colour.lightnessF() > 0.5 ? "black" : "white"));
+    }
+
+private:
+    QPushButton* m_button;
+    QColor m_colour;
+};
+
+/** string, reference, custom types, and assets (with a picker of the project's package files). */
+class TextEditor : public RowEditor {
+public:
+    TextEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_edit(new QLineEdit(this)) {
+        m_edit->setToolTip(QString::fromStdString(desc.doc));
+        m_layout->addWidget(m_edit, 1);
+        connect(m_edit, &QLineEdit::editingFinished, this, [this] {
+            if (m_edit->text() != m_shown) Q_EMIT edited(m_edit->text(), false);
+        });
+    }
+    void setValueText(const QString& text) override {
+        m_shown = text;
+        m_edit->setText(text);
+    }
+    void addPicker(QStringList choices) {
+        auto* pick = new QToolButton(this);
+        pick->setText(QStringLiteral("…"));
+        pick->setToolTip(tr("Choose a file from the project's packages"));
+        m_layout->addWidget(pick);
+        connect(pick, &QToolButton::clicked, this, [this, choices] {
+            bool ok = false;
+            QString chosen = QInputDialog::getItem(this, tr("Choose asset"), tr("Package path:"), choices,
+                                                   std::max<int>(0, int(choices.indexOf(m_shown))), false, &ok);
+            if (ok && chosen != m_shown) Q_EMIT edited(chosen, false);
+        });
+    }
+
+private:
+    QLineEdit* m_edit;
+    QString m_shown;
+};
+
+} // namespace
+
+PropertyEditor* createPropertyEditor(const scene::PropertyDesc& desc, const scene::PropertyTypeRegistry& types,
+                                     const io::PackageFileSystem& files, const std::vector<std::string>& packages,
+                                     QWidget* parent) {
+    const scene::PropertyType* type = types.find(desc.type);
+    core::PropertyKind kind = type ? type->kind : core::PropertyKind::Custom;
+    switch (kind) {
+    case core::PropertyKind::Bool: return new BoolEditor(parent);
+    case core::PropertyKind::Int: return new IntEditor(desc, parent);
+    case core::PropertyKind::Float: return new VectorEditor(desc, 1, parent);
+    case core::PropertyKind::Vec2: return new VectorEditor(desc, 2, parent);
+    case core::PropertyKind::Vec3: return new VectorEditor(desc, 3, parent);
+    case core::PropertyKind::Vec4: return new VectorEditor(desc, 4, parent);
+    case core::PropertyKind::Quat: return new QuatEditor(desc, parent);
+    case core::PropertyKind::Enum: return new EnumEditor(desc, parent);
+    case core::PropertyKind::Colour: return new ColourEditor(parent);
+    case core::PropertyKind::AssetPath: {
+        auto* editor = new TextEditor(desc, parent);
+        // Only files of the project's own packages can be chosen: an asset never leaves them.
+        QStringList choices{QString()};
+        for (const std::string& package : packages)
+            for (const char* folder : {"meshes", "materials", "textures", "sounds", "scripts", "behaviours", "shaders"})
+                for (const std::string& path : files.list(package + "/" + folder, {}))
+                    choices << QString::fromStdString(path);
+        editor->addPicker(choices);
+        return editor;
+    }
+    default: return new TextEditor(desc, parent);
+    }
+}
+
+} // namespace kage::studio::ui

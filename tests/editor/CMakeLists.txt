@@ -1,0 +1,33 @@
+# Kage Studio tests: QtTest executables under CTest (label editor). The window tests need a
+# display; test.sh runs ctest under xvfb-run.
+if(KAGE_FUZZ OR NOT TARGET kage_studio_model)
+    return()
+endif()
+find_package(Qt5 5.15 REQUIRED COMPONENTS Core Gui Widgets Test)
+
+function(kage_studio_test name)
+    cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+    add_executable(${name} ${ARG_SOURCES})
+    set_target_properties(${name} PROPERTIES AUTOMOC ON)
+    target_compile_options(${name} PRIVATE -Wall -Wextra)
+    target_link_libraries(${name} PRIVATE ${ARG_LIBS} Qt5::Test)
+    if(TARGET kage_module_ReferenceExample)
+        add_dependencies(${name} kage_module_ReferenceExample) # the demo project loads it
+    endif()
+    add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(${name} PROPERTIES LABELS editor TIMEOUT 120
+                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb")
+endfunction()
+
+kage_studio_test(studio_document_test SOURCES DocumentTest.cpp LIBS kage_studio_model)
+# The model needs no display: it runs headless as well.
+set_tests_properties(studio_document_test PROPERTIES ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen")
+
+if(TARGET kage_studio_ui)
+    kage_studio_test(studio_window_test SOURCES MainWindowTest.cpp LIBS kage_studio_ui)
+endif()
+if(TARGET kage-studio)
+    kage_studio_test(studio_screenshot_test SOURCES ScreenshotTest.cpp LIBS Qt5::Gui)
+    target_compile_definitions(studio_screenshot_test PRIVATE KAGE_STUDIO_EXE="$<TARGET_FILE:kage-studio>")
+    add_dependencies(studio_screenshot_test kage-studio)
+endif()
