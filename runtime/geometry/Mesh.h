@@ -3,14 +3,14 @@
 #include <glm/glm.hpp>
 #include <glm/gtc/type_precision.hpp>
 
+#include "runtime/geometry/Topology.h"
+
 #include <cstdint>
 #include <memory>
 #include <string>
 #include <vector>
 
 namespace kage::geometry {
-
-class Topology;
 
 /** One part of a mesh drawn with one material. Triangles refer to it by index (Mesh::triangleSubmesh). */
 struct Submesh {
@@ -97,7 +97,8 @@ struct Mesh {
 
     /** The adjacency index over welded positions, built on first use and cached. The cache is
      *  checked against a fingerprint of positions and indices on every call, so edits through
-     *  the public arrays are picked up. Not safe to call concurrently on one Mesh. */
+     *  the public arrays are picked up. The reference stays valid until the next call after an
+     *  edit (use sharedTopology() to keep one longer). Not safe to call concurrently on one Mesh. */
     const Topology& topology() const;
     /** The same index, shared: stays valid after the mesh changes or dies. */
     std::shared_ptr<const Topology> sharedTopology() const;

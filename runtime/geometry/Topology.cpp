@@ -75,8 +75,6 @@ Topology Topology::build(const Mesh& mesh) {
     {
         std::size_t capacity = std::bit_ceil(std::max<std::size_t>(16, vertexCount * 2));
         std::vector<std::uint32_t> slots(capacity, kNone);
-        std::vector<PositionBits> pointBits;
-        pointBits.reserve(vertexCount);
         t.m_pointPosition.reserve(vertexCount);
         const std::size_t mask = capacity - 1;
         for (std::size_t v = 0; v < vertexCount; ++v) {
@@ -85,14 +83,13 @@ Topology Topology::build(const Mesh& mesh) {
             while (true) {
                 std::uint32_t p = slots[slot];
                 if (p == kNone) {
-                    p = static_cast<std::uint32_t>(pointBits.size());
+                    p = static_cast<std::uint32_t>(t.m_pointPosition.size());
                     slots[slot] = p;
-                    pointBits.push_back(b);
                     t.m_pointPosition.push_back(mesh.positions[v]);
                     t.m_vertexPoint[v] = p;
                     break;
                 }
-                if (pointBits[p] == b) {
+                if (bitsOf(t.m_pointPosition[p]) == b) {
                     t.m_vertexPoint[v] = p;
                     break;
                 }
@@ -157,6 +154,7 @@ Topology Topology::build(const Mesh& mesh) {
         t.m_pointEdgeOffset[lo] = static_cast<std::uint32_t>(t.m_edges.size());
         SideEntry* begin = sides.data() + bucketStart[lo];
         SideEntry* end = sides.data() + bucketStart[lo + 1];
+        if (begin == end) continue;
         if (end - begin > 24) {
             std::sort(begin, end);
         } else {
