@@ -8,19 +8,14 @@ if(NOT TARGET TinyGLTF::TinyGLTF)
 endif()
 
 set(kage_geometry_sources
-    Mesh.cpp
-    Topology.cpp
-    Primitives.cpp
-)
-foreach(optional IN ITEMS FileUtil.cpp ObjFormat.cpp MeshImport.cpp GltfImport.cpp HalfEdge.cpp Bounds.cpp Bvh.cpp Lod.cpp MeshReport.cpp)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})
-        list(APPEND kage_geometry_sources ${optional})
-    endif()
-endforeach()
+    Mesh.cpp Topology.cpp Primitives.cpp Bounds.cpp Bvh.cpp
+    FileUtil.cpp ObjFormat.cpp MeshImport.cpp GltfImport.cpp
+    HalfEdge.cpp Lod.cpp MeshReport.cpp)
 
 kage_library(kage_geometry
     SOURCES ${kage_geometry_sources}
     PUBLIC kage_core glm::glm
+    PRIVATE kage_io
     PRIVATE OpenMeshCore OpenMeshTools TinyGLTF::TinyGLTF)
 target_compile_definitions(kage_geometry PRIVATE _USE_MATH_DEFINES)
 # GCC 12 reports a false maybe-uninitialized inside OpenMesh's property templates where they are instantiated.

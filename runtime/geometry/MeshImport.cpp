@@ -1,4 +1,5 @@
 #include "runtime/geometry/MeshImport.h"
+#include "runtime/io/PackageFileSystem.h"
 
 #include "runtime/core/Text.h"
 #include "runtime/geometry/FileUtil.h"
@@ -593,21 +594,21 @@ std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnost
 std::optional<std::filesystem::path> resolvePackagePath(const std::string& packagePath,
                                                         const std::vector<std::filesystem::path>& packageRoots,
                                                         core::Diagnostics& diagnostics) {
-    std::filesystem::path relative(packagePath);
-    bool bad = packagePath.empty() || relative.is_absolute() || packagePath.find('\\') != std::string::npos;
-    for (const auto& part : relative)
-        if (part == ".." || part == ".") bad = true;
-    if (bad) {
-        diagnostics.error({packagePath, 0, 0}, "not a package path (`Package/sub/file.obj`, no `..`, not absolute)");
+    // The package file system owns the rules (no absolute paths, no `..`, no escape by links).
+    io::PackageFileSystem files;
+    for (const auto& root : packageRoots) files.addRoot(root.string());
+    std::string error;
+    auto file = files.tryResolve(packagePath, &error);
+    if (!file) {
+        diagnostics.error({packagePath, 0, 0}, error);
         return std::nullopt;
     }
-    for (const auto& root : packageRoots) {
-        std::error_code ec;
-        std::filesystem::path candidate = root / relative;
-        if (std::filesystem::is_regular_file(candidate, ec)) return candidate;
+    std::error_code ec;
+    if (!std::filesystem::is_regular_file(*file, ec)) {
+        diagnostics.error({packagePath, 0, 0}, "no such mesh in package `" + io::PackageFileSystem::packageOf(packagePath) + "`");
+        return std::nullopt;
     }
-    diagnostics.error({packagePath, 0, 0}, "no such mesh in any package folder");
-    return std::nullopt;
+    return std::filesystem::path(*file);
 }
 
 std::optional<Mesh> importPackageMesh(const std::string& packagePath, const std::vector<std::filesystem::path>& packageRoots,

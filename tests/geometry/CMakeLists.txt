@@ -1,17 +1,12 @@
-set(kage_geometry_tests MeshTest.cpp TopologyTest.cpp PrimitivesTest.cpp)
-foreach(optional IN ITEMS MeshReportTest.cpp ObjFormatTest.cpp ImportTest.cpp GltfImportTest.cpp HalfEdgeTest.cpp BvhTest.cpp LodTest.cpp)
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${optional})
-        list(APPEND kage_geometry_tests ${optional})
-    endif()
-endforeach()
+set(kage_geometry_tests
+    MeshTest.cpp TopologyTest.cpp PrimitivesTest.cpp BvhTest.cpp ObjFormatTest.cpp ImportTest.cpp
+    GltfImportTest.cpp HalfEdgeTest.cpp LodTest.cpp MeshReportTest.cpp)
 kage_test(kage_geometry_tests
     LABELS unit;geometry
     SOURCES ${kage_geometry_tests}
     LIBS kage_geometry)
 
-if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/GeometryBenchmark.cpp)
-    kage_benchmark(kage_geometry_benchmark SOURCES GeometryBenchmark.cpp LIBS kage_geometry)
-endif()
+kage_benchmark(kage_geometry_benchmark SOURCES GeometryBenchmark.cpp LIBS kage_geometry)
 
 if(EXISTS ${PROJECT_SOURCE_DIR}/tests/fuzz/ReplayMain.cpp)
     kage_fuzzer(fuzz_mesh_import SOURCE ${CMAKE_CURRENT_SOURCE_DIR}/FuzzMeshImport.cpp

@@ -90,7 +90,7 @@ std::string makeGlb(const Mesh& m) {
 
 const std::filesystem::path& objFile() {
     static std::filesystem::path path = [] {
-        std::filesystem::path p = scratch("torus_1m.obj");
+        std::filesystem::path p = scratch(g_smoke ? "torus_smoke.obj" : "torus_1m.obj");
         std::ofstream(p) << writeObj(cachedTorus(1000000));
         return p;
     }();
@@ -99,7 +99,7 @@ const std::filesystem::path& objFile() {
 
 const std::filesystem::path& glbFile() {
     static std::filesystem::path path = [] {
-        std::filesystem::path p = scratch("torus_1m.glb");
+        std::filesystem::path p = scratch(g_smoke ? "torus_smoke.glb" : "torus_1m.glb");
         std::ofstream(p, std::ios::binary) << makeGlb(cachedTorus(1000000));
         return p;
     }();
