@@ -125,88 +125,132 @@ bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) 
 }
 
 /**
- * Checks what tinyxml2 would let through: bytes that are not UTF-8 text, DTD declarations and
- * entity references it does not know. Comments and CDATA sections are skipped.
+ * Checks what tinyxml2 would let through: bytes that are not UTF-8 text (anywhere, comments
+ * included), DTD declarations, entity references it does not know, `<` inside attribute values,
+ * and nesting deeper than the limit (tinyxml2 9 parses recursively with no depth limit). A small
+ * tokenizer (text, tags with quoted values, comments, CDATA, processing instructions), linear
+ * in the input.
  */
 bool checkText(std::string_view text, const std::string& path, const LineIndex& lines, int maxDepth,
                Diagnostics& diagnostics) {
-    int depth = 0;
     auto fail = [&](std::size_t offset, const std::string& message) {
         Position p = lines.at(offset);
         diagnostics.error({path, p.line, p.column}, message);
         return false;
     };
-    for (std::size_t i = 0; i < text.size();) {
+    // Checks one character at i (NUL, UTF-8); returns its length, 0 after reporting a problem.
+    auto character = [&](std::size_t i) -> std::size_t {
+        if (text[i] == '\0') return fail(i, "the file contains a NUL byte: it is not a text file"), 0;
+        std::size_t n = utf8Length(text, i);
+        if (n == 0) return fail(i, "the file is not valid UTF-8"), 0;
+        return n;
+    };
+    // Checks the characters of [from, to).
+    auto span = [&](std::size_t from, std::size_t to) {
+        for (std::size_t k = from; k < to;) {
+            std::size_t n = character(k);
+            if (n == 0) return false;
+            k += n;
+        }
+        return true;
+    };
+    auto entity = [&](std::size_t i) {
+        static const char* known[] = {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"};
+        for (const char* k : known)
+            if (startsWith(text, i, k)) return true;
+        if (startsWith(text, i, "&#")) {
+            std::size_t k = i + 2;
+            bool hex = k < text.size() && (text[k] == 'x' || text[k] == 'X');
+            if (hex) ++k;
+            std::size_t digits = 0;
+            while (k < text.size() && digits < 8 &&
+                   (std::isdigit(static_cast<unsigned char>(text[k])) ||
+                    (hex && std::isxdigit(static_cast<unsigned char>(text[k]))))) {
+                ++k;
+                ++digits;
+            }
+            if (digits > 0 && k < text.size() && text[k] == ';') return true;
+        }
+        std::size_t end = text.find_first_of("; \t\r\n<\"'", i);
+        std::size_t length = end == std::string_view::npos ? 16 : end - i + (text[end] == ';' ? 1 : 0);
+        std::string name(text.substr(i, std::min<std::size_t>(length, 32)));
+        return fail(i, "unknown entity reference `" + name +
+                           "` (only &amp; &lt; &gt; &quot; &apos; and numeric references are allowed)");
+    };
+    auto skipTo = [&](std::size_t i, std::string_view close, const char* what) -> std::size_t {
+        std::size_t end = text.find(close, i);
+        if (end == std::string_view::npos) return fail(i, std::string(what) + " is never closed"), 0;
+        if (!span(i, end)) return 0;
+        return end + close.size();
+    };
+
+    int depth = 0;
+    std::size_t i = 0;
+    while (i < text.size()) {
         char c = text[i];
-        if (c == '\0') return fail(i, "the file contains a NUL byte: it is not a text file");
-        if (static_cast<unsigned char>(c) >= 0x80) {
-            std::size_t n = utf8Length(text, i);
-            if (n == 0) return fail(i, "the file is not valid UTF-8");
+        if (c == '&') {
+            if (!entity(i)) return false;
+            ++i;
+            continue;
+        }
+        if (c != '<') {
+            std::size_t n = character(i);
+            if (n == 0) return false;
             i += n;
             continue;
         }
-        if (c == '<') {
-            if (startsWith(text, i, "<!--")) {
-                std::size_t end = text.find("-->", i + 4);
-                if (end == std::string_view::npos) return fail(i, "comment is never closed (missing `-->`)");
-                for (std::size_t k = i; k < end; ++k) {
-                    if (text[k] == '\0') return fail(k, "the file contains a NUL byte: it is not a text file");
+        if (startsWith(text, i, "<!--")) {
+            if (!(i = skipTo(i + 4, "-->", "comment"))) return false;
+            continue;
+        }
+        if (startsWith(text, i, "<![CDATA[")) {
+            if (!(i = skipTo(i + 9, "]]>", "CDATA section"))) return false;
+            continue;
+        }
+        if (startsWith(text, i, "<!"))
+            return fail(i, "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
+        if (startsWith(text, i, "<?")) {
+            if (!(i = skipTo(i + 2, "?>", "processing instruction"))) return false;
+            continue;
+        }
+        // A tag: walk to its '>' honouring quotes; stop early at a stray '<' (tinyxml2 reports it).
+        bool closing = i + 1 < text.size() && text[i + 1] == '/';
+        std::size_t tagStart = i;
+        std::size_t k = i + 1;
+        char quote = 0;
+        while (k < text.size() && (quote || (text[k] != '>' && text[k] != '<'))) {
+            char t = text[k];
+            if (quote) {
+                if (t == quote) {
+                    quote = 0;
+                } else if (t == '<') {
+                    return fail(k, "`<` is not allowed inside an attribute value (write &lt;)");
+                } else if (t == '&') {
+                    if (!entity(k)) return false;
+                } else {
+                    std::size_t n = character(k);
+                    if (n == 0) return false;
+                    k += n;
+                    continue;
                 }
-                i = end + 3;
+            } else if (t == '"' || t == '\'') {
+                quote = t;
+            } else {
+                std::size_t n = character(k);
+                if (n == 0) return false;
+                k += n;
                 continue;
             }
-            if (startsWith(text, i, "<![CDATA[")) {
-                std::size_t end = text.find("]]>", i);
-                if (end == std::string_view::npos) return fail(i, "CDATA section is never closed");
-                i = end + 3;
-                continue;
-            }
-            if (startsWith(text, i, "<!DOCTYPE") || startsWith(text, i, "<!ENTITY") ||
-                startsWith(text, i, "<!ELEMENT") || startsWith(text, i, "<!ATTLIST")) {
-                return fail(i, "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
-            }
-            // tinyxml2 9 parses recursively with no depth limit: count depth here, before it runs.
-            if (i + 1 < text.size() && text[i + 1] == '/') {
-                --depth;
-            } else if (i + 1 < text.size() && (std::isalpha(static_cast<unsigned char>(text[i + 1])) || text[i + 1] == '_')) {
-                std::size_t k = i + 1;
-                char quote = 0;
-                // Stop at the next '<' too, so a run of unterminated tags stays linear.
-                while (k < text.size() && text[k] != '<' && (quote || text[k] != '>')) {
-                    if (quote && text[k] == quote) quote = 0;
-                    else if (!quote && (text[k] == '"' || text[k] == '\'')) quote = text[k];
-                    ++k;
-                }
-                bool selfClosing = k < text.size() && text[k] == '>' && text[k - 1] == '/';
-                if (!selfClosing && ++depth > maxDepth)
-                    return fail(i, "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
-            }
+            ++k;
         }
-        if (c == '&') {
-            static const char* known[] = {"&amp;", "&lt;", "&gt;", "&quot;", "&apos;"};
-            bool ok = false;
-            for (const char* k : known) ok = ok || startsWith(text, i, k);
-            if (!ok && startsWith(text, i, "&#")) {
-                std::size_t k = i + 2;
-                bool hex = k < text.size() && (text[k] == 'x' || text[k] == 'X');
-                if (hex) ++k;
-                std::size_t digits = 0;
-                while (k < text.size() && digits < 8 &&
-                       (std::isdigit(static_cast<unsigned char>(text[k])) ||
-                        (hex && std::isxdigit(static_cast<unsigned char>(text[k]))))) {
-                    ++k;
-                    ++digits;
-                }
-                ok = digits > 0 && k < text.size() && text[k] == ';';
-            }
-            if (!ok) {
-                std::size_t end = text.find_first_of("; \t\r\n<", i);
-                std::string name(text.substr(i, std::min<std::size_t>(end == std::string_view::npos ? 16 : end - i + 1, 32)));
-                return fail(i, "unknown entity reference `" + name +
-                                   "` (only &amp; &lt; &gt; &quot; &apos; and numeric references are allowed)");
-            }
+        bool complete = k < text.size() && text[k] == '>';
+        bool selfClosing = complete && text[k - 1] == '/';
+        if (closing) {
+            --depth;
+        } else if (!selfClosing && ++depth > maxDepth) {
+            return fail(tagStart, "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
         }
-        ++i;
+        i = complete ? k + 1 : k;
     }
     return true;
 }

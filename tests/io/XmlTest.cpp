@@ -76,6 +76,9 @@ TEST(Xml, HostileInputIsRefusedWithALocation) {
     EXPECT_NE(firstError("<a>").find("test.xml:1"), std::string::npos);
     EXPECT_NE(firstError("<a></b>").find("error"), std::string::npos);
     EXPECT_NE(firstError("<a/><b/>").find("second root"), std::string::npos);
+    EXPECT_NE(firstError("<a x=\"<!-- \xff -->\"/>").find("`<` is not allowed inside an attribute value"),
+              std::string::npos);
+    EXPECT_NE(firstError("<a><!-- \xff --></a>").find("not valid UTF-8"), std::string::npos);
     std::string deep;
     for (int i = 0; i < 100000; ++i) deep += "<d>";
     EXPECT_NE(firstError(deep).find("nested deeper than 64"), std::string::npos);
