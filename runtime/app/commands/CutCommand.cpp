@@ -1,0 +1,162 @@
+// `kage cut`: cut a mesh file by a plane into capped pieces written as OBJ. All the work is in
+// kage_cutting; this file parses, times the cut and prints.
+
+#include "runtime/app/Command.h"
+#include "runtime/core/Error.h"
+#include "runtime/core/Text.h"
+#include "runtime/cutting/PlaneCutter.h"
+#include "runtime/geometry/MeshImport.h"
+#include "runtime/geometry/ObjFormat.h"
+#include "runtime/geometry/Primitives.h"
+
+#include <chrono>
+#include <cmath>
+#include <filesystem>
+#include <iostream>
+#include <sstream>
+
+using namespace kage;
+using namespace kage::app;
+
+namespace {
+
+const char* kUsage = R"(usage: kage cut MESH --plane px,py,pz,nx,ny,nz --out DIR [--uv-region u0,v0,u1,v1]
+                [--fixed-point x,y,z] [--report json]
+
+Cuts MESH (.obj .ply .off .gltf .glb) by the infinite plane through point (px,py,pz) with
+normal (nx,ny,nz) (any non-zero length), both in the mesh's coordinates, and writes every
+piece as DIR/piece_0.obj, piece_1.obj, ...: first the pieces on the side the normal points
+to, then the others, each side by descending volume. Each piece is closed when the input is;
+the cut surface is triangulated once (holes included: the wall of a tube, a hollow box),
+faces outward on both sides and takes its UVs from the reserved texture rectangle.
+
+  --uv-region u0,v0,u1,v1  texture rectangle for the cut surface (default 0,0,0.03,0.03);
+                           the surface is scaled uniformly into it
+  --fixed-point x,y,z      the object's fixed point: the piece holding it stays static
+  --report json            print one JSON object: pieces (triangles, vertices, closed,
+                           volume, mass, holds_fixed_point, side), input_volume, cap_loops,
+                           holes, open_chains and ms (the cut in memory, file I/O excluded)
+
+A plane that misses the mesh gives one piece, the input. A mesh that cannot be cut (for
+example a non-manifold edge) gives file: error: message and exit 1; bad usage exit 2.
+)";
+
+std::vector<double> parseList(const std::string& text, std::size_t count, const char* option) {
+    std::vector<double> values;
+    std::stringstream stream(text);
+    std::string part;
+    while (std::getline(stream, part, ',')) {
+        std::optional<double> v = core::parseDouble(part);
+        if (!v || !std::isfinite(*v))
+            throw UsageError{std::string(option) + " takes " + std::to_string(count) + " comma-separated numbers, not `" + text + "`"};
+        values.push_back(*v);
+    }
+    if (values.size() != count || (!text.empty() && text.back() == ','))
+        throw UsageError{std::string(option) + " takes " + std::to_string(count) + " comma-separated numbers, not `" + text + "`"};
+    return values;
+}
+
+int run(Arguments& args) {
+    std::optional<std::string> planeText = args.value("--plane");
+    std::optional<std::string> outText = args.value("--out");
+    std::optional<std::string> uvText = args.value("--uv-region");
+    std::optional<std::string> fixedText = args.value("--fixed-point");
+    std::optional<std::string> report = args.value("--report");
+    std::vector<std::string> rest = args.positionals();
+    if (rest.empty()) throw UsageError{"missing MESH"};
+    if (rest.size() > 1) throw UsageError{"unexpected argument `" + rest[1] + "`"};
+    if (!planeText) throw UsageError{"missing --plane px,py,pz,nx,ny,nz"};
+    if (!outText) throw UsageError{"missing --out DIR"};
+    if (report && *report != "json") throw UsageError{"--report takes `json`, not `" + *report + "`"};
+    const bool json = report.has_value();
+    const std::string path = rest[0];
+
+    std::vector<double> p = parseList(*planeText, 6, "--plane");
+    cutting::CutPlane plane{{p[0], p[1], p[2]}, {p[3], p[4], p[5]}};
+    if (glm::length(plane.normal) == 0) throw UsageError{"--plane needs a non-zero normal"};
+    cutting::CutOptions options;
+    if (uvText) {
+        std::vector<double> r = parseList(*uvText, 4, "--uv-region");
+        if (!(r[0] < r[2]) || !(r[1] < r[3])) throw UsageError{"--uv-region needs u0 < u1 and v0 < v1"};
+        options.capUvRegion = {{float(r[0]), float(r[1])}, {float(r[2]), float(r[3])}};
+    }
+    if (fixedText) {
+        std::vector<double> f = parseList(*fixedText, 3, "--fixed-point");
+        options.fixedPoint = glm::dvec3(f[0], f[1], f[2]);
+    }
+    if (geometry::meshFormatOf(path) == geometry::MeshFormat::Unknown)
+        throw UsageError{"MESH must be .obj, .ply, .off, .gltf or .glb: `" + path + "`"};
+
+    core::Diagnostics diagnostics;
+    std::optional<geometry::Mesh> mesh = geometry::importMesh(path, diagnostics);
+    if (!diagnostics.empty()) std::cerr << diagnostics.toString();
+    if (!mesh) return kExitBadInput;
+    if (std::string problem = mesh->validate(); !problem.empty()) {
+        std::cerr << path << ": error: " << problem << "\n";
+        return kExitBadInput;
+    }
+
+    // Every written corner is v/vt/vn: meshes without normals get smooth ones and meshes without
+    // UVs get (0, 0), so only the cap's UVs carry information there.
+    if (mesh->normals.empty()) mesh->computeNormals();
+    if (mesh->uv0.empty()) mesh->uv0.assign(mesh->vertexCount(), glm::vec2(0.0f));
+
+    // The adjacency index is built once per mesh (a cuttable object keeps it), outside the cut's time.
+    std::shared_ptr<const geometry::Topology> topology = mesh->sharedTopology();
+    cutting::PlaneCutter cutter;
+    auto start = std::chrono::steady_clock::now();
+    cutting::CutResult result = cutter.cut(*mesh, *topology, plane, options);
+    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    if (!result.ok) {
+        std::cerr << path << ": error: " << result.error << "\n";
+        return kExitBadInput;
+    }
+    for (const std::string& note : result.notes) std::cerr << path << ": note: " << note << "\n";
+
+    std::error_code ec;
+    std::filesystem::create_directories(*outText, ec);
+    if (ec) {
+        std::cerr << *outText << ": error: cannot create the folder: " << ec.message() << "\n";
+        return kExitBadInput;
+    }
+    for (std::size_t i = 0; i < result.pieces.size(); ++i) {
+        geometry::ObjWriteOptions write;
+        write.header = "Kage cut piece " + std::to_string(i) + " of " + path;
+        std::string file = (std::filesystem::path(*outText) / ("piece_" + std::to_string(i) + ".obj")).string();
+        if (!geometry::saveObj(result.pieces[i].mesh, file, diagnostics, write)) {
+            std::cerr << diagnostics.toString();
+            return kExitBadInput;
+        }
+    }
+
+    if (json) {
+        std::ostringstream o;
+        o << "{\"mesh\":" << core::jsonQuote(path) << ",\"cut\":" << (result.cut ? "true" : "false") << ",\"pieces\":[";
+        for (std::size_t i = 0; i < result.pieces.size(); ++i) {
+            const cutting::CutPiece& piece = result.pieces[i];
+            o << (i ? "," : "") << "{\"file\":" << core::jsonQuote("piece_" + std::to_string(i) + ".obj")
+              << ",\"side\":\"" << (piece.side == cutting::CutSide::Above ? "above" : "below") << "\""
+              << ",\"triangles\":" << piece.mesh.triangleCount() << ",\"vertices\":" << piece.mesh.vertexCount()
+              << ",\"closed\":" << (piece.closed ? "true" : "false") << ",\"volume\":" << core::formatNumber(piece.volume)
+              << ",\"mass\":" << core::formatNumber(piece.mass) << ",\"center_of_mass\":[" << core::formatNumber(piece.centerOfMass.x)
+              << "," << core::formatNumber(piece.centerOfMass.y) << "," << core::formatNumber(piece.centerOfMass.z) << "]"
+              << ",\"holds_fixed_point\":" << (piece.holdsFixedPoint ? "true" : "false")
+              << ",\"cap_triangles\":" << piece.capTriangleCount << ",\"cap_area\":" << core::formatNumber(piece.capArea);
+            if (piece.hasCap)
+                o << ",\"cap_center\":[" << core::formatNumber(piece.capCenter.x) << "," << core::formatNumber(piece.capCenter.y)
+                  << "," << core::formatNumber(piece.capCenter.z) << "]";
+            o << "}";
+        }
+        o << "],\"input_volume\":" << core::formatNumber(geometry::signedVolume(*mesh))
+          << ",\"input_closed\":" << (result.inputClosed ? "true" : "false") << ",\"cap_loops\":" << result.capLoops
+          << ",\"holes\":" << result.holes << ",\"open_chains\":" << result.openChains << ",\"notes\":[";
+        for (std::size_t i = 0; i < result.notes.size(); ++i) o << (i ? "," : "") << core::jsonQuote(result.notes[i]);
+        o << "],\"ms\":" << core::formatNumber(ms) << "}";
+        std::cout << o.str() << "\n";
+    }
+    return kExitOk;
+}
+
+} // namespace
+
+KAGE_COMMAND({"cut", "cut a mesh by a plane into capped pieces (OBJ)", kUsage, run});

@@ -1,0 +1,54 @@
+#pragma once
+
+#include <glm/glm.hpp>
+
+#include <cstdint>
+#include <memory>
+#include <span>
+#include <string>
+#include <vector>
+
+namespace kage::cutting {
+
+/**
+ * Triangulates the cut surface: a set of closed loops in the plane's 2D frame, given as points
+ * and segments between them, possibly nested (a tube's cross-section is an outer loop with a
+ * hole, three nested tubes give six loops). A constrained Delaunay triangulation (CGAL,
+ * exact predicates) of all segments is built, faces are labelled with their nesting level (the
+ * number of segments crossed to reach them from outside), and the faces at odd levels are the
+ * cap. Each connected set of cap faces is one *region* (one annulus, one disc).
+ *
+ * No point is added: when segments cross (a self-intersecting input) or two points coincide,
+ * the result says so (`ok == false`) and the caller must not use it for a closed piece.
+ *
+ * \code
+ * CapTriangulator triangulator;
+ * CapTriangulator::Result cap;
+ * triangulator.triangulate(points2d, segments, cap);   // segments: index pairs into points2d
+ * for (glm::uvec3 t : cap.triangles) emit(t);           // counter-clockwise in 2D
+ * \endcode
+ */
+class CapTriangulator {
+public:
+    struct Result {
+        std::vector<glm::uvec3> triangles;          // indices into the points, counter-clockwise
+        std::vector<std::uint32_t> triangleRegion;  // region of each triangle, 0..regionCount-1
+        std::vector<std::uint8_t> constrainedSides; // bit k: side from corner k to k+1 is a segment
+        std::uint32_t regionCount = 0;
+        bool ok = true;
+        std::string problem;
+    };
+
+    CapTriangulator();
+    ~CapTriangulator();
+    CapTriangulator(CapTriangulator&&) noexcept;
+    CapTriangulator& operator=(CapTriangulator&&) noexcept;
+
+    void triangulate(std::span<const glm::dvec2> points, std::span<const glm::uvec2> segments, Result& result);
+
+private:
+    struct Impl;
+    std::unique_ptr<Impl> m_impl;
+};
+
+} // namespace kage::cutting

@@ -1,0 +1,23 @@
+kage_test(kage_cutting_tests
+    LABELS unit;cutting
+    SOURCES PlaneCutterTest.cpp CapTriangulatorTest.cpp
+    LIBS kage_cutting kage_geometry)
+
+# Against CGAL's clip (slower: two corefinement clips per plane), separate so CTest runs it alongside.
+kage_test(kage_cutting_reference_tests
+    LABELS unit;cutting
+    SOURCES ReferenceClipTest.cpp
+    LIBS kage_cutting kage_geometry)
+
+kage_benchmark(kage_cutting_benchmark SOURCES CuttingBenchmark.cpp LIBS kage_cutting kage_geometry)
+
+# `kage cut` end to end (needs the kage executable of this build).
+if(TARGET kage)
+    kage_test(kage_cutting_cli_tests
+        LABELS unit;cutting;e2e
+        SOURCES CutCommandTest.cpp
+        LIBS kage_cutting kage_geometry)
+    if(TARGET kage_cutting_cli_tests)
+        add_dependencies(kage_cutting_cli_tests kage)
+    endif()
+endif()
