@@ -1,1 +1,9 @@
-kage_library(kage_render SOURCES Module.cpp PUBLIC kage_scene)
+# kage_render: the OpenGL 3.3 core renderer (libepoxy; the host makes the context current),
+# material files with inheritance, GLSL loading with file:line errors, textures through stb,
+# the sound-wavefront grid and LOD selection. Component types are registered in Module.cpp.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KAGE_EPOXY REQUIRED IMPORTED_TARGET epoxy)
+kage_library(kage_render
+    SOURCES Module.cpp Hud.cpp Image.cpp Material.cpp Particles.cpp Renderer.cpp Shader.cpp SoundWaves.cpp Texture.cpp
+    PUBLIC kage_scene kage_io kage_geometry glm::glm
+    PRIVATE PkgConfig::KAGE_EPOXY)

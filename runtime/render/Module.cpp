@@ -43,6 +43,37 @@ void registerModule(scene::Registries& registries) {
             .property("active", "bool", "false", "Whether this camera is the one rendering.")
             .property("follow", "reference", "", "The component the camera follows, e.g. @Player.Transform; empty: fixed.")
             .done();
+        r.component("SoundHalo", "The sound made visible as a halo (thesis 6.3.3.2): drives the entity's box Light, "
+                                 "interpolating its extents and intensity between start and end; off outside them.")
+            .property("start", "float", "0", "Seconds (game clock) when the sound starts.").range(0, 1e9)
+            .property("end", "float", "1", "Seconds (game clock) when the sound has faded.").range(0, 1e9)
+            .property("startExtents", "vec3", "0.5 1 0.5", "Half size of the lit box at the start, in metres.")
+            .property("endExtents", "vec3", "6 2 6", "Half size of the lit box at the end, in metres.")
+            .property("startIntensity", "float", "2", "Brightness at the start.").range(0, 1000)
+            .property("endIntensity", "float", "0", "Brightness at the end.").range(0, 1000)
+            .done();
+        r.component("SoundWave", "The sound made visible as a travelling wavefront (thesis 6.3.3.1): surfaces at "
+                                 "distance d light up with the waveform f(t - d/speed), summed over every sound.")
+            .property("startTime", "float", "0", "Seconds (game clock) when the sound starts.").range(0, 1e9)
+            .property("speed", "float", "8", "Metres per second the wave travels.").range(0.01, 1000)
+            .property("duration", "float", "0.25", "Seconds the waveform lasts (the ring is speed x duration wide).")
+            .range(0.001, 60)
+            .property("range", "float", "10", "Metres at which the sound has faded to nothing.").range(0, 1000)
+            .property("intensity", "float", "1", "Brightness multiplier.").range(0, 1000)
+            .done();
+        r.component("Water", "A lake or river surface at the entity's position: reflects the sky, shows its bed.")
+            .property("size", "vec2", "10 10", "Width (x) and depth (z) of the surface in metres.")
+            .property("material", "asset", "", "Water material; empty: Base/materials/Water.kmaterial.")
+            .done();
+        r.component("Skydome", "The sky drawn behind the level from a cube map (one per scene).")
+            .property("material", "asset", "", "Sky material; empty: Base/materials/Sky.kmaterial.")
+            .done();
+        r.component("ParticleSystem", "A particle effect at the entity: waterfall, mist, clouds, torch, blood, "
+                                      "wood chips. Its particles outlive the entity.")
+            .property("preset", "enum", "torch", "Which effect.")
+            .values({"waterfall", "waterfallMist", "clouds", "lakeMist", "torch", "blood", "woodChips", "sawdust"})
+            .property("rate", "float", "-1", "Particles per second; negative: the preset's.").range(-1, 100000)
+            .done();
     });
 }
 

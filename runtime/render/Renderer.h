@@ -1,0 +1,235 @@
+#pragma once
+
+#include "runtime/core/Error.h"
+#include "runtime/render/Image.h"
+#include "runtime/render/Material.h"
+#include "runtime/render/SoundWaves.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/mat4x4.hpp>
+#include <glm/vec3.hpp>
+#include <glm/vec4.hpp>
+
+#include <array>
+#include <map>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace kage::io {
+class PackageFileSystem;
+}
+namespace kage::geometry {
+struct Mesh;
+}
+namespace kage::scene {
+class EntityManager;
+}
+
+namespace kage::render {
+
+class ParticleSystem;
+class ShaderProgram;
+class Texture;
+class TextureCache;
+
+/** A viewpoint: position, looking along `forward`, with a vertical field of view in degrees. */
+struct Camera {
+    glm::vec3 position{0, 5, 10};
+    glm::vec3 forward{0, 0, -1};
+    glm::vec3 up{0, 1, 0};
+    float fieldOfView = 60;
+    float nearPlane = 0.1f;
+    float farPlane = 1000;
+
+    static Camera lookAt(glm::vec3 eye, glm::vec3 target, glm::vec3 up = {0, 1, 0});
+    glm::mat4 view() const;
+    glm::mat4 projection(float aspect) const;
+};
+
+enum class LightType { Point, Box, Directional };
+
+/** A light as the renderer draws it (the Light component, resolved to world space). */
+struct Light {
+    LightType type = LightType::Point;
+    glm::vec3 position{0, 0, 0};
+    glm::vec3 colour{1, 1, 1};
+    float intensity = 1;
+    float range = 10;          // point
+    glm::vec3 extents{1, 1, 1}; // box: half size
+    glm::vec3 direction{0, -1, 0}; // directional
+    bool halo = false;          // box: use the sound halo attenuation texture
+};
+
+/**
+ * The sound halo light (the thesis's chosen approach, 6.3.3.2): a box light whose half
+ * extents and intensity are interpolated linearly between `start` and `end` seconds; outside
+ * that interval it is off.
+ */
+struct SoundHalo {
+    double start = 0, end = 1;
+    glm::vec3 startExtents{0.5f, 1, 0.5f}, endExtents{6, 2, 6};
+    float startIntensity = 2, endIntensity = 0;
+
+    /** The box light at `time`, or false when the halo is not alive then. */
+    bool at(double time, Light& light) const;
+};
+
+/** Handle of a mesh uploaded with Renderer::uploadMesh. */
+using MeshId = int;
+
+/** One thing to draw: a mesh, a material (package path; empty = Base/materials/Lit.kmaterial), a model matrix. */
+struct DrawItem {
+    MeshId mesh = -1;
+    std::string material;
+    glm::mat4 model{1.0f};
+};
+
+/**
+ * A 2D quad drawn over the scene: HUD bars, notifications, loading and end screens (thesis 6.4).
+ * Placed in pixels from the window's top left; `uv` picks the texture window (animation frames).
+ */
+struct OverlayQuad {
+    glm::vec2 position{0, 0};
+    glm::vec2 size{0, 0};
+    std::string material = "Base/materials/UnlitAlpha.kmaterial";
+    glm::vec4 colour{1, 1, 1, 1};
+    glm::vec4 uv{0, 0, 1, 1}; // u0, v0, u1, v1 (v up)
+};
+
+/** How the wavefront is computed: culled per grid cell (the shipped path) or the plain loop (reference). */
+enum class SoundWaveMode { Culled, Reference };
+
+/** What the last frame cost. */
+struct FrameStatistics {
+    int drawCalls = 0;
+    long long trianglesDrawn = 0;
+    int lights = 0;
+    int soundSources = 0;     // active this frame
+    int soundGridEntries = 0; // cell-source pairs after culling
+    std::array<int, 4> meshesPerLod{0, 0, 0, 0};
+};
+
+/**
+ * The runtime renderer: OpenGL 3.3 core through libepoxy, drawing into whatever framebuffer
+ * is bound in the context its host made current (a GLFW window in `kage play`, an FBO in the
+ * render tests, a QOpenGLWidget in the studio). It never creates windows or contexts.
+ *
+ * Each frame: beginFrame(), then submit draw items, lights and sound sources (by hand or
+ * with submitScene, which reads the Mesh, Light, SoundHalo and SoundWave components), then
+ * render(camera, time). Draws are bucketed by the material's sort type (background, opaque,
+ * alpha-tested, transparent back to front, overlay), each pass of a material drawn in order.
+ * \code
+ * render::Renderer renderer(files);
+ * core::Diagnostics d;
+ * if (!renderer.initialize(d)) fail(d);
+ * renderer.resize(1280, 720);
+ * MeshId floor = renderer.uploadMesh(geometry::makeBox({40, 0.1f, 40}));
+ * renderer.beginFrame();
+ * renderer.submit(DrawItem{floor, "Base/materials/Stone.kmaterial"});
+ * renderer.submit(Light{.position = {0, 3, 0}});
+ * renderer.render(Camera::lookAt({0, 20, 10}, {0, 0, 0}), 0.0);
+ * \endcode
+ */
+class Renderer {
+public:
+    explicit Renderer(const io::PackageFileSystem& files);
+    ~Renderer();
+    Renderer(const Renderer&) = delete;
+    Renderer& operator=(const Renderer&) = delete;
+
+    /** Needs a current context of GL 3.3 or later; loads the built-in textures. False with reasons otherwise. */
+    bool initialize(core::Diagnostics& diagnostics);
+    void resize(int width, int height);
+    int width() const { return m_width; }
+    int height() const { return m_height; }
+
+    MeshId uploadMesh(const geometry::Mesh& mesh);
+    /** Loads (once) and uploads a mesh file by package path; -1 with diagnostics when it cannot. */
+    MeshId meshFile(const std::string& packagePath, core::Diagnostics& diagnostics);
+    /** A flat x-z rectangle centred on the origin, UVs in metres (water surfaces); cached by size. */
+    MeshId planeMesh(float width, float depth);
+    MaterialLibrary& materials() { return *m_materials; }
+
+    void beginFrame();
+    void submit(const DrawItem& item);
+    void submit(const Light& light);
+    void submit(const SoundWaveSource& source);
+    /** A particle system's live particles, drawn as camera-facing billboards after the meshes (the system must outlive render()). */
+    void submit(const ParticleSystem& particles);
+    std::size_t submittedLights() const { return m_lights.size(); }
+    /** Overlays are drawn after the 3D scene, in submission order. */
+    void submit(const OverlayQuad& overlay);
+    /** The skydome material (a cube map under the alias `sky`), drawn behind everything; "" for none. */
+    void setSkydome(const std::string& material) { m_skyMaterial = material; }
+    /** Submits every visible Mesh (choosing its LOD for `camera`), Light, SoundHalo and SoundWave of the scene. */
+    void submitScene(scene::EntityManager& entities, const Camera& camera, double time, core::Diagnostics& diagnostics);
+    /** Draws what was submitted into the bound framebuffer. Problems (shader errors...) go to `diagnostics`, once each. */
+    void render(const Camera& camera, double time, core::Diagnostics& diagnostics);
+
+    void setSoundWaveMode(SoundWaveMode mode) { m_soundMode = mode; }
+    void setSoundWaveform(const std::string& packagePath) { m_waveformPath = packagePath; }
+    void setSoundColour(glm::vec3 colour) { m_soundColour = colour; }
+    void setAmbient(glm::vec3 ambient) { m_ambient = ambient; }
+    /** The glow post-process: lit materials' `map` textures bloom (rendered offscreen, then composited). */
+    void setGlow(bool enabled, float intensity = 1.5f) {
+        m_glow = enabled;
+        m_glowIntensity = intensity;
+    }
+    void setClearColour(glm::vec4 colour) { m_clearColour = colour; }
+
+    /** The bound framebuffer's colour as an image, top row first. */
+    Image readPixels() const;
+    const FrameStatistics& statistics() const { return m_statistics; }
+    const SoundWaveGrid& soundGrid() const { return m_soundGrid; }
+
+private:
+    struct GpuMesh;
+    struct Program;
+    Program* program(const MaterialPass& pass, bool lit, core::Diagnostics& diagnostics);
+    void uploadSoundWaves(const std::vector<glm::vec4>& source, const std::vector<glm::vec4>& shape);
+    void bindMaterial(Program& program, const Material& material, double time, core::Diagnostics& diagnostics);
+    void applyStates(const MaterialStates& states);
+    const Material* resolveMaterial(const std::string& path, core::Diagnostics& diagnostics);
+    void drawScreenPasses(const std::string& materialPath, const glm::mat4& inverseViewProjection,
+                          const std::vector<OverlayQuad>* overlays, double time, core::Diagnostics& diagnostics);
+
+    const io::PackageFileSystem& m_files;
+    std::unique_ptr<MaterialLibrary> m_materials;
+    std::unique_ptr<TextureCache> m_textures;
+    std::vector<std::unique_ptr<GpuMesh>> m_meshes;
+    std::map<std::string, MeshId> m_meshFiles;
+    std::map<std::string, std::unique_ptr<Program>> m_programs;
+    std::map<std::string, bool> m_reported;
+
+    std::vector<DrawItem> m_items;
+    std::vector<Light> m_lights;
+    std::vector<SoundWaveSource> m_sources;
+    std::vector<OverlayQuad> m_overlays;
+    std::vector<const ParticleSystem*> m_particles;
+    std::map<std::pair<float, float>, MeshId> m_planes;
+    unsigned m_particleVao = 0, m_particleBuffers[2] = {0, 0};
+    struct GlowTargets;
+    std::unique_ptr<GlowTargets> m_glowTargets;
+    bool m_glow = false;
+    float m_glowIntensity = 1.5f;
+    void ensureGlowTargets();
+    void compositeGlow(int hostFramebuffer, double time, core::Diagnostics& diagnostics);
+    void drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time, core::Diagnostics& diagnostics);
+    std::string m_skyMaterial;
+    unsigned m_quadVao = 0, m_quadBuffer = 0;
+    std::map<std::string, int> m_lodState; // entity name -> level drawn last frame
+
+    SoundWaveMode m_soundMode = SoundWaveMode::Culled;
+    SoundWaveGrid m_soundGrid;
+    std::string m_waveformPath = "Base/textures/waveform.png";
+    glm::vec3 m_soundColour{0.45f, 0.75f, 1.0f};
+    glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
+    glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};
+    unsigned m_gridTexture = 0, m_entriesTexture = 0;
+    int m_width = 1, m_height = 1;
+    bool m_initialized = false;
+    FrameStatistics m_statistics;
+};
+
+} // namespace kage::render

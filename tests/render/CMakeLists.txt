@@ -1,0 +1,22 @@
+# Render tests (label render): materials and LOD without GL; shaders against image baselines in
+# an EGL surfaceless Mesa context (no X needed). Refresh baselines: see RenderTestSupport.h.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KAGE_RENDER_TEST_GL REQUIRED IMPORTED_TARGET epoxy egl)
+kage_test(render_test LABELS render
+    SOURCES EglContext.cpp MaterialTest.cpp LevelOfDetailTest.cpp ShaderTest.cpp ShaderBaselineTest.cpp SoundWaveTest.cpp OverlayTest.cpp EffectsTest.cpp SceneSubmitTest.cpp
+    LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
+target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR})
+kage_benchmark(render_bench SOURCES RenderBench.cpp EglContext.cpp LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
+target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
+target_compile_definitions(render_bench PRIVATE KAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+
+# The game window end to end: `kage play --frames N --screenshot` under xvfb-run.
+find_program(KAGE_XVFB_RUN xvfb-run)
+if(KAGE_XVFB_RUN AND TARGET kage)
+    kage_test(play_window_test LABELS render;e2e SOURCES PlayWindowTest.cpp LIBS kage_render)
+    target_compile_definitions(play_window_test PRIVATE KAGE_EXE="$<TARGET_FILE:kage>" KAGE_XVFB_RUN="${KAGE_XVFB_RUN}")
+    add_dependencies(play_window_test kage)
+    if(TARGET kage_module_ReferenceExample)
+        add_dependencies(play_window_test kage_module_ReferenceExample)
+    endif()
+endif()
