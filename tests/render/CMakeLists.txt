@@ -1,3 +1,8 @@
+# The fuzz build (KAGE_FUZZ) has no GoogleTest or benchmark targets: nothing to add here.
+if(KAGE_FUZZ)
+    return()
+endif()
+
 # Render tests (label render): materials and LOD without GL; shaders against image baselines in
 # an EGL surfaceless Mesa context (no X needed). Refresh baselines: see RenderTestSupport.h.
 find_package(PkgConfig REQUIRED)
