@@ -141,6 +141,12 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
     // Checks one character at i (NUL, UTF-8); returns its length, 0 after reporting a problem.
     auto character = [&](std::size_t i) -> std::size_t {
         if (text[i] == '\0') return fail(i, "the file contains a NUL byte: it is not a text file"), 0;
+        unsigned char byte = static_cast<unsigned char>(text[i]);
+        if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
+            char code[8];
+            std::snprintf(code, sizeof code, "%04X", byte);
+            return fail(i, std::string("control character U+") + code + " is not allowed in XML"), 0;
+        }
         std::size_t n = utf8Length(text, i);
         if (n == 0) return fail(i, "the file is not valid UTF-8"), 0;
         return n;
@@ -163,13 +169,21 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             bool hex = k < text.size() && (text[k] == 'x' || text[k] == 'X');
             if (hex) ++k;
             std::size_t digits = 0;
+            std::size_t first = k;
             while (k < text.size() && digits < 8 &&
                    (std::isdigit(static_cast<unsigned char>(text[k])) ||
                     (hex && std::isxdigit(static_cast<unsigned char>(text[k]))))) {
                 ++k;
                 ++digits;
             }
-            if (digits > 0 && k < text.size() && text[k] == ';') return true;
+            if (digits > 0 && k < text.size() && text[k] == ';') {
+                // XML 1.0 characters only: no control characters, surrogates or non-characters.
+                unsigned long code = std::stoul(std::string(text.substr(first, digits)), nullptr, hex ? 16 : 10);
+                bool allowed = code == 0x9 || code == 0xA || code == 0xD || (code >= 0x20 && code <= 0xD7FF) ||
+                               (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF);
+                if (allowed) return true;
+                return fail(i, "`" + std::string(text.substr(i, k - i + 1)) + "` is not a character XML allows");
+            }
         }
         std::size_t end = text.find_first_of("; \t\r\n<\"'", i);
         std::size_t length = end == std::string_view::npos ? 16 : end - i + (text[end] == ';' ? 1 : 0);

@@ -69,7 +69,8 @@ TEST(Xml, HostileInputIsRefusedWithALocation) {
     EXPECT_NE(firstError("<!DOCTYPE a><a/>").find("DTD declarations"), std::string::npos);
     EXPECT_EQ(firstError("<a>\n  &lol;</a>"), "test.xml:2:3: error: unknown entity reference `&lol;` (only &amp; "
                                                 "&lt; &gt; &quot; &apos; and numeric references are allowed)");
-    EXPECT_NE(firstError("<a>\x01\x02\0</a>"s).find("NUL byte"), std::string::npos);
+    EXPECT_NE(firstError("<a>b\0</a>"s).find("NUL byte"), std::string::npos);
+    EXPECT_NE(firstError("<a>\x01\x02</a>").find("control character U+0001"), std::string::npos);
     EXPECT_NE(firstError("<a>\xff\xfe</a>").find("not valid UTF-8"), std::string::npos);
     EXPECT_NE(firstError("<a><b>text<c/></b></a>").find("mixes text"), std::string::npos);
     EXPECT_NE(firstError("").find("empty"), std::string::npos);
@@ -79,6 +80,10 @@ TEST(Xml, HostileInputIsRefusedWithALocation) {
     EXPECT_NE(firstError("<a x=\"<!-- \xff -->\"/>").find("`<` is not allowed inside an attribute value"),
               std::string::npos);
     EXPECT_NE(firstError("<a><!-- \xff --></a>").find("not valid UTF-8"), std::string::npos);
+    EXPECT_NE(firstError("<a>&#12;</a>").find("`&#12;` is not a character XML allows"), std::string::npos);
+    EXPECT_NE(firstError("<a>\x0c</a>").find("control character U+000C"), std::string::npos);
+    core::Diagnostics fine;
+    EXPECT_TRUE(parse("<a x=\"&#x9;&#10;&#13;&#xE9;\">&#65;&#x1F600;</a>", fine)) << fine.toString();
     std::string deep;
     for (int i = 0; i < 100000; ++i) deep += "<d>";
     EXPECT_NE(firstError(deep).find("nested deeper than 64"), std::string::npos);
