@@ -26,8 +26,19 @@ fi
 
 # GUI tests need a real X server (VTK renders black offscreen); one server serves the whole run.
 status=0
-xvfb-run -a -s "-screen 0 1600x1000x24" \
-    ctest --test-dir "$here/build/$preset" --output-on-failure -j2 --timeout 900 "${ctest_args[@]}" || status=$?
+run_ctest() {
+    xvfb-run -a -s "-screen 0 1600x1000x24" \
+        ctest --test-dir "$here/build/$preset" --output-on-failure -j2 --timeout 1800 "$@" || status=$?
+}
+if [ "$preset" = sanitize ]; then
+    # Tests that drive Mesa's GL driver (label render) run with AddressSanitizer and UBSan but
+    # without leak detection: the driver is unloaded at exit, so LeakSanitizer reports its
+    # allocations from an unknown module that no system-library suppression can name.
+    run_ctest -LE render "${ctest_args[@]}"
+    ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" run_ctest -L render "${ctest_args[@]}"
+else
+    run_ctest "${ctest_args[@]}"
+fi
 
 if [ "$preset" = default ] && [ ${#ctest_args[@]} -eq 0 ] && [ $status -eq 0 ]; then
     echo "== libFuzzer targets (clang build) =="

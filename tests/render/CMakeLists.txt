@@ -25,3 +25,8 @@ if(KAGE_XVFB_RUN AND TARGET kage)
         add_dependencies(play_window_test kage_module_ReferenceExample)
     endif()
 endif()
+
+# The benchmark's smoke run drives the GL driver too: label it render as well (see test.sh).
+if(TEST render_bench_smoke)
+    set_tests_properties(render_bench_smoke PROPERTIES LABELS "bench;render")
+endif()
