@@ -1,6 +1,8 @@
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/io/PackageFileSystem.h"
 
+#include <cmath>
+
 #include "runtime/core/Text.h"
 #include "runtime/geometry/FileUtil.h"
 #include "runtime/geometry/ObjFormat.h"
@@ -538,6 +540,32 @@ std::optional<ImportedModel> importModel(const std::filesystem::path& path, core
     return importModelFromBytes(bytes, format, file, diagnostics, path.parent_path().string(), path.stem().string());
 }
 
+namespace {
+
+/**
+ * A model whose vertices or node transforms hold NaN, infinity or magnitudes that overflow once
+ * transformed (|coordinate| > 1e18, |transform entry| > 1e9) cannot be drawn, cut or flattened.
+ */
+bool isFinite(const ImportedModel& model, const std::string& file, core::Diagnostics& diagnostics) {
+    for (std::size_t m = 0; m < model.meshes.size(); ++m)
+        for (const glm::vec3& p : model.meshes[m].positions)
+            if (!(std::abs(p.x) <= 1e18f && std::abs(p.y) <= 1e18f && std::abs(p.z) <= 1e18f)) {
+                diagnostics.error({file, 0, 0}, "mesh " + std::to_string(m) +
+                                                    " has a vertex position that is not a finite number below 1e18");
+                return false;
+            }
+    for (const ImportedNode& node : model.nodes)
+        for (int c = 0; c < 4; ++c)
+            for (int r = 0; r < 4; ++r)
+                if (!(std::abs(node.world[c][r]) <= 1e9f)) {
+                    diagnostics.error({file, 0, 0}, "node `" + node.name + "` has a transform that is not finite or over 1e9");
+                    return false;
+                }
+    return true;
+}
+
+} // namespace
+
 std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format, const std::string& file,
                                                   core::Diagnostics& diagnostics, const std::string& baseDir,
                                                   const std::string& meshName) {
@@ -546,8 +574,11 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
         return std::nullopt;
     }
     try {
-        if (format == MeshFormat::Gltf || format == MeshFormat::Glb)
-            return readGltf(bytes, format == MeshFormat::Glb, baseDir, file, diagnostics);
+        if (format == MeshFormat::Gltf || format == MeshFormat::Glb) {
+            auto model = readGltf(bytes, format == MeshFormat::Glb, baseDir, file, diagnostics);
+            if (model && !isFinite(*model, file, diagnostics)) return std::nullopt;
+            return model;
+        }
         if (format == MeshFormat::Unknown) {
             diagnostics.error({file, 0, 0}, "unknown mesh format");
             return std::nullopt;
@@ -576,6 +607,7 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
             }
         model.meshNames.push_back(meshName);
         model.meshes.push_back(std::move(*mesh));
+        if (!isFinite(model, file, diagnostics)) return std::nullopt;
         return model;
     } catch (const std::bad_alloc&) {
         diagnostics.error({file, 0, 0}, "out of memory while reading the mesh");
