@@ -25,7 +25,8 @@ using ReadMesh = OpenMesh::PolyMesh_ArrayKernelT<>;
 
 std::string lowerExtension(const std::filesystem::path& path) {
     std::string ext = path.extension().string();
-    for (char& c : ext) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+    for (char& c : ext)
+        c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
     return ext;
 }
 
@@ -65,16 +66,21 @@ bool isInteger(std::string_view s, long long& value) {
     return r.ec == std::errc() && r.ptr == s.data() + s.size();
 }
 
-bool isNumber(std::string_view s) { return core::parseDouble(s).has_value(); }
+bool isNumber(std::string_view s) {
+    return core::parseDouble(s).has_value();
+}
 
-int columnOf(std::string_view line, std::string_view token) { return static_cast<int>(token.data() - line.data()) + 1; }
+int columnOf(std::string_view line, std::string_view token) {
+    return static_cast<int>(token.data() - line.data()) + 1;
+}
 
 /**
  * Checks an ASCII OFF file before OpenMesh reads it, because OpenMesh skips bad faces with a
  * message and no line number. Verifies the header, the counts against the file size, every
  * vertex line's numbers and every face's corner count and indices.
  */
-bool precheckOff(std::string_view text, const std::string& file, core::Diagnostics& d, std::string& cleaned, long long& expectedFaces) {
+bool precheckOff(std::string_view text, const std::string& file, core::Diagnostics& d,
+                 std::string& cleaned, long long& expectedFaces) {
     TextLines t(text);
     std::size_t i = 0;
     auto nextContent = [&](std::vector<std::string_view>& tokens) -> bool {
@@ -96,17 +102,21 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
     int headerLine = static_cast<int>(i);
     if (header.size() < 3 || header.substr(header.size() - 3) != "OFF" ||
         header.find_first_not_of("STCN4nOF") != std::string_view::npos) {
-        d.error({file, headerLine, 1}, "expected an OFF header (`OFF`, `COFF`, `NOFF`, `STOFF`, ...), found `" +
-                                           std::string(header.substr(0, 40)) + "`");
+        d.error({file, headerLine, 1},
+                "expected an OFF header (`OFF`, `COFF`, `NOFF`, `STOFF`, ...), found `" +
+                    std::string(header.substr(0, 40)) + "`");
         return false;
     }
     if (header.find('4') != std::string_view::npos || header.find('n') != std::string_view::npos) {
-        d.error({file, headerLine, 1}, "4D and n-dimensional OFF files are not meshes Kage can use");
+        d.error({file, headerLine, 1},
+                "4D and n-dimensional OFF files are not meshes Kage can use");
         return false;
     }
     if (tokens.size() > 1 && tokens[1] == "BINARY") {
-        // OpenMesh trusts a binary body's counts; Kage's assets are text, so refuse rather than risk it.
-        d.error({file, headerLine, columnOf(t.lines[i - 1], tokens[1])}, "binary OFF is not supported; save the mesh as text OFF, PLY or OBJ");
+        // OpenMesh trusts a binary body's counts; Kage's assets are text, so refuse rather than
+        // risk it.
+        d.error({file, headerLine, columnOf(t.lines[i - 1], tokens[1])},
+                "binary OFF is not supported; save the mesh as text OFF, PLY or OBJ");
         return false;
     }
     tokens.erase(tokens.begin());
@@ -116,7 +126,8 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
     }
     int countLine = static_cast<int>(i);
     long long nv = 0, nf = 0;
-    if (tokens.size() < 2 || !isInteger(tokens[0], nv) || !isInteger(tokens[1], nf) || nv < 0 || nf < 0) {
+    if (tokens.size() < 2 || !isInteger(tokens[0], nv) || !isInteger(tokens[1], nf) || nv < 0 ||
+        nf < 0) {
         d.error({file, countLine, 1}, "expected `vertices faces edges` counts");
         return false;
     }
@@ -136,13 +147,17 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
     expectedFaces = nf;
     // Every vertex and face takes at least one line: counts larger than the line count are lies.
     if (static_cast<std::size_t>(nv + nf) > t.lines.size()) {
-        d.error({file, countLine, 1}, "the counts (" + std::to_string(nv) + " vertices, " + std::to_string(nf) +
-                                          " faces) need more lines than the file has (" + std::to_string(t.lines.size()) + ")");
+        d.error({file, countLine, 1}, "the counts (" + std::to_string(nv) + " vertices, " +
+                                          std::to_string(nf) +
+                                          " faces) need more lines than the file has (" +
+                                          std::to_string(t.lines.size()) + ")");
         return false;
     }
     for (long long v = 0; v < nv; ++v) {
         if (!nextContent(tokens)) {
-            d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends after " + std::to_string(v) + " of " + std::to_string(nv) + " vertices");
+            d.error({file, static_cast<int>(t.lines.size()), 1},
+                    "file ends after " + std::to_string(v) + " of " + std::to_string(nv) +
+                        " vertices");
             return false;
         }
         std::string_view line = t.lines[i - 1];
@@ -152,37 +167,45 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
         }
         for (std::string_view tok : tokens) {
             if (!isNumber(tok)) {
-                d.error({file, static_cast<int>(i), columnOf(line, tok)}, "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
+                d.error({file, static_cast<int>(i), columnOf(line, tok)},
+                        "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
                 return false;
             }
         }
     }
     for (long long f = 0; f < nf; ++f) {
         if (!nextContent(tokens)) {
-            d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+            d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends after " +
+                                                                     std::to_string(f) + " of " +
+                                                                     std::to_string(nf) + " faces");
             return false;
         }
         std::string_view line = t.lines[i - 1];
         long long n = 0;
         if (!isInteger(tokens[0], n) || n < 3) {
-            d.error({file, static_cast<int>(i), columnOf(line, tokens[0])}, "a face starts with its corner count (3 or more), found `" +
-                                                                              std::string(tokens[0].substr(0, 40)) + "`");
+            d.error({file, static_cast<int>(i), columnOf(line, tokens[0])},
+                    "a face starts with its corner count (3 or more), found `" +
+                        std::string(tokens[0].substr(0, 40)) + "`");
             return false;
         }
         if (static_cast<long long>(tokens.size()) < n + 1) {
-            d.error({file, static_cast<int>(i), 1}, "face lists " + std::to_string(tokens.size() - 1) + " of its " + std::to_string(n) + " corners");
+            d.error({file, static_cast<int>(i), 1},
+                    "face lists " + std::to_string(tokens.size() - 1) + " of its " +
+                        std::to_string(n) + " corners");
             return false;
         }
         for (long long k = 1; k <= n; ++k) {
             long long index = 0;
             if (!isInteger(tokens[k], index) || index < 0 || index >= nv) {
                 d.error({file, static_cast<int>(i), columnOf(line, tokens[k])},
-                        "vertex index `" + std::string(tokens[k].substr(0, 40)) + "` is out of range (" + std::to_string(nv) + " vertices)");
+                        "vertex index `" + std::string(tokens[k].substr(0, 40)) +
+                            "` is out of range (" + std::to_string(nv) + " vertices)");
                 return false;
             }
             for (long long j = 1; j < k; ++j) {
                 if (tokens[j] == tokens[k]) {
-                    d.error({file, static_cast<int>(i), columnOf(line, tokens[k])}, "face uses vertex " + std::string(tokens[k]) + " twice");
+                    d.error({file, static_cast<int>(i), columnOf(line, tokens[k])},
+                            "face uses vertex " + std::string(tokens[k]) + " twice");
                     return false;
                 }
             }
@@ -195,7 +218,9 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
 int plyTypeSize(std::string_view type) {
     if (type == "char" || type == "uchar" || type == "int8" || type == "uint8") return 1;
     if (type == "short" || type == "ushort" || type == "int16" || type == "uint16") return 2;
-    if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" || type == "float32") return 4;
+    if (type == "int" || type == "uint" || type == "int32" || type == "uint32" || type == "float" ||
+        type == "float32")
+        return 4;
     if (type == "double" || type == "float64") return 8;
     return 0;
 }
@@ -204,7 +229,8 @@ int plyTypeSize(std::string_view type) {
  * Checks a PLY header (and an ASCII body's face indices) before OpenMesh reads it: OpenMesh
  * trusts element counts (a huge count is a huge allocation) and skips bad faces silently.
  */
-bool precheckPly(std::string_view text, const std::string& file, core::Diagnostics& d, long long& expectedFaces) {
+bool precheckPly(std::string_view text, const std::string& file, core::Diagnostics& d,
+                 long long& expectedFaces) {
     TextLines t(text);
     if (t.lines.empty() || core::trim(t.lines[0]) != "ply") {
         d.error({file, 1, 1}, "expected `ply` on the first line");
@@ -225,13 +251,17 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
         if (tokens[0] == "comment" || tokens[0] == "obj_info") continue;
         for (char c : l)
             if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') {
-                d.error({file, static_cast<int>(line + 1), 1}, "control character in the PLY header");
+                d.error({file, static_cast<int>(line + 1), 1},
+                        "control character in the PLY header");
                 return false;
             }
         if (tokens[0] == "format") {
             if (tokens.size() != 3 || tokens[2] != "1.0" ||
-                (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" && tokens[1] != "binary_big_endian")) {
-                d.error({file, static_cast<int>(line + 1), 1}, "expected `format ascii 1.0` (or binary_little_endian / binary_big_endian 1.0)");
+                (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" &&
+                 tokens[1] != "binary_big_endian")) {
+                d.error({file, static_cast<int>(line + 1), 1},
+                        "expected `format ascii 1.0` (or binary_little_endian / binary_big_endian "
+                        "1.0)");
                 return false;
             }
             ascii = tokens[1] == "ascii";
@@ -252,11 +282,14 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
             current = std::string(tokens[1]);
             if (current != "vertex" && current != "face") {
                 d.error({file, static_cast<int>(line + 1), columnOf(t.lines[line], tokens[1])},
-                        "unsupported PLY element `" + current.substr(0, 40) + "` (Kage reads `vertex` and `face`)");
+                        "unsupported PLY element `" + current.substr(0, 40) +
+                            "` (Kage reads `vertex` and `face`)");
                 return false;
             }
-            if (std::find(elementOrder.begin(), elementOrder.end(), current) != elementOrder.end()) {
-                d.error({file, static_cast<int>(line + 1), 1}, "element `" + current + "` declared twice");
+            if (std::find(elementOrder.begin(), elementOrder.end(), current) !=
+                elementOrder.end()) {
+                d.error({file, static_cast<int>(line + 1), 1},
+                        "element `" + current + "` declared twice");
                 return false;
             }
             elementOrder.push_back(current);
@@ -267,19 +300,22 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
             // only well-formed vertex and face properties of known types get through.
             int column = columnOf(t.lines[line], tokens[0]);
             if (current.empty()) {
-                d.error({file, static_cast<int>(line + 1), column}, "`property` before any `element`");
+                d.error({file, static_cast<int>(line + 1), column},
+                        "`property` before any `element`");
                 return false;
             }
             bool list = tokens.size() >= 2 && tokens[1] == "list";
             std::size_t expected = list ? 5 : 3;
             if (tokens.size() != expected) {
                 d.error({file, static_cast<int>(line + 1), column},
-                        list ? "expected `property list COUNT_TYPE ITEM_TYPE NAME`" : "expected `property TYPE NAME`");
+                        list ? "expected `property list COUNT_TYPE ITEM_TYPE NAME`"
+                             : "expected `property TYPE NAME`");
                 return false;
             }
             for (std::size_t k = list ? 2 : 1; k + 1 < expected; ++k) {
                 int size = plyTypeSize(tokens[k]);
-                if (size == 0 || (list && k == 2 && tokens[k].find("float") != std::string_view::npos) ||
+                if (size == 0 ||
+                    (list && k == 2 && tokens[k].find("float") != std::string_view::npos) ||
                     (list && k == 2 && tokens[k] == "double")) {
                     d.error({file, static_cast<int>(line + 1), columnOf(t.lines[line], tokens[k])},
                             "unknown PLY type `" + std::string(tokens[k].substr(0, 40)) + "`");
@@ -288,7 +324,8 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
             }
             if (current == "vertex") {
                 if (list) {
-                    d.error({file, static_cast<int>(line + 1), column}, "list properties on vertices are not supported");
+                    d.error({file, static_cast<int>(line + 1), column},
+                            "list properties on vertices are not supported");
                     return false;
                 }
                 ++vertexProperties;
@@ -304,7 +341,8 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
                 ++faceProperties;
             }
         } else {
-            d.error({file, static_cast<int>(line + 1), 1}, "unknown PLY header keyword `" + std::string(tokens[0].substr(0, 40)) + "`");
+            d.error({file, static_cast<int>(line + 1), 1},
+                    "unknown PLY header keyword `" + std::string(tokens[0].substr(0, 40)) + "`");
             return false;
         }
     }
@@ -313,69 +351,87 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
         return false;
     }
     if (!haveFormat || nv < 0) {
-        d.error({file, static_cast<int>(line + 1), 1}, haveFormat ? "no `element vertex` in the header" : "no `format` line in the header");
+        d.error({file, static_cast<int>(line + 1), 1}, haveFormat
+                                                           ? "no `element vertex` in the header"
+                                                           : "no `format` line in the header");
         return false;
     }
     if (vertexProperties < 3) {
-        d.error({file, static_cast<int>(line + 1), 1}, "vertices need at least x, y and z properties");
+        d.error({file, static_cast<int>(line + 1), 1},
+                "vertices need at least x, y and z properties");
         return false;
     }
     if (nf > 0 && !faceListFirst) {
-        d.error({file, static_cast<int>(line + 1), 1}, "faces need a `property list ... vertex_indices` first");
+        d.error({file, static_cast<int>(line + 1), 1},
+                "faces need a `property list ... vertex_indices` first");
         return false;
     }
     if (binary) {
-        // The body must at least hold every vertex and every face's fixed part: a shorter one is truncated.
+        // The body must at least hold every vertex and every face's fixed part: a shorter one is
+        // truncated.
         std::size_t bodyStart = 0;
-        for (std::size_t l = 0; l <= line; ++l) bodyStart += t.lines[l].size() + 1;
+        for (std::size_t l = 0; l <= line; ++l)
+            bodyStart += t.lines[l].size() + 1;
         std::size_t body = text.size() > bodyStart ? text.size() - bodyStart : 0;
-        unsigned long long need = static_cast<unsigned long long>(nv) * vertexBytes + static_cast<unsigned long long>(nf) * faceMinBytes;
+        unsigned long long need = static_cast<unsigned long long>(nv) * vertexBytes +
+                                  static_cast<unsigned long long>(nf) * faceMinBytes;
         if (need > body) {
-            d.error({file, static_cast<int>(line + 1), 1}, "binary body is truncated: " + std::to_string(body) + " bytes for at least " +
-                                                               std::to_string(need) + " needed");
+            d.error({file, static_cast<int>(line + 1), 1},
+                    "binary body is truncated: " + std::to_string(body) + " bytes for at least " +
+                        std::to_string(need) + " needed");
             return false;
         }
     }
     expectedFaces = nf;
     // ASCII body with vertices then faces (the common layout): check every face index.
-    if (ascii && faceListFirst && elementOrder.size() >= 2 && elementOrder[0] == "vertex" && elementOrder[1] == "face") {
+    if (ascii && faceListFirst && elementOrder.size() >= 2 && elementOrder[0] == "vertex" &&
+        elementOrder[1] == "face") {
         std::size_t body = line + 1;
         std::size_t faceStart = body + static_cast<std::size_t>(nv);
         if (faceStart + static_cast<std::size_t>(nf) > t.lines.size() + 1) {
-            d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends before its " + std::to_string(nv) + " vertices and " +
-                                                                    std::to_string(nf) + " faces");
+            d.error({file, static_cast<int>(t.lines.size()), 1},
+                    "file ends before its " + std::to_string(nv) + " vertices and " +
+                        std::to_string(nf) + " faces");
             return false;
         }
         for (std::size_t v = body; v < faceStart; ++v) {
             auto tokens = core::splitTokens(t.lines[v]);
             if (tokens.size() < vertexProperties) {
-                d.error({file, static_cast<int>(v + 1), 1}, "vertex has " + std::to_string(tokens.size()) + " of its " +
-                                                                std::to_string(vertexProperties) + " values");
+                d.error({file, static_cast<int>(v + 1), 1},
+                        "vertex has " + std::to_string(tokens.size()) + " of its " +
+                            std::to_string(vertexProperties) + " values");
                 return false;
             }
             for (std::string_view tok : tokens)
                 if (!isNumber(tok)) {
-                    d.error({file, static_cast<int>(v + 1), columnOf(t.lines[v], tok)}, "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
+                    d.error({file, static_cast<int>(v + 1), columnOf(t.lines[v], tok)},
+                            "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
                     return false;
                 }
         }
         for (long long f = 0; f < nf; ++f) {
             std::size_t l = faceStart + static_cast<std::size_t>(f);
             if (l >= t.lines.size()) {
-                d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends after " + std::to_string(f) + " of " + std::to_string(nf) + " faces");
+                d.error({file, static_cast<int>(t.lines.size()), 1},
+                        "file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
+                            " faces");
                 return false;
             }
             auto tokens = core::splitTokens(t.lines[l]);
             long long n = 0;
-            if (tokens.empty() || !isInteger(tokens[0], n) || n < 3 || static_cast<long long>(tokens.size()) < n + 1) {
-                d.error({file, static_cast<int>(l + 1), 1}, "a face is its corner count (3 or more) followed by that many vertex indices");
+            if (tokens.empty() || !isInteger(tokens[0], n) || n < 3 ||
+                static_cast<long long>(tokens.size()) < n + 1) {
+                d.error(
+                    {file, static_cast<int>(l + 1), 1},
+                    "a face is its corner count (3 or more) followed by that many vertex indices");
                 return false;
             }
             for (long long k = 1; k <= n; ++k) {
                 long long index = 0;
                 if (!isInteger(tokens[k], index) || index < 0 || index >= nv) {
                     d.error({file, static_cast<int>(l + 1), columnOf(t.lines[l], tokens[k])},
-                            "vertex index `" + std::string(tokens[k].substr(0, 40)) + "` is out of range (" + std::to_string(nv) + " vertices)");
+                            "vertex index `" + std::string(tokens[k].substr(0, 40)) +
+                                "` is out of range (" + std::to_string(nv) + " vertices)");
                     return false;
                 }
             }
@@ -385,8 +441,8 @@ bool precheckPly(std::string_view text, const std::string& file, core::Diagnosti
 }
 
 /** PLY and OFF through OpenMesh's readers, then fan-triangulated into a Mesh. */
-std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string& ext, const std::string& file,
-                                     core::Diagnostics& d) {
+std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string& ext,
+                                     const std::string& file, core::Diagnostics& d) {
     long long expectedFaces = -1;
     std::string cleaned;
     if (ext == ".off" && !precheckOff(bytes, file, d, cleaned, expectedFaces)) return std::nullopt;
@@ -396,7 +452,8 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
     om.request_vertex_normals();
     om.request_vertex_colors();
     om.request_vertex_texcoords2D();
-    OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal | OpenMesh::IO::Options::VertexColor |
+    OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexNormal |
+                                    OpenMesh::IO::Options::VertexColor |
                                     OpenMesh::IO::Options::VertexTexCoord;
     bool ok = false;
     {
@@ -416,8 +473,10 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
         return std::nullopt;
     }
     if (expectedFaces >= 0 && static_cast<long long>(om.n_faces()) != expectedFaces) {
-        d.error({file, 0, 0}, "read " + std::to_string(om.n_faces()) + " of the " + std::to_string(expectedFaces) +
-                                  " faces the header declares (faces with repeated or invalid vertex indices are refused)");
+        d.error({file, 0, 0}, "read " + std::to_string(om.n_faces()) + " of the " +
+                                  std::to_string(expectedFaces) +
+                                  " faces the header declares (faces with repeated or invalid "
+                                  "vertex indices are refused)");
         return std::nullopt;
     }
 
@@ -428,7 +487,8 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
     for (auto v : om.vertices()) {
         const auto& p = om.point(v);
         if (!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2])) {
-            d.error({file, 0, 0}, "vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
+            d.error({file, 0, 0},
+                    "vertex " + std::to_string(v.idx()) + " has a non-finite coordinate");
             return std::nullopt;
         }
         mesh.positions[v.idx()] = {p[0], p[1], p[2]};
@@ -456,12 +516,15 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
     }
     for (auto f : om.faces()) {
         std::vector<std::uint32_t> corners;
-        for (auto v : om.fv_range(f)) corners.push_back(static_cast<std::uint32_t>(v.idx()));
-        for (std::size_t i = 1; i + 1 < corners.size(); ++i) mesh.addTriangle(corners[0], corners[i], corners[i + 1], 0);
+        for (auto v : om.fv_range(f))
+            corners.push_back(static_cast<std::uint32_t>(v.idx()));
+        for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+            mesh.addTriangle(corners[0], corners[i], corners[i + 1], 0);
     }
     if (!mesh.normals.empty()) {
         // Some writers leave normals at zero; give those a computed one rather than a broken one.
-        bool anyZero = std::any_of(mesh.normals.begin(), mesh.normals.end(), [](const glm::vec3& q) { return q == glm::vec3(0); });
+        bool anyZero = std::any_of(mesh.normals.begin(), mesh.normals.end(),
+                                   [](const glm::vec3& q) { return q == glm::vec3(0); });
         if (anyZero) {
             std::vector<glm::vec3> kept = mesh.normals;
             mesh.computeNormals();
@@ -472,7 +535,9 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
     return mesh;
 }
 
-glm::mat3 normalMatrix(const glm::mat4& m) { return glm::transpose(glm::inverse(glm::mat3(m))); }
+glm::mat3 normalMatrix(const glm::mat4& m) {
+    return glm::transpose(glm::inverse(glm::mat3(m)));
+}
 
 } // namespace
 
@@ -495,7 +560,8 @@ Mesh ImportedModel::flatten() const {
         }
         Mesh copy = source;
         glm::mat3 nm = normalMatrix(world);
-        for (glm::vec3& p : copy.positions) p = glm::vec3(world * glm::vec4(p, 1.0f));
+        for (glm::vec3& p : copy.positions)
+            p = glm::vec3(world * glm::vec4(p, 1.0f));
         for (glm::vec3& q : copy.normals) {
             glm::vec3 t = nm * q;
             float length = glm::length(t);
@@ -508,7 +574,8 @@ Mesh ImportedModel::flatten() const {
         }
         // A mirroring transform turns triangles inside out; swap two corners to keep them outward.
         if (glm::determinant(glm::mat3(world)) < 0)
-            for (std::size_t i = 0; i + 2 < copy.indices.size(); i += 3) std::swap(copy.indices[i + 1], copy.indices[i + 2]);
+            for (std::size_t i = 0; i + 2 < copy.indices.size(); i += 3)
+                std::swap(copy.indices[i + 1], copy.indices[i + 2]);
         out.append(copy);
     };
     bool anyInstance = false;
@@ -518,12 +585,14 @@ Mesh ImportedModel::flatten() const {
         addTransformed(meshes[node.mesh], node.world, node.skin < 0);
     }
     if (!anyInstance)
-        for (const Mesh& m : meshes) out.append(m);
+        for (const Mesh& m : meshes)
+            out.append(m);
     if (out.submeshes.empty()) out.submeshes.push_back({});
     return out;
 }
 
-std::optional<ImportedModel> importModel(const std::filesystem::path& path, core::Diagnostics& diagnostics,
+std::optional<ImportedModel> importModel(const std::filesystem::path& path,
+                                         core::Diagnostics& diagnostics,
                                          const std::string& displayName) {
     const std::string file = displayName.empty() ? path.string() : displayName;
     MeshFormat format = meshFormatOf(path);
@@ -537,7 +606,8 @@ std::optional<ImportedModel> importModel(const std::filesystem::path& path, core
         diagnostics.error({file, 0, 0}, error);
         return std::nullopt;
     }
-    return importModelFromBytes(bytes, format, file, diagnostics, path.parent_path().string(), path.stem().string());
+    return importModelFromBytes(bytes, format, file, diagnostics, path.parent_path().string(),
+                                path.stem().string());
 }
 
 namespace {
@@ -550,15 +620,19 @@ bool isFinite(const ImportedModel& model, const std::string& file, core::Diagnos
     for (std::size_t m = 0; m < model.meshes.size(); ++m)
         for (const glm::vec3& p : model.meshes[m].positions)
             if (!(std::abs(p.x) <= 1e18f && std::abs(p.y) <= 1e18f && std::abs(p.z) <= 1e18f)) {
-                diagnostics.error({file, 0, 0}, "mesh " + std::to_string(m) +
-                                                    " has a vertex position that is not a finite number below 1e18");
+                diagnostics.error(
+                    {file, 0, 0},
+                    "mesh " + std::to_string(m) +
+                        " has a vertex position that is not a finite number below 1e18");
                 return false;
             }
     for (const ImportedNode& node : model.nodes)
         for (int c = 0; c < 4; ++c)
             for (int r = 0; r < 4; ++r)
                 if (!(std::abs(node.world[c][r]) <= 1e9f)) {
-                    diagnostics.error({file, 0, 0}, "node `" + node.name + "` has a transform that is not finite or over 1e9");
+                    diagnostics.error({file, 0, 0},
+                                      "node `" + node.name +
+                                          "` has a transform that is not finite or over 1e9");
                     return false;
                 }
     return true;
@@ -566,8 +640,10 @@ bool isFinite(const ImportedModel& model, const std::string& file, core::Diagnos
 
 } // namespace
 
-std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format, const std::string& file,
-                                                  core::Diagnostics& diagnostics, const std::string& baseDir,
+std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format,
+                                                  const std::string& file,
+                                                  core::Diagnostics& diagnostics,
+                                                  const std::string& baseDir,
                                                   const std::string& meshName) {
     if (bytes.size() > kMaxMeshFileBytes) {
         diagnostics.error({file, 0, 0}, "file is larger than the mesh size limit");
@@ -590,17 +666,19 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
             mesh = readObj(bytes, file, diagnostics, &side);
             model.materialLibraries = side.materialLibraries;
         } else {
-            mesh = readWithOpenMesh(bytes, format == MeshFormat::Ply ? ".ply" : ".off", file, diagnostics);
+            mesh = readWithOpenMesh(bytes, format == MeshFormat::Ply ? ".ply" : ".off", file,
+                                    diagnostics);
         }
         if (!mesh) return std::nullopt;
         if (std::string problem = mesh->validate(); !problem.empty()) {
-            diagnostics.error({file, 0, 0}, "internal: reader produced an invalid mesh: " + problem);
+            diagnostics.error({file, 0, 0},
+                              "internal: reader produced an invalid mesh: " + problem);
             return std::nullopt;
         }
         for (const Submesh& s : mesh->submeshes)
-            if (!s.material.empty() && std::none_of(model.materials.begin(), model.materials.end(),
-                                                    [&](const ImportedMaterial& m) { return m.name == s.material; }))
-            {
+            if (!s.material.empty() &&
+                std::none_of(model.materials.begin(), model.materials.end(),
+                             [&](const ImportedMaterial& m) { return m.name == s.material; })) {
                 ImportedMaterial material;
                 material.name = s.material;
                 model.materials.push_back(std::move(material));
@@ -617,18 +695,21 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
     return std::nullopt;
 }
 
-std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnostics& diagnostics, const std::string& displayName) {
+std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnostics& diagnostics,
+                               const std::string& displayName) {
     std::optional<ImportedModel> model = importModel(path, diagnostics, displayName);
     if (!model) return std::nullopt;
     return model->flatten();
 }
 
-std::optional<std::filesystem::path> resolvePackagePath(const std::string& packagePath,
-                                                        const std::vector<std::filesystem::path>& packageRoots,
-                                                        core::Diagnostics& diagnostics) {
+std::optional<std::filesystem::path>
+resolvePackagePath(const std::string& packagePath,
+                   const std::vector<std::filesystem::path>& packageRoots,
+                   core::Diagnostics& diagnostics) {
     // The package file system owns the rules (no absolute paths, no `..`, no escape by links).
     io::PackageFileSystem files;
-    for (const auto& root : packageRoots) files.addRoot(root.string());
+    for (const auto& root : packageRoots)
+        files.addRoot(root.string());
     std::string error;
     auto file = files.tryResolve(packagePath, &error);
     if (!file) {
@@ -637,15 +718,19 @@ std::optional<std::filesystem::path> resolvePackagePath(const std::string& packa
     }
     std::error_code ec;
     if (!std::filesystem::is_regular_file(*file, ec)) {
-        diagnostics.error({packagePath, 0, 0}, "no such mesh in package `" + io::PackageFileSystem::packageOf(packagePath) + "`");
+        diagnostics.error({packagePath, 0, 0}, "no such mesh in package `" +
+                                                   io::PackageFileSystem::packageOf(packagePath) +
+                                                   "`");
         return std::nullopt;
     }
     return std::filesystem::path(*file);
 }
 
-std::optional<Mesh> importPackageMesh(const std::string& packagePath, const std::vector<std::filesystem::path>& packageRoots,
+std::optional<Mesh> importPackageMesh(const std::string& packagePath,
+                                      const std::vector<std::filesystem::path>& packageRoots,
                                       core::Diagnostics& diagnostics) {
-    std::optional<std::filesystem::path> path = resolvePackagePath(packagePath, packageRoots, diagnostics);
+    std::optional<std::filesystem::path> path =
+        resolvePackagePath(packagePath, packageRoots, diagnostics);
     if (!path) return std::nullopt;
     return importMesh(*path, diagnostics, packagePath);
 }

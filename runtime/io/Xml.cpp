@@ -99,7 +99,8 @@ public:
     std::string_view lineText(int line) const {
         if (line < 1 || std::size_t(line) > m_starts.size()) return {};
         std::size_t start = m_starts[std::size_t(line) - 1];
-        std::size_t end = std::size_t(line) < m_starts.size() ? m_starts[std::size_t(line)] : m_text.size();
+        std::size_t end =
+            std::size_t(line) < m_starts.size() ? m_starts[std::size_t(line)] : m_text.size();
         return m_text.substr(start, end - start);
     }
     int lineCount() const { return int(m_starts.size()); }
@@ -112,7 +113,11 @@ private:
 /** Length of the UTF-8 sequence at text[i], or 0 when it is malformed. */
 std::size_t utf8Length(std::string_view text, std::size_t i) {
     unsigned char c = static_cast<unsigned char>(text[i]);
-    std::size_t length = c < 0x80 ? 1 : (c >> 5) == 0x6 ? 2 : (c >> 4) == 0xE ? 3 : (c >> 3) == 0x1E ? 4 : 0;
+    std::size_t length = c < 0x80           ? 1
+                         : (c >> 5) == 0x6  ? 2
+                         : (c >> 4) == 0xE  ? 3
+                         : (c >> 3) == 0x1E ? 4
+                                            : 0;
     if (length == 0 || i + length > text.size()) return 0;
     for (std::size_t k = 1; k < length; ++k)
         if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
@@ -140,12 +145,14 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
     };
     // Checks one character at i (NUL, UTF-8); returns its length, 0 after reporting a problem.
     auto character = [&](std::size_t i) -> std::size_t {
-        if (text[i] == '\0') return fail(i, "the file contains a NUL byte: it is not a text file"), 0;
+        if (text[i] == '\0')
+            return fail(i, "the file contains a NUL byte: it is not a text file"), 0;
         unsigned char byte = static_cast<unsigned char>(text[i]);
         if (byte < 0x20 && byte != '\t' && byte != '\n' && byte != '\r') {
             char code[8];
             std::snprintf(code, sizeof code, "%04X", byte);
-            return fail(i, std::string("control character U+") + code + " is not allowed in XML"), 0;
+            return fail(i, std::string("control character U+") + code + " is not allowed in XML"),
+                   0;
         }
         std::size_t n = utf8Length(text, i);
         if (n == 0) return fail(i, "the file is not valid UTF-8"), 0;
@@ -178,22 +185,28 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             }
             if (digits > 0 && k < text.size() && text[k] == ';') {
                 // XML 1.0 characters only: no control characters, surrogates or non-characters.
-                unsigned long code = std::stoul(std::string(text.substr(first, digits)), nullptr, hex ? 16 : 10);
-                bool allowed = code == 0x9 || code == 0xA || code == 0xD || (code >= 0x20 && code <= 0xD7FF) ||
-                               (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF);
+                unsigned long code =
+                    std::stoul(std::string(text.substr(first, digits)), nullptr, hex ? 16 : 10);
+                bool allowed =
+                    code == 0x9 || code == 0xA || code == 0xD || (code >= 0x20 && code <= 0xD7FF) ||
+                    (code >= 0xE000 && code <= 0xFFFD) || (code >= 0x10000 && code <= 0x10FFFF);
                 if (allowed) return true;
-                return fail(i, "`" + std::string(text.substr(i, k - i + 1)) + "` is not a character XML allows");
+                return fail(i, "`" + std::string(text.substr(i, k - i + 1)) +
+                                   "` is not a character XML allows");
             }
         }
         std::size_t end = text.find_first_of("; \t\r\n<\"'", i);
-        std::size_t length = end == std::string_view::npos ? 16 : end - i + (text[end] == ';' ? 1 : 0);
+        std::size_t length =
+            end == std::string_view::npos ? 16 : end - i + (text[end] == ';' ? 1 : 0);
         std::string name(text.substr(i, std::min<std::size_t>(length, 32)));
-        return fail(i, "unknown entity reference `" + name +
-                           "` (only &amp; &lt; &gt; &quot; &apos; and numeric references are allowed)");
+        return fail(
+            i, "unknown entity reference `" + name +
+                   "` (only &amp; &lt; &gt; &quot; &apos; and numeric references are allowed)");
     };
     auto skipTo = [&](std::size_t i, std::string_view close, const char* what) -> std::size_t {
         std::size_t end = text.find(close, i);
-        if (end == std::string_view::npos) return fail(i, std::string(what) + " is never closed"), 0;
+        if (end == std::string_view::npos)
+            return fail(i, std::string(what) + " is never closed"), 0;
         if (!span(i, end)) return 0;
         return end + close.size();
     };
@@ -222,7 +235,8 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             continue;
         }
         if (startsWith(text, i, "<!"))
-            return fail(i, "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
+            return fail(i,
+                        "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
         if (startsWith(text, i, "<?")) {
             if (!(i = skipTo(i + 2, "?>", "processing instruction"))) return false;
             continue;
@@ -262,7 +276,8 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
         if (closing) {
             --depth;
         } else if (!selfClosing && ++depth > maxDepth) {
-            return fail(tagStart, "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
+            return fail(tagStart,
+                        "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
         }
         i = complete ? k + 1 : k;
     }
@@ -272,16 +287,26 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
 const char* tinyxmlErrorText(tinyxml2::XMLError error) {
     using namespace tinyxml2;
     switch (error) {
-    case XML_ERROR_PARSING_ELEMENT: return "malformed element";
-    case XML_ERROR_PARSING_ATTRIBUTE: return "malformed attribute (values must be quoted)";
-    case XML_ERROR_PARSING_TEXT: return "malformed text";
-    case XML_ERROR_PARSING_CDATA: return "malformed CDATA section";
-    case XML_ERROR_PARSING_COMMENT: return "malformed comment";
-    case XML_ERROR_PARSING_DECLARATION: return "malformed declaration";
-    case XML_ERROR_PARSING_UNKNOWN: return "malformed markup";
-    case XML_ERROR_EMPTY_DOCUMENT: return "the file is empty";
-    case XML_ERROR_MISMATCHED_ELEMENT: return "closing tag does not match the open element";
-    default: return "the file is not well-formed XML";
+    case XML_ERROR_PARSING_ELEMENT:
+        return "malformed element";
+    case XML_ERROR_PARSING_ATTRIBUTE:
+        return "malformed attribute (values must be quoted)";
+    case XML_ERROR_PARSING_TEXT:
+        return "malformed text";
+    case XML_ERROR_PARSING_CDATA:
+        return "malformed CDATA section";
+    case XML_ERROR_PARSING_COMMENT:
+        return "malformed comment";
+    case XML_ERROR_PARSING_DECLARATION:
+        return "malformed declaration";
+    case XML_ERROR_PARSING_UNKNOWN:
+        return "malformed markup";
+    case XML_ERROR_EMPTY_DOCUMENT:
+        return "the file is empty";
+    case XML_ERROR_MISMATCHED_ELEMENT:
+        return "closing tag does not match the open element";
+    default:
+        return "the file is not well-formed XML";
     }
 }
 
@@ -316,7 +341,8 @@ public:
             while (at != std::string_view::npos) {
                 bool startOk = at == 0 || !isNameChar(text[at - 1]);
                 std::size_t after = at + name.size();
-                while (after < text.size() && (text[after] == ' ' || text[after] == '\t')) ++after;
+                while (after < text.size() && (text[after] == ' ' || text[after] == '\t'))
+                    ++after;
                 if (startOk && after < text.size() && text[after] == '=') return {l, int(at) + 1};
                 at = text.find(name, at + 1);
             }
@@ -326,7 +352,8 @@ public:
 
 private:
     static bool isNameChar(char c) {
-        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' || c == ':';
+        return std::isalnum(static_cast<unsigned char>(c)) || c == '_' || c == '-' || c == '.' ||
+               c == ':';
     }
     const LineIndex& m_lines;
     int m_lastLine = 0;
@@ -346,7 +373,8 @@ struct Converter {
         target.column = columns.element(target.line, target.name);
         if (depth > maxDepth) {
             diagnostics.error({path, target.line, target.column},
-                              "elements are nested deeper than " + std::to_string(maxDepth) + " levels");
+                              "elements are nested deeper than " + std::to_string(maxDepth) +
+                                  " levels");
             ok = false;
             return;
         }
@@ -356,7 +384,8 @@ struct Converter {
         }
         bool hasElements = false;
         std::string text;
-        for (const tinyxml2::XMLNode* node = source.FirstChild(); node && ok; node = node->NextSibling()) {
+        for (const tinyxml2::XMLNode* node = source.FirstChild(); node && ok;
+             node = node->NextSibling()) {
             if (const tinyxml2::XMLElement* e = node->ToElement()) {
                 hasElements = true;
                 convert(*e, target.children.emplace_back(), depth + 1);
@@ -368,8 +397,9 @@ struct Converter {
             } else if (const tinyxml2::XMLText* t = node->ToText()) {
                 text += t->Value();
             } else if (node->ToUnknown()) {
-                diagnostics.error({path, node->GetLineNum(), 1}, "unsupported markup `<!" +
-                                                                     std::string(node->Value()).substr(0, 20) + "`");
+                diagnostics.error({path, node->GetLineNum(), 1},
+                                  "unsupported markup `<!" +
+                                      std::string(node->Value()).substr(0, 20) + "`");
                 ok = false;
             }
         }
@@ -394,12 +424,13 @@ struct Converter {
 
 } // namespace
 
-std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path, Diagnostics& diagnostics,
-                                    const XmlLimits& limits) {
+std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path,
+                                    Diagnostics& diagnostics, const XmlLimits& limits) {
     if (text.size() > limits.maxBytes) {
-        diagnostics.error({path, 1, 1}, "the file is too large (" + std::to_string(text.size() / (1024 * 1024)) +
-                                            " MiB; the limit is " + std::to_string(limits.maxBytes / (1024 * 1024)) +
-                                            " MiB)");
+        diagnostics.error({path, 1, 1},
+                          "the file is too large (" + std::to_string(text.size() / (1024 * 1024)) +
+                              " MiB; the limit is " +
+                              std::to_string(limits.maxBytes / (1024 * 1024)) + " MiB)");
         return std::nullopt;
     }
     LineIndex lines(text);
@@ -421,7 +452,8 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
     for (const tinyxml2::XMLNode* node = decoded.FirstChild(); node; node = node->NextSibling()) {
         if (const tinyxml2::XMLElement* e = node->ToElement()) {
             if (rootElement) {
-                diagnostics.error({path, e->GetLineNum(), 1}, "a second root element <" + std::string(e->Name()) + ">");
+                diagnostics.error({path, e->GetLineNum(), 1},
+                                  "a second root element <" + std::string(e->Name()) + ">");
                 return std::nullopt;
             }
             rootElement = e;
@@ -433,7 +465,8 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
                 comment.line = c->GetLineNum();
             }
         } else if (node->ToUnknown()) {
-            diagnostics.error({path, node->GetLineNum(), 1}, "unsupported markup before the root element");
+            diagnostics.error({path, node->GetLineNum(), 1},
+                              "unsupported markup before the root element");
             return std::nullopt;
         } else if (const tinyxml2::XMLText* t = node->ToText()) {
             if (!Converter::core_trim(t->Value()).empty()) {
@@ -452,7 +485,8 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
     return document;
 }
 
-std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes, std::string* error) {
+std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes,
+                                        std::string* error) {
     std::error_code ec;
     if (std::filesystem::is_directory(path, ec)) {
         if (error) *error = "is a directory";
@@ -470,7 +504,8 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
         if (content.size() + n > maxBytes) {
             std::fclose(file);
             if (error)
-                *error = "the file is too large (the limit is " + std::to_string(maxBytes / (1024 * 1024)) + " MiB)";
+                *error = "the file is too large (the limit is " +
+                         std::to_string(maxBytes / (1024 * 1024)) + " MiB)";
             return std::nullopt;
         }
         content.append(buffer, n);
@@ -484,7 +519,8 @@ std::optional<std::string> readTextFile(const std::string& path, std::size_t max
     return content;
 }
 
-std::optional<XmlDocument> readXmlFile(const std::string& path, Diagnostics& diagnostics, const XmlLimits& limits) {
+std::optional<XmlDocument> readXmlFile(const std::string& path, Diagnostics& diagnostics,
+                                       const XmlLimits& limits) {
     std::string error;
     auto text = readTextFile(path, limits.maxBytes, &error);
     if (!text) {
@@ -501,23 +537,38 @@ namespace {
 void escapeInto(std::string& out, std::string_view text, bool attribute) {
     for (char c : text) {
         switch (c) {
-        case '&': out += "&amp;"; break;
-        case '<': out += "&lt;"; break;
-        case '>': out += "&gt;"; break;
+        case '&':
+            out += "&amp;";
+            break;
+        case '<':
+            out += "&lt;";
+            break;
+        case '>':
+            out += "&gt;";
+            break;
         case '"':
-            if (attribute) out += "&quot;";
-            else out += c;
+            if (attribute)
+                out += "&quot;";
+            else
+                out += c;
             break;
         case '\n':
-            if (attribute) out += "&#10;";
-            else out += c;
+            if (attribute)
+                out += "&#10;";
+            else
+                out += c;
             break;
         case '\t':
-            if (attribute) out += "&#9;";
-            else out += c;
+            if (attribute)
+                out += "&#9;";
+            else
+                out += c;
             break;
-        case '\r': out += "&#13;"; break;
-        default: out += c;
+        case '\r':
+            out += "&#13;";
+            break;
+        default:
+            out += c;
         }
     }
 }
@@ -545,7 +596,8 @@ void writeElement(std::string& out, const XmlElement& element, int depth) {
         return;
     }
     out += '\n';
-    for (const XmlElement& child : element.children) writeElement(out, child, depth + 1);
+    for (const XmlElement& child : element.children)
+        writeElement(out, child, depth + 1);
     out += indent + "</" + element.name + ">\n";
 }
 
@@ -553,7 +605,8 @@ void writeElement(std::string& out, const XmlElement& element, int depth) {
 
 std::string writeXml(const XmlDocument& document) {
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    for (const XmlElement& comment : document.prolog) writeElement(out, comment, 0);
+    for (const XmlElement& comment : document.prolog)
+        writeElement(out, comment, 0);
     writeElement(out, document.root, 0);
     return out;
 }
@@ -562,7 +615,8 @@ bool writeFileAtomically(const std::string& path, std::string_view content, std:
     namespace fs = std::filesystem;
     fs::path target(path);
     fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string temporary = (directory / ("." + target.filename().string() + ".kage-tmp-XXXXXX")).string();
+    std::string temporary =
+        (directory / ("." + target.filename().string() + ".kage-tmp-XXXXXX")).string();
     int fd = ::mkstemp(temporary.data());
     if (fd < 0) {
         if (error) *error = std::string("cannot create a temporary file: ") + std::strerror(errno);
@@ -583,8 +637,10 @@ bool writeFileAtomically(const std::string& path, std::string_view content, std:
         left -= std::size_t(written);
     }
     struct stat existing {};
-    if (::stat(path.c_str(), &existing) == 0) ::fchmod(fd, existing.st_mode & 07777);
-    else ::fchmod(fd, 0644);
+    if (::stat(path.c_str(), &existing) == 0)
+        ::fchmod(fd, existing.st_mode & 07777);
+    else
+        ::fchmod(fd, 0644);
     if (::fsync(fd) != 0 || ::close(fd) != 0) {
         if (error) *error = std::string("flush failed: ") + std::strerror(errno);
         ::unlink(temporary.c_str());

@@ -26,7 +26,9 @@ std::string firstError(std::string_view text) {
 
 TEST(Xml, ElementsAndAttributesKnowWhereTheyAre) {
     core::Diagnostics d;
-    auto doc = parse("<?xml version=\"1.0\"?>\n<scene name=\"A\">\n  <entity  name=\"B\"\n          template=\"T\"/>\n</scene>\n", d);
+    auto doc = parse("<?xml version=\"1.0\"?>\n<scene name=\"A\">\n  <entity  name=\"B\"\n         "
+                     " template=\"T\"/>\n</scene>\n",
+                     d);
     ASSERT_TRUE(doc) << d.toString();
     const io::XmlElement& entity = doc->root.children.at(0);
     EXPECT_EQ(entity.line, 3);
@@ -61,14 +63,18 @@ TEST(Xml, MessyInputBecomesCanonical) {
     core::Diagnostics d;
     auto doc = parse("<a\r\n   x='1'><b   y=\"2\"></b>\r\n\t<c>  t  </c></a>", d);
     ASSERT_TRUE(doc);
-    EXPECT_EQ(io::writeXml(*doc), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a x=\"1\">\n    <b y=\"2\"/>\n    <c>t</c>\n</a>\n");
+    EXPECT_EQ(io::writeXml(*doc), "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<a x=\"1\">\n    <b "
+                                  "y=\"2\"/>\n    <c>t</c>\n</a>\n");
 }
 
 TEST(Xml, HostileInputIsRefusedWithALocation) {
-    EXPECT_EQ(firstError("<a>\n<!DOCTYPE x [<!ENTITY e \"boom\">]>\n</a>").rfind("test.xml:2:1: error: DTD", 0), 0u);
+    EXPECT_EQ(firstError("<a>\n<!DOCTYPE x [<!ENTITY e \"boom\">]>\n</a>")
+                  .rfind("test.xml:2:1: error: DTD", 0),
+              0u);
     EXPECT_NE(firstError("<!DOCTYPE a><a/>").find("DTD declarations"), std::string::npos);
-    EXPECT_EQ(firstError("<a>\n  &lol;</a>"), "test.xml:2:3: error: unknown entity reference `&lol;` (only &amp; "
-                                                "&lt; &gt; &quot; &apos; and numeric references are allowed)");
+    EXPECT_EQ(firstError("<a>\n  &lol;</a>"),
+              "test.xml:2:3: error: unknown entity reference `&lol;` (only &amp; "
+              "&lt; &gt; &quot; &apos; and numeric references are allowed)");
     EXPECT_NE(firstError("<a>b\0</a>"s).find("NUL byte"), std::string::npos);
     EXPECT_NE(firstError("<a>\x01\x02</a>").find("control character U+0001"), std::string::npos);
     EXPECT_NE(firstError("<a>\xff\xfe</a>").find("not valid UTF-8"), std::string::npos);
@@ -77,18 +83,23 @@ TEST(Xml, HostileInputIsRefusedWithALocation) {
     EXPECT_NE(firstError("<a>").find("test.xml:1"), std::string::npos);
     EXPECT_NE(firstError("<a></b>").find("error"), std::string::npos);
     EXPECT_NE(firstError("<a/><b/>").find("second root"), std::string::npos);
-    EXPECT_NE(firstError("<a x=\"<!-- \xff -->\"/>").find("`<` is not allowed inside an attribute value"),
-              std::string::npos);
+    EXPECT_NE(
+        firstError("<a x=\"<!-- \xff -->\"/>").find("`<` is not allowed inside an attribute value"),
+        std::string::npos);
     EXPECT_NE(firstError("<a><!-- \xff --></a>").find("not valid UTF-8"), std::string::npos);
-    EXPECT_NE(firstError("<a>&#12;</a>").find("`&#12;` is not a character XML allows"), std::string::npos);
+    EXPECT_NE(firstError("<a>&#12;</a>").find("`&#12;` is not a character XML allows"),
+              std::string::npos);
     EXPECT_NE(firstError("<a>\x0c</a>").find("control character U+000C"), std::string::npos);
     core::Diagnostics fine;
-    EXPECT_TRUE(parse("<a x=\"&#x9;&#10;&#13;&#xE9;\">&#65;&#x1F600;</a>", fine)) << fine.toString();
+    EXPECT_TRUE(parse("<a x=\"&#x9;&#10;&#13;&#xE9;\">&#65;&#x1F600;</a>", fine))
+        << fine.toString();
     std::string deep;
-    for (int i = 0; i < 100000; ++i) deep += "<d>";
+    for (int i = 0; i < 100000; ++i)
+        deep += "<d>";
     EXPECT_NE(firstError(deep).find("nested deeper than 64"), std::string::npos);
     std::string unclosed;
-    for (int i = 0; i < 200000; ++i) unclosed += "<a x=\"";
+    for (int i = 0; i < 200000; ++i)
+        unclosed += "<a x=\"";
     EXPECT_FALSE(firstError(unclosed).empty());
 }
 
@@ -98,7 +109,8 @@ TEST(Xml, FilesOverTheLimitAreRefusedBeforeReading) {
         std::ofstream out(path, std::ios::binary);
         out << "<scene name=\"Huge\"><entities>";
         std::string entity = "<entity name=\"E\" template=\"Base/StaticMesh\"/>";
-        for (std::size_t written = 0; written < 50u * 1024u * 1024u; written += entity.size()) out << entity;
+        for (std::size_t written = 0; written < 50u * 1024u * 1024u; written += entity.size())
+            out << entity;
         out << "</entities></scene>";
     }
     core::Diagnostics d;
