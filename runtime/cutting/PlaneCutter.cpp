@@ -1,4 +1,5 @@
 #include "runtime/cutting/PlaneCutter.h"
+#include "runtime/geometry/DisjointSets.h"
 
 #include "runtime/cutting/CapTriangulator.h"
 
@@ -154,7 +155,7 @@ struct PlaneCutter::Scratch {
     std::vector<std::uint32_t> special;
     std::vector<SpecialInfo> specialInfo;
     std::vector<SubTriangle> subTriangles;
-    std::vector<std::uint32_t> parent;
+    geometry::DisjointSets sets; // pieces: points joined by triangles, cut points and caps
     std::vector<CutPoint> cutPoints;
     std::vector<Segment> segments;
     std::vector<std::uint32_t> rootPiece;
@@ -170,19 +171,6 @@ struct PlaneCutter::Scratch {
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
 
-    std::uint32_t find(std::uint32_t x) {
-        while (parent[x] != x) {
-            parent[x] = parent[parent[x]];
-            x = parent[x];
-        }
-        return x;
-    }
-    void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a == b) return;
-        if (a < b) parent[b] = a; else parent[a] = b;
-    }
 };
 
 PlaneCutter::PlaneCutter() : m_scratch(std::make_unique<Scratch>()) {}
@@ -363,8 +351,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
 
     // 2. Triangles wholly on one side with no corner on the plane take the fast path: their
     //    points join one component. The rest ("special") are resolved below.
-    s.parent.resize(pointCount);
-    std::iota(s.parent.begin(), s.parent.end(), 0u);
+    s.sets.reset(pointCount);
     s.triangleCode.resize(triangleCount);
     s.special.clear();
     enum : std::uint8_t { kBelow = 0, kAbove = 1, kSpecial = 2, kSkip = 3 };
@@ -377,12 +364,12 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         int c0 = s.side[p.x], c1 = s.side[p.y], c2 = s.side[p.z];
         if (c0 != 0 && c0 == c1 && c0 == c2) {
             s.triangleCode[t] = c0 > 0 ? kAbove : kBelow;
-            std::uint32_t rx = s.find(p.x), ry = s.find(p.y), rz = s.find(p.z);
+            std::uint32_t rx = s.sets.find(p.x), ry = s.sets.find(p.y), rz = s.sets.find(p.z);
             if (rx != ry || rx != rz) {
                 std::uint32_t r = std::min({rx, ry, rz}); // the smallest id roots: deterministic labels
-                s.parent[rx] = r;
-                s.parent[ry] = r;
-                s.parent[rz] = r;
+                s.sets.parent[rx] = r;
+                s.sets.parent[ry] = r;
+                s.sets.parent[rz] = r;
             }
         } else {
             s.triangleCode[t] = kSpecial;
@@ -465,7 +452,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             for (int k = 0; k < 3; ++k)
                 if (c[k] != 0) {
                     if (rep == kNone) rep = p[k];
-                    else s.unite(rep, p[k]);
+                    else s.sets.unite(rep, p[k]);
                 }
             if (rep == kNone) rep = static_cast<std::uint32_t>(pointCount) + planeNodes++;
             info.rep = rep;
@@ -508,7 +495,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             std::uint32_t y = cutPointOfEdge(p[cc], p[a], v[cc], v[a]);
             Corner cx = edgeCorner(x, p[a], v[a], v[b]);
             Corner cy = edgeCorner(y, p[a], v[a], v[cc]);
-            s.unite(p[b], p[cc]);
+            s.sets.unite(p[b], p[cc]);
             const CutSide lone = sideOf(c[a]), other = sideOf(c[b]);
             s.subTriangles.push_back({t, p[a], lone, {plainCorner(v[a]), cx, cy}});
             // Split the quad along its shorter diagonal (deterministic, better shaped).
@@ -527,8 +514,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             else s.segments.push_back({x, y, p[b], p[a], t});
         }
     }
-    s.parent.resize(pointCount + planeNodes);
-    for (std::uint32_t k = 0; k < planeNodes; ++k) s.parent[pointCount + k] = static_cast<std::uint32_t>(pointCount) + k;
+    s.sets.grow(pointCount + planeNodes);
 
     // Edges with both ends on the plane: they join their two triangles when both are on one
     // side, and are cut segments when the sides differ.
@@ -550,7 +536,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             if (j == kNone || s.specialInfo[j].split) continue;
             const SpecialInfo& otherInfo = s.specialInfo[j];
             if (otherInfo.side == info.side) {
-                if (t < other) s.unite(info.rep, otherInfo.rep);
+                if (t < other) s.sets.unite(info.rep, otherInfo.rep);
                 // Both faces on one side with a corner off the plane: if the solid also fills the
                 // other side at this edge (a concave edge touching the plane), the pieces on this
                 // side would meet along the edge only. Such a plane is moved (below).
@@ -723,8 +709,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     regionAbove[r] = seg.aboveRep;
                     regionSubmesh[r] = mesh.triangleSubmesh[seg.triangle];
                 } else {
-                    s.unite(regionBelow[r], seg.belowRep);
-                    s.unite(regionAbove[r], seg.aboveRep);
+                    s.sets.unite(regionBelow[r], seg.belowRep);
+                    s.sets.unite(regionAbove[r], seg.aboveRep);
                 }
             }
         }
@@ -741,10 +727,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
 
     // 6. Pieces: components in first-use order over the triangles.
     std::vector<PieceBuild> builds;
-    s.rootPiece.assign(s.parent.size(), kNone);
+    s.rootPiece.assign(s.sets.parent.size(), kNone);
     s.trianglePiece.resize(triangleCount);
     auto pieceOfNode = [&](std::uint32_t node, CutSide side) {
-        std::uint32_t r = s.find(node);
+        std::uint32_t r = s.sets.find(node);
         if (s.rootPiece[r] == kNone) {
             s.rootPiece[r] = static_cast<std::uint32_t>(builds.size());
             builds.emplace_back();
@@ -781,7 +767,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::uint32_t p = vertexPoint[i];
         s.vertexRemap[i] = kNone;
         if (s.side[p] == 0) continue;
-        std::uint32_t piece = s.rootPiece[s.find(p)];
+        std::uint32_t piece = s.rootPiece[s.sets.find(p)];
         if (piece == kNone) continue;
         PieceBuild& b = builds[piece];
         s.vertexRemap[i] = static_cast<std::uint32_t>(b.sourceVertices.size());
@@ -872,7 +858,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             const std::uint32_t r = s.cap.triangleRegion[f];
             const std::uint32_t cuts[3] = {s.capPointCut[tri.x], s.capPointCut[tri.y], s.capPointCut[tri.z]};
             for (CutSide side : {CutSide::Below, CutSide::Above}) {
-                std::uint32_t piece = s.rootPiece[s.find(side == CutSide::Below ? regionBelow[r] : regionAbove[r])];
+                std::uint32_t piece = s.rootPiece[s.sets.find(side == CutSide::Below ? regionBelow[r] : regionAbove[r])];
                 if (piece == kNone) continue;
                 std::uint32_t corner[3];
                 for (int k = 0; k < 3; ++k) {
@@ -907,7 +893,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     for (const Segment& g : s.segments)
         if (!g.alive || !capOk) {
             for (std::uint32_t rep : {g.belowRep, g.aboveRep}) {
-                std::uint32_t piece = s.rootPiece[s.find(rep)];
+                std::uint32_t piece = s.rootPiece[s.sets.find(rep)];
                 if (piece != kNone) builds[piece].open = true;
             }
         }

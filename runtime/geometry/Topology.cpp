@@ -1,5 +1,7 @@
 #include "runtime/geometry/Topology.h"
 
+#include "runtime/geometry/DisjointSets.h"
+
 #include "runtime/geometry/Mesh.h"
 
 #include <algorithm>
@@ -11,28 +13,6 @@ namespace kage::geometry {
 namespace {
 
 constexpr std::uint32_t kNone = Topology::kNone;
-
-/** Union-find with path halving; ids are dense. */
-struct DisjointSets {
-    std::vector<std::uint32_t> parent;
-    explicit DisjointSets(std::size_t n) : parent(n) {
-        for (std::size_t i = 0; i < n; ++i) parent[i] = static_cast<std::uint32_t>(i);
-    }
-    std::uint32_t find(std::uint32_t x) {
-        while (parent[x] != x) {
-            parent[x] = parent[parent[x]];
-            x = parent[x];
-        }
-        return x;
-    }
-    void unite(std::uint32_t a, std::uint32_t b) {
-        a = find(a);
-        b = find(b);
-        if (a == b) return;
-        // The smaller id wins so roots are stable and labelling is deterministic.
-        if (a < b) parent[b] = a; else parent[a] = b;
-    }
-};
 
 struct PositionBits {
     std::uint32_t x, y, z;
