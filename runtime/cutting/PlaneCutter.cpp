@@ -63,12 +63,15 @@ private:
         bool used = false;
     };
     static std::size_t hash(const Key& k) {
-        std::uint64_t h = (std::uint64_t(k.a) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(k.b) * 0xC2B2AE3D27D4EB4Full) ^
-                          (std::uint64_t(k.c) * 0x165667B19E3779F9ull) ^ (std::uint64_t(k.d) * 0x27D4EB2F165667C5ull);
+        std::uint64_t h = (std::uint64_t(k.a) * 0x9E3779B97F4A7C15ull) ^
+                          (std::uint64_t(k.b) * 0xC2B2AE3D27D4EB4Full) ^
+                          (std::uint64_t(k.c) * 0x165667B19E3779F9ull) ^
+                          (std::uint64_t(k.d) * 0x27D4EB2F165667C5ull);
         return static_cast<std::size_t>(h ^ (h >> 31));
     }
     void grow() {
-        std::vector<Slot> old(m_slots.begin(), m_slots.begin() + static_cast<std::ptrdiff_t>(m_mask + 1));
+        std::vector<Slot> old(m_slots.begin(),
+                              m_slots.begin() + static_cast<std::ptrdiff_t>(m_mask + 1));
         std::size_t capacity = (m_mask + 1) * 2;
         m_slots.assign(capacity, Slot{});
         m_mask = capacity - 1;
@@ -107,19 +110,19 @@ struct SubTriangle {
 /** A point of the cut: an on-plane point or the crossing of an edge, identified by topology. */
 struct CutPoint {
     std::uint32_t pointA = kNone, pointB = kNone; // pointB == kNone: on-plane point pointA
-    double t = 0;                                  // along pointA -> pointB
+    double t = 0;                                 // along pointA -> pointB
     glm::vec3 position{0.0f};
-    std::uint32_t vertexA = 0, vertexB = 0;        // a render vertex pair for the cap's other attributes
+    std::uint32_t vertexA = 0, vertexB = 0; // a render vertex pair for the cap's other attributes
     float vertexT = 0;
     glm::dvec2 plane2d{0.0};
-    std::uint32_t capIndex = kNone;                // index among the points given to the CDT
+    std::uint32_t capIndex = kNone; // index among the points given to the CDT
 };
 
 /** A piece of the cut curve, directed as the cap of the piece below runs along it. */
 struct Segment {
     std::uint32_t from = 0, to = 0; // cut points
     std::uint32_t belowRep = 0, aboveRep = 0;
-    std::uint32_t triangle = 0;     // the input triangle below it (its submesh colours the cap)
+    std::uint32_t triangle = 0; // the input triangle below it (its submesh colours the cap)
     bool alive = true;
 };
 
@@ -170,7 +173,6 @@ struct PlaneCutter::Scratch {
     FlatMap specialOf, cutPointOf, segmentOf, extraOf;
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
-
 };
 
 PlaneCutter::PlaneCutter() : m_scratch(std::make_unique<Scratch>()) {}
@@ -178,7 +180,8 @@ PlaneCutter::~PlaneCutter() = default;
 PlaneCutter::PlaneCutter(PlaneCutter&&) noexcept = default;
 PlaneCutter& PlaneCutter::operator=(PlaneCutter&&) noexcept = default;
 
-CutPlane CutPlane::fromWorld(const glm::dvec3& worldPoint, const glm::dvec3& worldNormal, const glm::dmat4& objectToWorld) {
+CutPlane CutPlane::fromWorld(const glm::dvec3& worldPoint, const glm::dvec3& worldNormal,
+                             const glm::dmat4& objectToWorld) {
     // x_world = M x + t. n . x_world = d  <=>  (M^T n) . x = d - n . t: the normal maps by the
     // transpose of the linear part, the point by the inverse transform.
     glm::dmat3 linear(objectToWorld);
@@ -220,7 +223,8 @@ double windingNumber(const Mesh& mesh, const glm::dvec3& point) {
         glm::dvec3 c = glm::dvec3(mesh.positions[i2]) - point;
         double la = glm::length(a), lb = glm::length(b), lc = glm::length(c);
         double numerator = glm::dot(a, glm::cross(b, c));
-        double denominator = la * lb * lc + glm::dot(a, b) * lc + glm::dot(b, c) * la + glm::dot(c, a) * lb;
+        double denominator =
+            la * lb * lc + glm::dot(a, b) * lc + glm::dot(b, c) * la + glm::dot(c, a) * lb;
         if (numerator == 0 && denominator == 0) continue;
         total += 2.0 * std::atan2(numerator, denominator);
     }
@@ -229,11 +233,13 @@ double windingNumber(const Mesh& mesh, const glm::dvec3& point) {
 
 namespace {
 
-/** A right-handed frame of the plane: u x v = n, so counter-clockwise about n is counter-clockwise in (u, v). */
+/** A right-handed frame of the plane: u x v = n, so counter-clockwise about n is counter-clockwise
+ * in (u, v). */
 void planeFrame(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& v) {
-    glm::dvec3 a = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z) ? glm::dvec3(1, 0, 0)
-                   : std::abs(n.y) <= std::abs(n.z)                                  ? glm::dvec3(0, 1, 0)
-                                                                                     : glm::dvec3(0, 0, 1);
+    glm::dvec3 a = std::abs(n.x) <= std::abs(n.y) && std::abs(n.x) <= std::abs(n.z)
+                       ? glm::dvec3(1, 0, 0)
+                   : std::abs(n.y) <= std::abs(n.z) ? glm::dvec3(0, 1, 0)
+                                                    : glm::dvec3(0, 0, 1);
     u = glm::normalize(glm::cross(a, n));
     v = glm::cross(n, u);
 }
@@ -256,12 +262,13 @@ CutResult PlaneCutter::cut(const Mesh& mesh, const CutPlane& plane, const CutOpt
     return cut(mesh, mesh.topology(), plane, options);
 }
 
-CutResult PlaneCutter::cut(const Mesh& mesh, const Topology& topology, const CutPlane& plane, const CutOptions& options) {
+CutResult PlaneCutter::cut(const Mesh& mesh, const Topology& topology, const CutPlane& plane,
+                           const CutOptions& options) {
     return cutAttempt(mesh, topology, plane, options, 0);
 }
 
-CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, const CutPlane& plane, const CutOptions& options,
-                                  int attempt) {
+CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, const CutPlane& plane,
+                                  const CutOptions& options, int attempt) {
     Scratch& s = *m_scratch;
     CutResult result;
     auto fail = [&result](std::string message) {
@@ -275,16 +282,24 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     const std::size_t triangleCount = mesh.triangleCount();
     if (triangleCount == 0) return fail("the mesh has no triangles");
     if (mesh.indices.size() % 3 != 0) return fail("index count is not a multiple of 3");
-    for (std::size_t size : {mesh.normals.size(), mesh.tangents.size(), mesh.uv0.size(), mesh.uv1.size(),
-                             mesh.colors.size(), mesh.skinWeights.size(), mesh.skinJoints.size()})
-        if (size != 0 && size != vertexCount) return fail("a vertex attribute array does not match the vertex count");
-    if (mesh.triangleSubmesh.size() != triangleCount) return fail("triangleSubmesh does not match the triangle count");
+    for (std::size_t size :
+         {mesh.normals.size(), mesh.tangents.size(), mesh.uv0.size(), mesh.uv1.size(),
+          mesh.colors.size(), mesh.skinWeights.size(), mesh.skinJoints.size()})
+        if (size != 0 && size != vertexCount)
+            return fail("a vertex attribute array does not match the vertex count");
+    if (mesh.triangleSubmesh.size() != triangleCount)
+        return fail("triangleSubmesh does not match the triangle count");
     {
         std::uint32_t maxIndex = 0, maxSubmesh = 0;
-        for (std::uint32_t i : mesh.indices) maxIndex = std::max(maxIndex, i);
-        for (std::uint32_t i : mesh.triangleSubmesh) maxSubmesh = std::max(maxSubmesh, i);
-        if (maxIndex >= vertexCount) return fail("a triangle refers to vertex " + std::to_string(maxIndex) + " of " + std::to_string(vertexCount));
-        if (maxSubmesh >= mesh.submeshes.size()) return fail("a triangle refers to a missing submesh");
+        for (std::uint32_t i : mesh.indices)
+            maxIndex = std::max(maxIndex, i);
+        for (std::uint32_t i : mesh.triangleSubmesh)
+            maxSubmesh = std::max(maxSubmesh, i);
+        if (maxIndex >= vertexCount)
+            return fail("a triangle refers to vertex " + std::to_string(maxIndex) + " of " +
+                        std::to_string(vertexCount));
+        if (maxSubmesh >= mesh.submeshes.size())
+            return fail("a triangle refers to a missing submesh");
     }
     if (topology.triangleCount() != triangleCount || topology.vertexPoint().size() != vertexCount)
         return fail("the topology was built for another mesh");
@@ -292,12 +307,14 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::uint32_t e = topology.nonManifoldEdges().front();
         auto tris = topology.edgeTriangles(e);
         std::string list;
-        for (std::size_t i = 0; i < tris.size() && i < 4; ++i) list += (i ? ", " : "") + std::to_string(tris[i]);
+        for (std::size_t i = 0; i < tris.size() && i < 4; ++i)
+            list += (i ? ", " : "") + std::to_string(tris[i]);
         if (tris.size() > 4) list += ", ...";
-        return fail("non-manifold edge " + formatPoint(topology.pointPosition(topology.edge(e).a)) + " - " +
-                    formatPoint(topology.pointPosition(topology.edge(e).b)) + " is shared by " +
-                    std::to_string(tris.size()) + " triangles (" + list + "); " +
-                    std::to_string(topology.nonManifoldEdges().size()) + " non-manifold edge(s) in all");
+        return fail("non-manifold edge " + formatPoint(topology.pointPosition(topology.edge(e).a)) +
+                    " - " + formatPoint(topology.pointPosition(topology.edge(e).b)) +
+                    " is shared by " + std::to_string(tris.size()) + " triangles (" + list + "); " +
+                    std::to_string(topology.nonManifoldEdges().size()) +
+                    " non-manifold edge(s) in all");
     }
     double normalLength = glm::length(plane.normal);
     if (!(normalLength > 0) || !std::isfinite(normalLength) || !std::isfinite(plane.point.x) ||
@@ -321,7 +338,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         maxAbs = a > maxAbs ? a : maxAbs;
         if (!std::isfinite(d)) return fail("vertex position " + formatPoint(q) + " is not finite");
     }
-    const double tolerance = options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : double(maxAbs) * 0x1p-20;
+    const double tolerance =
+        options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : double(maxAbs) * 0x1p-20;
     std::size_t above = 0, below = 0, on = 0;
     for (std::size_t p = 0; p < pointCount; ++p) {
         double d = s.distance[p];
@@ -366,7 +384,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             s.triangleCode[t] = c0 > 0 ? kAbove : kBelow;
             std::uint32_t rx = s.sets.find(p.x), ry = s.sets.find(p.y), rz = s.sets.find(p.z);
             if (rx != ry || rx != rz) {
-                std::uint32_t r = std::min({rx, ry, rz}); // the smallest id roots: deterministic labels
+                std::uint32_t r =
+                    std::min({rx, ry, rz}); // the smallest id roots: deterministic labels
                 s.sets.parent[rx] = r;
                 s.sets.parent[ry] = r;
                 s.sets.parent[rz] = r;
@@ -384,11 +403,14 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.segments.clear();
     s.specialOf.reset(s.special.size());
     s.cutPointOf.reset(s.special.size());
-    std::uint32_t planeNodes = 0; // union-find nodes of triangles lying in the plane (after the points)
-    for (std::size_t i = 0; i < s.special.size(); ++i) s.specialOf.insert({s.special[i]}, static_cast<std::uint32_t>(i));
+    std::uint32_t planeNodes =
+        0; // union-find nodes of triangles lying in the plane (after the points)
+    for (std::size_t i = 0; i < s.special.size(); ++i)
+        s.specialOf.insert({s.special[i]}, static_cast<std::uint32_t>(i));
 
     auto cutPointOfPoint = [&](std::uint32_t point, std::uint32_t vertex) {
-        auto [id, inserted] = s.cutPointOf.insert({point, kNone}, static_cast<std::uint32_t>(s.cutPoints.size()));
+        auto [id, inserted] =
+            s.cutPointOf.insert({point, kNone}, static_cast<std::uint32_t>(s.cutPoints.size()));
         if (inserted) {
             CutPoint c;
             c.pointA = point;
@@ -400,12 +422,14 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     };
     // The crossing of the edge between points p and q; positions depend only on the points (in
     // id order), so both triangles of the edge get bit-identical positions.
-    auto cutPointOfEdge = [&](std::uint32_t p, std::uint32_t q, std::uint32_t vp, std::uint32_t vq) {
+    auto cutPointOfEdge = [&](std::uint32_t p, std::uint32_t q, std::uint32_t vp,
+                              std::uint32_t vq) {
         if (p > q) {
             std::swap(p, q);
             std::swap(vp, vq);
         }
-        auto [id, inserted] = s.cutPointOf.insert({p, q}, static_cast<std::uint32_t>(s.cutPoints.size()));
+        auto [id, inserted] =
+            s.cutPointOf.insert({p, q}, static_cast<std::uint32_t>(s.cutPoints.size()));
         if (inserted) {
             CutPoint c;
             c.pointA = p;
@@ -441,18 +465,24 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         info.firstSub = static_cast<std::uint32_t>(s.subTriangles.size());
 
         if (!(hasAbove && hasBelow)) {
-            // Not crossing: one side, decided by the strict corners, or by the normal for a face in the plane.
-            if (hasAbove) info.side = CutSide::Above;
-            else if (hasBelow) info.side = CutSide::Below;
+            // Not crossing: one side, decided by the strict corners, or by the normal for a face in
+            // the plane.
+            if (hasAbove)
+                info.side = CutSide::Above;
+            else if (hasBelow)
+                info.side = CutSide::Below;
             else {
-                glm::dvec3 fn = normalOf(mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]]);
+                glm::dvec3 fn =
+                    normalOf(mesh.positions[v[0]], mesh.positions[v[1]], mesh.positions[v[2]]);
                 info.side = glm::dot(fn, n) < 0 ? CutSide::Above : CutSide::Below;
             }
             std::uint32_t rep = kNone;
             for (int k = 0; k < 3; ++k)
                 if (c[k] != 0) {
-                    if (rep == kNone) rep = p[k];
-                    else s.sets.unite(rep, p[k]);
+                    if (rep == kNone)
+                        rep = p[k];
+                    else
+                        s.sets.unite(rep, p[k]);
                 }
             if (rep == kNone) rep = static_cast<std::uint32_t>(pointCount) + planeNodes++;
             info.rep = rep;
@@ -460,7 +490,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             sub.triangle = t;
             sub.rep = rep;
             sub.side = info.side;
-            for (int k = 0; k < 3; ++k) sub.corners[k] = plainCorner(v[k]);
+            for (int k = 0; k < 3; ++k)
+                sub.corners[k] = plainCorner(v[k]);
             s.subTriangles.push_back(sub);
             info.subCount = 1;
             continue;
@@ -482,9 +513,12 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             s.subTriangles.push_back(s1);
             s.subTriangles.push_back(s2);
             info.subCount = 2;
-            // The cap runs against the piece below: (A, B, X) below runs X -> A, (A, X, C) below runs A -> X.
-            if (c[b] < 0) s.segments.push_back({aCut, x, p[b], p[cc], t});
-            else s.segments.push_back({x, aCut, p[cc], p[b], t});
+            // The cap runs against the piece below: (A, B, X) below runs X -> A, (A, X, C) below
+            // runs A -> X.
+            if (c[b] < 0)
+                s.segments.push_back({aCut, x, p[b], p[cc], t});
+            else
+                s.segments.push_back({x, aCut, p[cc], p[b], t});
         } else {
             // A alone on its side; X on AB, Y on CA; the quad X B C Y on the other side.
             int a = 0;
@@ -502,16 +536,20 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             glm::dvec3 px(s.cutPoints[x].position), py(s.cutPoints[y].position);
             glm::dvec3 pb(topology.pointPosition(p[b])), pc(topology.pointPosition(p[cc]));
             if (glm::dot(px - pc, px - pc) <= glm::dot(pb - py, pb - py)) {
-                s.subTriangles.push_back({t, p[b], other, {cx, plainCorner(v[b]), plainCorner(v[cc])}});
+                s.subTriangles.push_back(
+                    {t, p[b], other, {cx, plainCorner(v[b]), plainCorner(v[cc])}});
                 s.subTriangles.push_back({t, p[b], other, {cx, plainCorner(v[cc]), cy}});
             } else {
                 s.subTriangles.push_back({t, p[b], other, {cx, plainCorner(v[b]), cy}});
-                s.subTriangles.push_back({t, p[b], other, {cy, plainCorner(v[b]), plainCorner(v[cc])}});
+                s.subTriangles.push_back(
+                    {t, p[b], other, {cy, plainCorner(v[b]), plainCorner(v[cc])}});
             }
             info.subCount = 3;
             // (A, X, Y) runs X -> Y, the quad Y -> X; the cap runs against the one below.
-            if (c[a] < 0) s.segments.push_back({y, x, p[a], p[b], t});
-            else s.segments.push_back({x, y, p[b], p[a], t});
+            if (c[a] < 0)
+                s.segments.push_back({y, x, p[a], p[b], t});
+            else
+                s.segments.push_back({x, y, p[b], p[a], t});
         }
     }
     s.sets.grow(pointCount + planeNodes);
@@ -543,16 +581,19 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 if (t < other && info.rep < pointCount && otherInfo.rep < pointCount) {
                     const glm::uvec3 po = topology.trianglePoints(other);
                     const std::uint32_t c1 = p[(k + 2) % 3];
-                    const std::uint32_t c2 = po.x != p0 && po.x != p1 ? po.x : (po.y != p0 && po.y != p1 ? po.y : po.z);
+                    const std::uint32_t c2 =
+                        po.x != p0 && po.x != p1 ? po.x : (po.y != p0 && po.y != p1 ? po.y : po.z);
                     const glm::dvec3 e0(topology.pointPosition(p0));
                     const glm::dvec3 n1 = glm::cross(glm::dvec3(topology.pointPosition(p1)) - e0,
                                                      glm::dvec3(topology.pointPosition(c1)) - e0);
                     const glm::dvec3 q0(topology.pointPosition(po.x));
                     const glm::dvec3 n2 = glm::cross(glm::dvec3(topology.pointPosition(po.y)) - q0,
                                                      glm::dvec3(topology.pointPosition(po.z)) - q0);
-                    const bool convex = glm::dot(n1, glm::dvec3(topology.pointPosition(c2)) - e0) < 0;
+                    const bool convex =
+                        glm::dot(n1, glm::dvec3(topology.pointPosition(c2)) - e0) < 0;
                     const glm::dvec3 across = info.side == CutSide::Above ? -n : n;
-                    const bool behind1 = glm::dot(n1, across) < 0, behind2 = glm::dot(n2, across) < 0;
+                    const bool behind1 = glm::dot(n1, across) < 0,
+                               behind2 = glm::dot(n2, across) < 0;
                     if (convex ? (behind1 && behind2) : (behind1 || behind2)) touchingEdge = true;
                 }
             } else if (info.side == CutSide::Below) {
@@ -564,13 +605,15 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     }
 
     if (touchingEdge && attempt < 4) {
-        const double step = std::max({tolerance, double(maxAbs) * 0x1p-20, 1e-30}) * (2.5 + 3.0 * attempt);
+        const double step =
+            std::max({tolerance, double(maxAbs) * 0x1p-20, 1e-30}) * (2.5 + 3.0 * attempt);
         CutPlane moved = plane;
         moved.point += n * step;
         CutResult again = cutAttempt(mesh, topology, moved, options, attempt + 1);
         if (attempt == 0 && again.ok) {
             std::ostringstream note;
-            note << "the plane touched a concave edge and was moved along its normal by " << step * (attempt + 1) << " or more";
+            note << "the plane touched a concave edge and was moved along its normal by "
+                 << step * (attempt + 1) << " or more";
             again.notes.push_back(note.str());
         }
         return again;
@@ -592,7 +635,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             ++s.outOffset[g.from + 1];
             ++s.outOffset[g.to + 1];
         }
-        for (std::size_t i = 0; i < cutCount; ++i) s.outOffset[i + 1] += s.outOffset[i];
+        for (std::size_t i = 0; i < cutCount; ++i)
+            s.outOffset[i + 1] += s.outOffset[i];
         s.outSegments.resize(s.outOffset[cutCount]);
         std::vector<std::uint32_t>& fill = s.stack;
         fill.assign(s.outOffset.begin(), s.outOffset.end() - 1);
@@ -621,7 +665,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         result.openChains = (chainEnds + 1) / 2;
     }
 
-    for (std::uint32_t c = 0; c < cutCount; ++c) result.pinchPoints += s.degree[c] > 2;
+    for (std::uint32_t c = 0; c < cutCount; ++c)
+        result.pinchPoints += s.degree[c] > 2;
 
     // 2D frame of the plane, positions of the cut points in it.
     glm::dvec3 u, v;
@@ -682,8 +727,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.triangulator.triangulate(s.capPoints, s.capSegments, s.cap);
     bool capOk = s.cap.ok;
     if (!capOk) result.notes.push_back("the cut surface was not capped: " + s.cap.problem);
-    std::vector<std::uint32_t> regionBelow(s.cap.regionCount, kNone), regionAbove(s.cap.regionCount, kNone),
-        regionSubmesh(s.cap.regionCount, 0);
+    std::vector<std::uint32_t> regionBelow(s.cap.regionCount, kNone),
+        regionAbove(s.cap.regionCount, kNone), regionSubmesh(s.cap.regionCount, 0);
     if (capOk) {
         // Join the components that one cap region closes (the shells of a hollow box).
         s.segmentOf.reset(s.capSegments.size());
@@ -717,7 +762,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         for (std::uint32_t r = 0; r < s.cap.regionCount; ++r)
             if (regionBelow[r] == kNone) {
                 capOk = false;
-                result.notes.push_back("a cap region has no boundary segment; the cut surface was not capped");
+                result.notes.push_back(
+                    "a cap region has no boundary segment; the cut surface was not capped");
             }
     }
     if (result.openChains) {
@@ -745,7 +791,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             std::uint8_t code = s.triangleCode[t];
             if (code == kSkip) continue;
             if (code != kSpecial) {
-                std::uint32_t piece = pieceOfNode(topology.trianglePoints(t).x, code == kAbove ? CutSide::Above : CutSide::Below);
+                std::uint32_t piece = pieceOfNode(topology.trianglePoints(t).x,
+                                                  code == kAbove ? CutSide::Above : CutSide::Below);
                 s.trianglePiece[t] = piece;
                 ++builds[piece].triangleCount;
             } else {
@@ -760,7 +807,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     }
 
     // Input vertices off the plane belong to exactly one piece: remap them in input order.
-    for (PieceBuild& b : builds) b.sourceVertices.reserve(vertexCount * b.triangleCount / triangleCount * 9 / 8 + 64);
+    for (PieceBuild& b : builds)
+        b.sourceVertices.reserve(vertexCount * b.triangleCount / triangleCount * 9 / 8 + 64);
     s.vertexRemap.resize(vertexCount);
     const auto& vertexPoint = topology.vertexPoint();
     for (std::size_t i = 0; i < vertexCount; ++i) {
@@ -784,7 +832,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     enum : std::uint32_t { kExtraCopy = 0x40000000u, kExtraCap = 0x80000000u };
     auto extraVertex = [&](std::uint32_t piece, const VertexRecipe& recipe, FlatMap::Key key) {
         PieceBuild& b = builds[piece];
-        std::uint32_t index = static_cast<std::uint32_t>(b.sourceVertices.size() + b.extraVertices.size());
+        std::uint32_t index =
+            static_cast<std::uint32_t>(b.sourceVertices.size() + b.extraVertices.size());
         auto [value, inserted] = s.extraOf.insert(key, index);
         if (inserted) b.extraVertices.push_back(recipe);
         return value;
@@ -797,7 +846,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                                {kExtraCopy | piece, corner.a, 0, 0});
         }
         const CutPoint& c = s.cutPoints[corner.cutPoint];
-        return extraVertex(piece, {VertexRecipe::Interpolate, corner.a, corner.b, static_cast<float>(c.t), corner.cutPoint},
+        return extraVertex(piece,
+                           {VertexRecipe::Interpolate, corner.a, corner.b, static_cast<float>(c.t),
+                            corner.cutPoint},
                            {piece, corner.cutPoint, corner.a, corner.b});
     };
 
@@ -834,7 +885,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     }
 
     // Cap UVs: the whole cut surface scaled uniformly into the UV region, lower-left aligned.
-    glm::dvec2 capMin(std::numeric_limits<double>::infinity()), capMax(-std::numeric_limits<double>::infinity());
+    glm::dvec2 capMin(std::numeric_limits<double>::infinity()),
+        capMax(-std::numeric_limits<double>::infinity());
     for (const glm::dvec2& q : s.capPoints) {
         capMin = glm::min(capMin, q);
         capMax = glm::max(capMax, q);
@@ -844,8 +896,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     const glm::dvec2 capSize = capMax - capMin;
     double uvScale = 0;
     if (capSize.x > 0 || capSize.y > 0)
-        uvScale = std::min(capSize.x > 0 ? regionSize.x / capSize.x : std::numeric_limits<double>::infinity(),
-                           capSize.y > 0 ? regionSize.y / capSize.y : std::numeric_limits<double>::infinity());
+        uvScale = std::min(
+            capSize.x > 0 ? regionSize.x / capSize.x : std::numeric_limits<double>::infinity(),
+            capSize.y > 0 ? regionSize.y / capSize.y : std::numeric_limits<double>::infinity());
     auto capUv = [&](const CutPoint& c) {
         glm::dvec2 q = regionMin + (c.plane2d - capMin) * uvScale;
         return glm::vec2(glm::clamp(q, regionMin, regionMax));
@@ -856,15 +909,18 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         for (std::size_t f = 0; f < s.cap.triangles.size(); ++f) {
             const glm::uvec3 tri = s.cap.triangles[f];
             const std::uint32_t r = s.cap.triangleRegion[f];
-            const std::uint32_t cuts[3] = {s.capPointCut[tri.x], s.capPointCut[tri.y], s.capPointCut[tri.z]};
+            const std::uint32_t cuts[3] = {s.capPointCut[tri.x], s.capPointCut[tri.y],
+                                           s.capPointCut[tri.z]};
             for (CutSide side : {CutSide::Below, CutSide::Above}) {
-                std::uint32_t piece = s.rootPiece[s.sets.find(side == CutSide::Below ? regionBelow[r] : regionAbove[r])];
+                std::uint32_t piece = s.rootPiece[s.sets.find(
+                    side == CutSide::Below ? regionBelow[r] : regionAbove[r])];
                 if (piece == kNone) continue;
                 std::uint32_t corner[3];
                 for (int k = 0; k < 3; ++k) {
                     const CutPoint& c = s.cutPoints[cuts[k]];
-                    corner[k] = extraVertex(piece, {VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cuts[k]},
-                                            {kExtraCap | piece, cuts[k], 0, 0});
+                    corner[k] = extraVertex(
+                        piece, {VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cuts[k]},
+                        {kExtraCap | piece, cuts[k], 0, 0});
                 }
                 PieceBuild& b = builds[piece];
                 const bool below = side == CutSide::Below;
@@ -887,7 +943,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     continue;
                 }
                 const SpecialInfo& info = s.specialInfo[s.specialOf.find({t})];
-                for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) builds[subPiece[k]].open = true;
+                for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k)
+                    builds[subPiece[k]].open = true;
             }
     }
     for (const Segment& g : s.segments)
@@ -916,8 +973,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             auto* out = dst.data();
             const auto* in = src.data();
             const std::uint32_t* from = b.sourceVertices.data();
-            for (std::size_t i = 0; i < base; ++i) out[i] = in[from[i]];
-            for (std::size_t i = 0; i < b.extraVertices.size(); ++i) out[base + i] = make(b.extraVertices[i], src);
+            for (std::size_t i = 0; i < base; ++i)
+                out[i] = in[from[i]];
+            for (std::size_t i = 0; i < b.extraVertices.size(); ++i)
+                out[base + i] = make(b.extraVertices[i], src);
         };
         gather(out.positions, mesh.positions, [&](const VertexRecipe& r, const auto& src) {
             return r.kind == VertexRecipe::Copy ? src[r.a] : s.cutPoints[r.cutPoint].position;
@@ -932,7 +991,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         gather(out.tangents, mesh.tangents, [&](const VertexRecipe& r, const auto& src) {
             if (r.kind == VertexRecipe::Copy) return src[r.a];
             // Caps: tangent along +u of the cap UVs; bitangent cross(normal, tangent) * w along +v.
-            if (r.kind == VertexRecipe::Cap) return below ? capTangent : glm::vec4(glm::vec3(u), -1.0f);
+            if (r.kind == VertexRecipe::Cap)
+                return below ? capTangent : glm::vec4(glm::vec3(u), -1.0f);
             glm::vec3 m = glm::mix(glm::vec3(src[r.a]), glm::vec3(src[r.b]), r.t);
             float l = glm::length(m);
             const glm::vec4& near = r.t < 0.5f ? src[r.a] : src[r.b];
@@ -961,10 +1021,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         out.triangleSubmesh = std::move(b.triangleSubmesh);
         out.submeshes = mesh.submeshes;
 
-        glm::vec3 lo(std::numeric_limits<float>::infinity()), hi(-std::numeric_limits<float>::infinity());
+        glm::vec3 lo(std::numeric_limits<float>::infinity()),
+            hi(-std::numeric_limits<float>::infinity());
         for (const glm::vec3& q : out.positions) {
-            lo.x = q.x < lo.x ? q.x : lo.x, lo.y = q.y < lo.y ? q.y : lo.y, lo.z = q.z < lo.z ? q.z : lo.z;
-            hi.x = q.x > hi.x ? q.x : hi.x, hi.y = q.y > hi.y ? q.y : hi.y, hi.z = q.z > hi.z ? q.z : hi.z;
+            lo.x = q.x < lo.x ? q.x : lo.x, lo.y = q.y < lo.y ? q.y : lo.y,
+            lo.z = q.z < lo.z ? q.z : lo.z;
+            hi.x = q.x > hi.x ? q.x : hi.x, hi.y = q.y > hi.y ? q.y : hi.y,
+            hi.z = q.z > hi.z ? q.z : hi.z;
         }
         piece.bounds = {lo, hi};
         piece.closed = !b.open;
@@ -976,14 +1039,16 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             glm::dvec3 centre(0.0);
             const std::size_t first = out.triangleCount() - b.capTriangles;
             for (std::size_t t = first; t < out.triangleCount(); ++t) {
-                glm::dvec3 a(out.positions[out.indices[3 * t]]), bb(out.positions[out.indices[3 * t + 1]]),
+                glm::dvec3 a(out.positions[out.indices[3 * t]]),
+                    bb(out.positions[out.indices[3 * t + 1]]),
                     c(out.positions[out.indices[3 * t + 2]]);
                 double ar = 0.5 * glm::length(glm::cross(bb - a, c - a));
                 area += ar;
                 centre += ar * (a + bb + c) / 3.0;
             }
             piece.capArea = area;
-            piece.capCenter = area > 0 ? centre / area : glm::dvec3(out.positions[out.indices[3 * first]]);
+            piece.capCenter =
+                area > 0 ? centre / area : glm::dvec3(out.positions[out.indices[3 * first]]);
         }
     }
 
@@ -992,13 +1057,16 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     if (result.inputClosed) {
         for (std::size_t i = 0; i < result.pieces.size(); ++i) {
             CutPiece& cavity = result.pieces[i];
-            if (!(cavity.volume < 0) || cavity.hasCap || !cavity.closed || cavity.mesh.positions.empty()) continue;
+            if (!(cavity.volume < 0) || cavity.hasCap || !cavity.closed ||
+                cavity.mesh.positions.empty())
+                continue;
             const glm::dvec3 probe(cavity.mesh.positions[cavity.mesh.indices[0]]);
             std::size_t best = kNone;
             double bestWinding = 0.5;
             for (std::size_t j = 0; j < result.pieces.size(); ++j) {
                 const CutPiece& host = result.pieces[j];
-                if (j == i || host.side != cavity.side || !(host.volume > 0) || !host.bounds.contains(cavity.bounds.min) ||
+                if (j == i || host.side != cavity.side || !(host.volume > 0) ||
+                    !host.bounds.contains(cavity.bounds.min) ||
                     !host.bounds.contains(cavity.bounds.max))
                     continue;
                 double w = windingNumber(host.mesh, probe);
@@ -1012,7 +1080,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             Mesh& into = host.mesh;
             const Mesh& from = cavity.mesh;
             const std::uint32_t base = static_cast<std::uint32_t>(into.positions.size());
-            auto appendArray = [](auto& dst, const auto& src) { dst.insert(dst.end(), src.begin(), src.end()); };
+            auto appendArray = [](auto& dst, const auto& src) {
+                dst.insert(dst.end(), src.begin(), src.end());
+            };
             appendArray(into.positions, from.positions);
             appendArray(into.normals, from.normals);
             appendArray(into.tangents, from.tangents);
@@ -1024,12 +1094,16 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             // The cavity goes before the host's cap, which stays the last triangles.
             const std::size_t capStart = 3 * (into.triangleCount() - host.capTriangleCount);
             std::vector<std::uint32_t> shifted(from.indices);
-            for (std::uint32_t& x : shifted) x += base;
-            into.indices.insert(into.indices.begin() + static_cast<std::ptrdiff_t>(capStart), shifted.begin(), shifted.end());
-            into.triangleSubmesh.insert(into.triangleSubmesh.begin() + static_cast<std::ptrdiff_t>(capStart / 3),
+            for (std::uint32_t& x : shifted)
+                x += base;
+            into.indices.insert(into.indices.begin() + static_cast<std::ptrdiff_t>(capStart),
+                                shifted.begin(), shifted.end());
+            into.triangleSubmesh.insert(into.triangleSubmesh.begin() +
+                                            static_cast<std::ptrdiff_t>(capStart / 3),
                                         from.triangleSubmesh.begin(), from.triangleSubmesh.end());
             double volume = host.volume + cavity.volume;
-            host.centerOfMass = (host.volume * host.centerOfMass + cavity.volume * cavity.centerOfMass) / volume;
+            host.centerOfMass =
+                (host.volume * host.centerOfMass + cavity.volume * cavity.centerOfMass) / volume;
             host.volume = volume;
             cavity.mesh = Mesh{};
             cavity.volume = 0;
@@ -1048,11 +1122,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     });
     std::vector<CutPiece> sorted;
     sorted.reserve(order.size());
-    for (std::size_t i : order) sorted.push_back(std::move(result.pieces[i]));
+    for (std::size_t i : order)
+        sorted.push_back(std::move(result.pieces[i]));
     result.pieces = std::move(sorted);
 
     double totalVolume = 0;
-    for (const CutPiece& piece : result.pieces) totalVolume += std::max(piece.volume, 0.0);
+    for (const CutPiece& piece : result.pieces)
+        totalVolume += std::max(piece.volume, 0.0);
     for (CutPiece& piece : result.pieces)
         piece.mass = totalVolume > 0 ? options.mass * std::max(piece.volume, 0.0) / totalVolume
                                      : options.mass / double(result.pieces.size());
@@ -1065,8 +1141,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             const CutPiece& piece = result.pieces[i];
             if (d > tolerance && piece.side != CutSide::Above) continue;
             if (d < -tolerance && piece.side != CutSide::Below) continue;
-            glm::dvec3 lo = glm::dvec3(piece.bounds.min) - tolerance, hi = glm::dvec3(piece.bounds.max) + tolerance;
-            if (glm::all(glm::lessThanEqual(lo, f)) && glm::all(glm::lessThanEqual(f, hi))) candidates.push_back(i);
+            glm::dvec3 lo = glm::dvec3(piece.bounds.min) - tolerance,
+                       hi = glm::dvec3(piece.bounds.max) + tolerance;
+            if (glm::all(glm::lessThanEqual(lo, f)) && glm::all(glm::lessThanEqual(f, hi)))
+                candidates.push_back(i);
         }
         if (candidates.size() == 1) {
             result.pieces[candidates[0]].holdsFixedPoint = true;

@@ -32,7 +32,8 @@ PositionBits bitsOf(const glm::vec3& p) {
 }
 
 std::uint64_t hashBits(const PositionBits& b) {
-    std::uint64_t h = (std::uint64_t(b.x) * 0x9E3779B97F4A7C15ull) ^ (std::uint64_t(b.y) * 0xC2B2AE3D27D4EB4Full) ^
+    std::uint64_t h = (std::uint64_t(b.x) * 0x9E3779B97F4A7C15ull) ^
+                      (std::uint64_t(b.y) * 0xC2B2AE3D27D4EB4Full) ^
                       (std::uint64_t(b.z) * 0x165667B19E3779F9ull);
     return h ^ (h >> 29);
 }
@@ -40,7 +41,9 @@ std::uint64_t hashBits(const PositionBits& b) {
 struct SideEntry {
     std::uint32_t high;
     std::uint32_t halfedge; // 3 * triangle + side
-    bool operator<(const SideEntry& o) const { return high != o.high ? high < o.high : halfedge < o.halfedge; }
+    bool operator<(const SideEntry& o) const {
+        return high != o.high ? high < o.high : halfedge < o.halfedge;
+    }
 };
 
 } // namespace
@@ -110,7 +113,8 @@ Topology Topology::build(const Mesh& mesh) {
         bucketStart[std::min(p[1], p[2]) + 1]++;
         bucketStart[std::min(p[2], p[0]) + 1]++;
     }
-    for (std::size_t i = 0; i < pointCount; ++i) bucketStart[i + 1] += bucketStart[i];
+    for (std::size_t i = 0; i < pointCount; ++i)
+        bucketStart[i + 1] += bucketStart[i];
     std::vector<SideEntry> sides(bucketStart[pointCount]);
     {
         std::vector<std::uint32_t> fill(bucketStart.begin(), bucketStart.end() - 1);
@@ -175,7 +179,8 @@ Topology Topology::build(const Mesh& mesh) {
     for (std::uint32_t e = 0; e < edgeCount; ++e) {
         std::uint32_t begin = t.m_edgeTriangleOffset[e], end = t.m_edgeTriangleOffset[e + 1];
         std::uint32_t n = end - begin;
-        for (std::uint32_t i = begin + 1; i < end; ++i) components.unite(t.m_edgeTriangles[begin], t.m_edgeTriangles[i]);
+        for (std::uint32_t i = begin + 1; i < end; ++i)
+            components.unite(t.m_edgeTriangles[begin], t.m_edgeTriangles[i]);
         if (n == 1) {
             t.m_boundaryEdges.push_back(e);
         } else if (n > 2) {
@@ -221,7 +226,8 @@ Topology Topology::build(const Mesh& mesh) {
         std::vector<std::uint32_t> label(triangleCount, kNone);
         for (std::uint32_t f = 0; f < triangleCount; ++f) {
             std::uint32_t root = components.find(f);
-            if (label[root] == kNone) label[root] = static_cast<std::uint32_t>(t.m_componentCount++);
+            if (label[root] == kNone)
+                label[root] = static_cast<std::uint32_t>(t.m_componentCount++);
             t.m_triangleComponent[f] = label[root];
         }
     }
@@ -229,7 +235,8 @@ Topology Topology::build(const Mesh& mesh) {
     // Boundary loops: connected groups of boundary edges.
     if (!t.m_boundaryEdges.empty()) {
         DisjointSets loops(pointCount);
-        for (std::uint32_t e : t.m_boundaryEdges) loops.unite(t.m_edges[e].a, t.m_edges[e].b);
+        for (std::uint32_t e : t.m_boundaryEdges)
+            loops.unite(t.m_edges[e].a, t.m_edges[e].b);
         std::vector<char> seen(pointCount, 0);
         for (std::uint32_t e : t.m_boundaryEdges) {
             std::uint32_t root = loops.find(t.m_edges[e].a);
@@ -244,7 +251,8 @@ Topology Topology::build(const Mesh& mesh) {
 
 std::uint32_t Topology::oppositeTriangle(std::uint32_t e, std::uint32_t f) const {
     if (edgeTriangleCount(e) != 2) return kNone;
-    std::uint32_t f0 = m_edgeTriangles[m_edgeTriangleOffset[e]], f1 = m_edgeTriangles[m_edgeTriangleOffset[e] + 1];
+    std::uint32_t f0 = m_edgeTriangles[m_edgeTriangleOffset[e]],
+                  f1 = m_edgeTriangles[m_edgeTriangleOffset[e] + 1];
     if (f == f0) return f1;
     if (f == f1) return f0;
     return kNone;
@@ -253,8 +261,10 @@ std::uint32_t Topology::oppositeTriangle(std::uint32_t e, std::uint32_t f) const
 std::uint32_t Topology::findEdge(std::uint32_t p, std::uint32_t q) const {
     std::uint32_t lo = std::min(p, q), hi = std::max(p, q);
     if (hi >= pointCount()) return kNone;
-    auto begin = m_edges.begin() + m_pointEdgeOffset[lo], end = m_edges.begin() + m_pointEdgeOffset[lo + 1];
-    auto it = std::lower_bound(begin, end, hi, [](const Edge& edge, std::uint32_t b) { return edge.b < b; });
+    auto begin = m_edges.begin() + m_pointEdgeOffset[lo],
+         end = m_edges.begin() + m_pointEdgeOffset[lo + 1];
+    auto it = std::lower_bound(begin, end, hi,
+                               [](const Edge& edge, std::uint32_t b) { return edge.b < b; });
     return (it != end && it->b == hi) ? static_cast<std::uint32_t>(it - m_edges.begin()) : kNone;
 }
 
