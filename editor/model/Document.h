@@ -110,6 +110,17 @@ public:
     /** Removes a component the scene added (template components cannot be removed in a scene). */
     bool removeComponent(const QString& entityName, const QString& component, QString* error = nullptr);
 
+    /**
+     * The general edit the others are made of: replaces an entity's document form with `after`
+     * (same name) as one undo step titled `text`. Consecutive edits with the same non-empty
+     * `mergeKey` merge (a drag is one step). Level tools (waypoints, trigger boxes) build
+     * `after` from entity() and call this; the caller keeps `after` valid for the registries.
+     */
+    bool editEntity(const QString& entityName, const scene::SceneEntity& after, const QString& text,
+                    const QString& mergeKey = {}) {
+        return pushEntityEdit(entityName, after, text, mergeKey);
+    }
+
     // --- selection ------------------------------------------------------------------------
     const QStringList& selection() const { return m_selection; }
     /** The entity the inspector shows: the first selected one, or "". */

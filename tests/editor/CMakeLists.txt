@@ -31,3 +31,7 @@ if(TARGET kage-studio)
     target_compile_definitions(studio_screenshot_test PRIVATE KAGE_STUDIO_EXE="$<TARGET_FILE:kage-studio>")
     add_dependencies(studio_screenshot_test kage-studio)
 endif()
+
+# Tests of the viewport's level tools and of the panels, each in its own list.
+include(${CMAKE_CURRENT_SOURCE_DIR}/ViewportTests.cmake OPTIONAL)
+include(${CMAKE_CURRENT_SOURCE_DIR}/PanelTests.cmake OPTIONAL)
