@@ -1,7 +1,7 @@
 # kage_studio_model: the open project and scene document, selection and undo. QtCore only:
 # no widgets and no VTK, so it is unit-tested without a display.
 kage_library(kage_studio_model
-    SOURCES UndoStack.cpp Document.cpp EditCommands.cpp SceneConsole.cpp
+    SOURCES UndoStack.cpp Document.cpp EditCommands.cpp SceneConsole.cpp Autosave.cpp LevelEdits.cpp
     PUBLIC kage_engine Qt5::Core)
 set_target_properties(kage_studio_model PROPERTIES AUTOMOC ON)
 # The runtime's EventBus has an emit() member: Qt's `emit`/`signals`/`slots` macros are off in

@@ -12,7 +12,10 @@
 #include <QString>
 #include <QStringList>
 
+#include <map>
 #include <memory>
+#include <optional>
+#include <set>
 #include <vector>
 
 namespace kage::studio::model {
@@ -57,8 +60,13 @@ public:
     ~Document() override;
 
     /** PROJECT is a .kproject or its folder; an empty `scenePath` opens the start scene. */
-    bool openProject(const QString& project, const QString& scenePath = {}, QString* error = nullptr);
+    bool openProject(const QString& project, const QString& scenePath = {},
+                     QString* error = nullptr);
     bool isOpen() const { return m_open; }
+    /** Opens another scene of the open project (its package path); the undo history starts anew. */
+    bool openScene(const QString& scenePath, QString* error = nullptr);
+    /** The .kproject the document was opened from. */
+    QString projectFile() const { return QString::fromStdString(m_project.file); }
 
     const io::Project& project() const { return m_project; }
     const io::PackageFileSystem& files() const { return m_files; }
@@ -78,10 +86,13 @@ public:
     bool contains(const QString& name) const { return entity(name) != nullptr; }
     /** The components of an entity: its template's (in inheritance order), then its own. */
     std::vector<ComponentInfo> components(const QString& entityName) const;
-    const ComponentInfo* findComponent(const std::vector<ComponentInfo>& list, const QString& name) const;
+    const ComponentInfo* findComponent(const std::vector<ComponentInfo>& list,
+                                       const QString& name) const;
     /** The effective value text of a property (override, else template, else type default). */
-    QString valueText(const QString& entityName, const QString& component, const QString& property) const;
-    scene::ValueOrigin origin(const QString& entityName, const QString& component, const QString& property) const;
+    QString valueText(const QString& entityName, const QString& component,
+                      const QString& property) const;
+    scene::ValueOrigin origin(const QString& entityName, const QString& component,
+                              const QString& property) const;
     /** Templates that can be placed (complete ones), sorted. */
     QStringList placeableTemplates() const;
     /** `base` when free, else base with the next free number (`Guard1` → `Guard3`). */
@@ -98,17 +109,36 @@ public:
     bool setProperty(const QString& entityName, const QString& component, const QString& property,
                      const QString& text, QString* error = nullptr, bool merge = false);
     /** Clears an override so the value comes from the template again. */
-    bool resetProperty(const QString& entityName, const QString& component, const QString& property);
+    bool resetProperty(const QString& entityName, const QString& component,
+                       const QString& property);
+    /**
+     * setProperty on several entities as one undo step (the inspector with several selected).
+     * Refused as a whole when one of them lacks the property or the text does not parse.
+     */
+    bool setPropertyOf(const QStringList& entityNames, const QString& component,
+                       const QString& property, const QString& text, QString* error = nullptr,
+                       bool merge = false);
+    /** resetProperty on several entities as one undo step; false when none had an override. */
+    bool resetPropertyOf(const QStringList& entityNames, const QString& component,
+                         const QString& property);
+    /** Entities whose overrides name `@entityName.` (a reference to it or one of its components).
+     */
+    QStringList referencesTo(const QString& entityName) const;
     /** Places an entity of a template (named after it, made unique); returns its name or "". */
-    QString createEntity(const QString& templateName, QString* error = nullptr, bool primary = false);
+    QString createEntity(const QString& templateName, QString* error = nullptr,
+                         bool primary = false);
     bool removeEntities(const QStringList& names);
-    /** Copies entities (overrides and added components) under fresh names, placed after each original. */
+    /** Copies entities (overrides and added components) under fresh names, placed after each
+     * original. */
     QStringList duplicateEntities(const QStringList& names);
+    /** Renames, and rewrites `@Old.X` references in every entity's overrides in the same undo step.
+     */
     bool renameEntity(const QString& oldName, const QString& newName, QString* error = nullptr);
     bool addComponent(const QString& entityName, const QString& component, const QString& typeName,
                       QString* error = nullptr);
     /** Removes a component the scene added (template components cannot be removed in a scene). */
-    bool removeComponent(const QString& entityName, const QString& component, QString* error = nullptr);
+    bool removeComponent(const QString& entityName, const QString& component,
+                         QString* error = nullptr);
 
     /**
      * The general edit the others are made of: replaces an entity's document form with `after`
@@ -121,10 +151,64 @@ public:
         return pushEntityEdit(entityName, after, text, mergeKey);
     }
 
+    // --- templates: edits are undo steps like entity edits; saving writes changed templates ---
+    /** The components of a template with its inheritance applied. */
+    std::vector<ComponentInfo> templateComponents(const QString& templateName) const;
+    /** The value text a template gives `component.property` (its own, inherited, or the type
+     * default). */
+    QString templateValueText(const QString& templateName, const QString& component,
+                              const QString& property) const;
+    /** Template kind with the template that wrote it (the template itself when it is its own), else
+     * TypeDefault. */
+    scene::ValueOrigin templateValueOrigin(const QString& templateName, const QString& component,
+                                           const QString& property) const;
+    /** Entities of the scene whose template is `templateName` or inherits from it. */
+    QStringList templateInstances(const QString& templateName) const;
+    bool setTemplateValue(const QString& templateName, const QString& component,
+                          const QString& property, const QString& text, QString* error = nullptr,
+                          bool merge = false);
+    /** Removes the template's own value, so it is inherited (or the type default) again. */
+    bool resetTemplateValue(const QString& templateName, const QString& component,
+                            const QString& property);
+    /**
+     * A new template `package/shortName` with `parents` (ordered, later ones win); its file is
+     * `package/templates/shortName.ktemplate`. Returns the qualified name, or "" with `error`.
+     */
+    QString createTemplate(const QString& package, const QString& shortName,
+                           const QStringList& parents, bool complete, QString* error = nullptr);
+    bool setTemplateParents(const QString& templateName, const QStringList& parents,
+                            QString* error = nullptr);
+    bool setTemplateComplete(const QString& templateName, bool complete, QString* error = nullptr);
+    bool setTemplateDescription(const QString& templateName, const QString& description,
+                                QString* error = nullptr);
+    bool addTemplateComponent(const QString& templateName, const QString& component,
+                              const QString& typeName, QString* error = nullptr);
+    /**
+     * The general template edit: replaces the template by `after` as one undo step, refused
+     * (with `error`) when the library would no longer resolve it or one of its descendants
+     * (a cycle, an unknown parent, a component type clash).
+     */
+    bool editTemplate(const QString& templateName, const scene::EntityTemplate& after,
+                      const QString& text, const QString& mergeKey = {}, QString* error = nullptr);
+    /** The canonical text of a template as saving would write it. */
+    std::string serializeTemplate(const QString& templateName) const;
+    /** Templates edited since they were loaded (written by save() when their text differs from the
+     * file). */
+    QStringList editedTemplates() const;
+
+    // --- recovery ---------------------------------------------------------------------------
+    /**
+     * Replaces the scene by the one in `text` (an autosaved recovery file) as one undo step, so
+     * the document is modified and undo goes back to the file on disk.
+     */
+    bool applyRecovery(const std::string& text, QString* error = nullptr);
+
     // --- selection ------------------------------------------------------------------------
     const QStringList& selection() const { return m_selection; }
     /** The entity the inspector shows: the first selected one, or "". */
-    QString currentEntity() const { return m_selection.isEmpty() ? QString() : m_selection.front(); }
+    QString currentEntity() const {
+        return m_selection.isEmpty() ? QString() : m_selection.front();
+    }
     void setSelection(const QStringList& names);
 
     // --- files ----------------------------------------------------------------------------
@@ -143,17 +227,33 @@ Q_SIGNALS:
     void selectionChanged();
     void modifiedChanged(bool modified);
     void saved();
+    /** A template was added, removed or edited (its instances get entityChanged as well). */
+    void templateChanged(const QString& name);
+    /** Templates were added or removed, or their parents changed. */
+    void templatesChanged();
 
 private:
     friend class ReplaceEntityCommand;
     friend class InsertEntityCommand;
-    std::vector<scene::SceneEntity>& list(bool primary) { return primary ? m_scene.primary : m_scene.entities; }
+    friend class ReplaceEntitiesCommand;
+    friend class ReplaceTemplateCommand;
+    friend class ReplaceSceneCommand;
+    std::vector<scene::SceneEntity>& list(bool primary) {
+        return primary ? m_scene.primary : m_scene.entities;
+    }
     /** Applied by commands. */
     void replaceEntity(EntityLocation where, const scene::SceneEntity& entity);
     void insertEntity(EntityLocation where, const scene::SceneEntity& entity);
     void eraseEntity(EntityLocation where);
-    bool pushEntityEdit(const QString& entityName, const scene::SceneEntity& after, const QString& text,
-                        const QString& mergeKey = {});
+    void replaceTemplate(const std::string& name,
+                         const std::optional<scene::EntityTemplate>& entityTemplate);
+    void replaceScene(const scene::SceneDescription& scene);
+    std::optional<std::string> checkTemplateValue(const QString& templateName,
+                                                  const QString& component, const QString& property,
+                                                  const QString& text, QString* error) const;
+    bool saveTemplates(QString* error);
+    bool pushEntityEdit(const QString& entityName, const scene::SceneEntity& after,
+                        const QString& text, const QString& mergeKey = {});
 
     bool m_open = false;
     io::Project m_project;
@@ -163,6 +263,9 @@ private:
     scene::SceneDescription m_scene;
     QString m_sceneFile;
     QStringList m_selection;
+    std::set<std::string> m_editedTemplates;
+    std::map<std::string, std::string>
+        m_createdTemplateFiles; // template → file this session created
     UndoStack m_undo;
 };
 

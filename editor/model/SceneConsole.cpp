@@ -3,6 +3,8 @@
 #include "editor/model/Document.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/scene/Console.h"
+#include "runtime/scene/EntityManager.h"
 
 #include <QRegularExpression>
 #include <QStringList>
@@ -13,7 +15,8 @@ namespace {
 
 std::vector<std::string> toStd(const QStringList& list) {
     std::vector<std::string> out;
-    for (const QString& s : list) out.push_back(s.toStdString());
+    for (const QString& s : list)
+        out.push_back(s.toStdString());
     return out;
 }
 
@@ -25,8 +28,10 @@ QString didYouMean(const QString& word, const QStringList& candidates) {
 QString withoutComment(const QString& line) {
     bool quoted = false;
     for (int i = 0; i < line.size(); ++i) {
-        if (line[i] == QLatin1Char('"')) quoted = !quoted;
-        else if (line[i] == QLatin1Char('#') && !quoted) return line.left(i);
+        if (line[i] == QLatin1Char('"'))
+            quoted = !quoted;
+        else if (line[i] == QLatin1Char('#') && !quoted)
+            return line.left(i);
     }
     return line;
 }
@@ -42,47 +47,104 @@ ConsoleOutput SceneConsole::execute(const QString& rawLine) {
     QString value = space < 0 ? QString() : line.mid(space + 1).trimmed();
     QStringList parts = path.split(QLatin1Char('.'));
     if (parts.size() != 3 || parts.contains(QString()))
-        return error(QStringLiteral("expected Entity.Component.property [value], got `%1`").arg(path));
+        return error(
+            QStringLiteral("expected Entity.Component.property [value], got `%1`").arg(path));
     const QString& entityName = parts[0];
     const QString& componentName = parts[1];
     const QString& member = parts[2];
 
     if (!m_document.contains(entityName))
-        return error(QStringLiteral("no entity named `%1`%2")
-                         .arg(entityName, didYouMean(entityName,
-                                                     [&] {
-                                                         QStringList names;
-                                                         for (const auto& n : m_document.scene().entityNames())
-                                                             names << QString::fromStdString(n);
-                                                         return names;
-                                                     }())));
+        return error(
+            QStringLiteral("no entity named `%1`%2").arg(entityName, didYouMean(entityName, [&] {
+                                                             QStringList names;
+                                                             for (const auto& n :
+                                                                  m_document.scene().entityNames())
+                                                                 names << QString::fromStdString(n);
+                                                             return names;
+                                                         }())));
     auto components = m_document.components(entityName);
     const ComponentInfo* component = m_document.findComponent(components, componentName);
     if (!component) {
         QStringList names;
-        for (const ComponentInfo& c : components) names << c.name;
+        for (const ComponentInfo& c : components)
+            names << c.name;
         return error(QStringLiteral("entity `%1` has no component `%2`%3")
                          .arg(entityName, componentName, didYouMean(componentName, names)));
     }
-    if (!component->type) return error(QStringLiteral("unknown component type `%1`").arg(component->typeName));
+    if (!component->type)
+        return error(QStringLiteral("unknown component type `%1`").arg(component->typeName));
     const scene::ComponentType& type = *component->type;
     if (!type.property(member.toStdString())) {
-        if (type.command(member.toStdString()))
-            return error(QStringLiteral("`%1` is a command of `%2`: commands run on live entities, which the studio "
-                                        "has once play in editor arrives")
-                             .arg(member, type.name.c_str()));
+        if (type.command(member.toStdString())) return runCommand(entityName, componentName, line);
         QStringList names;
-        for (const std::string& n : type.propertyNames()) names << QString::fromStdString(n);
-        for (const std::string& n : type.commandNames()) names << QString::fromStdString(n);
-        return error(QStringLiteral("component type `%1` has no property or command `%2`%3")
-                         .arg(QString::fromStdString(type.name), member, didYouMean(member, names)));
+        for (const std::string& n : type.propertyNames())
+            names << QString::fromStdString(n);
+        for (const std::string& n : type.commandNames())
+            names << QString::fromStdString(n);
+        return error(
+            QStringLiteral("component type `%1` has no property or command `%2`%3")
+                .arg(QString::fromStdString(type.name), member, didYouMean(member, names)));
     }
     if (value.isEmpty()) return {true, m_document.valueText(entityName, componentName, member)};
     if (value.size() >= 2 && value.startsWith(QLatin1Char('"')) && value.endsWith(QLatin1Char('"')))
         value = value.mid(1, value.size() - 2);
     QString message;
-    if (!m_document.setProperty(entityName, componentName, member, value, &message)) return error(message);
-    return {true, QStringLiteral("%1 = %2").arg(path, m_document.valueText(entityName, componentName, member))};
+    if (!m_document.setProperty(entityName, componentName, member, value, &message))
+        return error(message);
+    return {true, QStringLiteral("%1 = %2").arg(
+                      path, m_document.valueText(entityName, componentName, member))};
+}
+
+ConsoleOutput SceneConsole::runCommand(const QString& entityName, const QString& componentName,
+                                       const QString& line) {
+    const scene::SceneEntity* description = m_document.entity(entityName);
+    if (!description) return {false, QStringLiteral("no entity named `%1`").arg(entityName)};
+    // The entity as it is in the document, alone in a scratch world; the runtime's console runs
+    // the line there, exactly as it would in the game.
+    scene::EntityManager world(m_document.registries(), m_document.templates());
+    scene::ConsoleResult result;
+    scene::Entity* live = nullptr;
+    try {
+        live = &world.create(*description);
+        result = scene::Console(world).execute(line.toStdString());
+    } catch (const std::exception& e) {
+        return {
+            false,
+            QStringLiteral("cannot run `%1` on a copy of %2: %3").arg(line, entityName, e.what())};
+    }
+    if (!result.ok) return {false, QString::fromStdString(result.error)};
+    // What the command changed becomes overrides of the document, one undo step.
+    const scene::Component* component = live->component(componentName.toStdString());
+    QStringList changed;
+    if (component) {
+        const scene::ComponentType& type = component->type();
+        const scene::PropertyTypeRegistry& types = m_document.registries().propertyTypes;
+        for (std::size_t i = 0; i < type.properties.size(); ++i) {
+            const scene::PropertyDesc& desc = type.properties[i];
+            QString now = QString::fromStdString(types.format(desc.type, component->get(int(i))));
+            QString property = QString::fromStdString(desc.name);
+            if (now != m_document.valueText(entityName, componentName, property))
+                changed << property << now;
+        }
+    }
+    QString output = QString::fromStdString(result.output);
+    if (!changed.isEmpty()) {
+        UndoStack& undo = m_document.undoStack();
+        undo.beginMacro(QStringLiteral("Run %1").arg(line.section(QLatin1Char(' '), 0, 0)));
+        QString message;
+        for (int i = 0; i + 1 < changed.size(); i += 2)
+            if (!m_document.setProperty(entityName, componentName, changed[i], changed[i + 1],
+                                        &message))
+                output += QStringLiteral("\n%1").arg(message);
+        undo.endMacro();
+        QStringList edits;
+        for (int i = 0; i + 1 < changed.size(); i += 2)
+            edits << QStringLiteral("%1.%2.%3 = %4")
+                         .arg(entityName, componentName, changed[i], changed[i + 1]);
+        output +=
+            (output.isEmpty() ? QString() : QStringLiteral("\n")) + edits.join(QLatin1Char('\n'));
+    }
+    return {true, output};
 }
 
 } // namespace kage::studio::model

@@ -15,8 +15,8 @@ struct ConsoleOutput {
 /**
  * The command language (`Entity.Component.property [value]`) run against the open document
  * rather than live entities: a read prints the effective value, a write becomes the same
- * undoable set-override an inspector edit makes. Component commands (`Guard1.Health.TakeDamage
- * 10`) need a live world and are refused with that explanation until play-in-editor exists.
+ * undoable set-override an inspector edit makes. A component command (`Guard1.Health.TakeDamage
+ * 10`) runs on a copy of the entity and what it changes becomes undoable overrides.
  * \code
  * SceneConsole console(document);
  * console.execute("Guard1.Transform.position 1 0 2"); // undoable override
@@ -29,6 +29,13 @@ public:
     ConsoleOutput execute(const QString& line);
 
 private:
+    /**
+     * A component command (`Guard1.Health.TakeDamage 10`): run by the runtime's console on a
+     * copy of the entity in a scratch world; the properties it changed become overrides of the
+     * document in one undo step.
+     */
+    ConsoleOutput runCommand(const QString& entityName, const QString& componentName,
+                             const QString& line);
     Document& m_document;
 };
 

@@ -1,5 +1,7 @@
 #pragma once
 
+#include "editor/model/Document.h"
+
 #include <QString>
 #include <QStringList>
 #include <QWidget>
@@ -7,34 +9,41 @@
 #include <vector>
 
 class QLabel;
+class QLineEdit;
+class QPushButton;
 class QToolButton;
 class QVBoxLayout;
-
-namespace kage::studio::model {
-class Document;
-}
 
 namespace kage::studio::ui {
 
 class PropertyEditor;
 
 /**
- * Shows the components of the current entity and edits their properties, generated from the
+ * Shows the components of the selected entities and edits their properties, generated from the
  * runtime's descriptions (ComponentType, PropertyDesc) with no per-component code. Each row has
  * a typed editor, where the value comes from (override, the template that wrote it, or the
- * type's default) and a "reset to template" button. Edits become undoable overrides; a
- * component's commands are listed but disabled, since they run on live entities (play in
- * editor). The view is rebuilt when the selection or an entity's components change, and only
- * refreshed (editors keep focus) when values change.
+ * type's default) and a "reset to template" button. With several entities selected it shows the
+ * components they share; a property whose values differ is shown as mixed, and an edit sets it
+ * on all of them as one undo step. A component's commands are buttons with argument fields; they
+ * run through the same path as the console (model::SceneConsole), so what they change is an
+ * undoable edit. The view is rebuilt when the selection or an entity's components change, and
+ * only refreshed (editors keep focus) when values change.
  */
 class Inspector : public QWidget {
     Q_OBJECT
 public:
     explicit Inspector(model::Document& document, QWidget* parent = nullptr);
 
-    /** The editor of `component.property` of the shown entity (tests drive it), or null. */
+    /** The editor of `component.property` of the shown entities (tests drive it), or null. */
     PropertyEditor* editor(const QString& component, const QString& property) const;
-    QString shownEntity() const { return m_entity; }
+    /** The origin label's text of a row ("override", a template's name, "default", "mixed"). */
+    QString originText(const QString& component, const QString& property) const;
+    /** The button running `component.command`, and its argument fields (tests drive them). */
+    QPushButton* commandButton(const QString& component, const QString& command) const;
+    QList<QLineEdit*> commandArguments(const QString& component, const QString& command) const;
+    /** The first shown entity; shownEntities() has all of them. */
+    QString shownEntity() const { return m_entities.value(0); }
+    const QStringList& shownEntities() const { return m_entities; }
 
 Q_SIGNALS:
     void statusMessage(const QString& message);
@@ -47,16 +56,26 @@ private:
         QLabel* origin = nullptr;
         QToolButton* reset = nullptr;
     };
+    struct CommandRow {
+        QString component;
+        QString command;
+        QPushButton* button = nullptr;
+        QList<QLineEdit*> arguments;
+    };
     void rebuild();
     void refresh();
     QStringList componentSignature() const;
+    /** Components every shown entity has (same name and type), in the first one's order. */
+    std::vector<model::ComponentInfo> sharedComponents() const;
+    void runCommand(const QString& component, const QString& command, const QStringList& arguments);
 
     model::Document& m_document;
     QWidget* m_content = nullptr;
     QVBoxLayout* m_layout = nullptr;
-    QString m_entity;
+    QStringList m_entities;
     QStringList m_signature;
     std::vector<Row> m_rows;
+    std::vector<CommandRow> m_commands;
 };
 
 } // namespace kage::studio::ui

@@ -50,7 +50,9 @@ std::optional<core::PropertyValue> parse(const QString& text, core::PropertyKind
     return core::parseValue(kind, text.toStdString());
 }
 
-QString number(double value) { return QString::number(value, 'g', 9); }
+QString number(double value) {
+    return QString::number(value, 'g', 9);
+}
 
 QDoubleSpinBox* makeSpin(const scene::PropertyDesc& desc, QWidget* parent, int decimals = 3) {
     auto* spin = new QDoubleSpinBox(parent);
@@ -72,9 +74,11 @@ public:
     BoolEditor(QWidget* parent) : RowEditor(parent), m_box(new QCheckBox(this)) {
         m_layout->addWidget(m_box);
         m_layout->addStretch();
-        connect(m_box, &QCheckBox::toggled, this, [this](bool on) { Q_EMIT edited(on ? "true" : "false", false); });
+        connect(m_box, &QCheckBox::toggled, this,
+                [this](bool on) { Q_EMIT edited(on ? "true" : "false", false); });
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         QSignalBlocker block(m_box);
         m_box->setChecked(text == "true");
     }
@@ -85,7 +89,8 @@ private:
 
 class IntEditor : public RowEditor {
 public:
-    IntEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_spin(new QSpinBox(this)) {
+    IntEditor(const scene::PropertyDesc& desc, QWidget* parent)
+        : RowEditor(parent), m_spin(new QSpinBox(this)) {
         auto bound = [](std::optional<double> v, int fallback) {
             return v ? int(std::clamp(*v, -2e9, 2e9)) : fallback;
         };
@@ -96,6 +101,7 @@ public:
                 [this](int value) { report(QString::number(value)); });
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         QSignalBlocker block(m_spin);
         m_spin->setValue(text.toInt());
     }
@@ -112,10 +118,12 @@ public:
             QDoubleSpinBox* spin = makeSpin(desc, this);
             m_spins.push_back(spin);
             m_layout->addWidget(spin, 1);
-            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] { report(text()); });
+            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                    [this] { report(text()); });
         }
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         QStringList parts = text.simplified().split(' ', Qt::SkipEmptyParts);
         for (int i = 0; i < int(m_spins.size()); ++i) {
             QSignalBlocker block(m_spins[std::size_t(i)]);
@@ -126,7 +134,8 @@ public:
 private:
     QString text() const {
         QStringList parts;
-        for (QDoubleSpinBox* spin : m_spins) parts << number(spin->value());
+        for (QDoubleSpinBox* spin : m_spins)
+            parts << number(spin->value());
         return parts.join(' ');
     }
     std::vector<QDoubleSpinBox*> m_spins;
@@ -155,6 +164,7 @@ public:
         }
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         auto value = parse(text, core::PropertyKind::Quat);
         glm::vec3 degrees(0);
         if (value) degrees = glm::degrees(glm::eulerAngles(std::get<glm::quat>(*value)));
@@ -172,12 +182,16 @@ private:
 
 class EnumEditor : public RowEditor {
 public:
-    EnumEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_combo(new QComboBox(this)) {
-        for (const std::string& value : desc.enumValues) m_combo->addItem(QString::fromStdString(value));
+    EnumEditor(const scene::PropertyDesc& desc, QWidget* parent)
+        : RowEditor(parent), m_combo(new QComboBox(this)) {
+        for (const std::string& value : desc.enumValues)
+            m_combo->addItem(QString::fromStdString(value));
         m_layout->addWidget(m_combo, 1);
-        connect(m_combo, &QComboBox::textActivated, this, [this](const QString& text) { Q_EMIT edited(text, false); });
+        connect(m_combo, &QComboBox::textActivated, this,
+                [this](const QString& text) { Q_EMIT edited(text, false); });
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         QSignalBlocker block(m_combo);
         m_combo->setCurrentText(text);
     }
@@ -191,20 +205,24 @@ public:
     ColourEditor(QWidget* parent) : RowEditor(parent), m_button(new QPushButton(this)) {
         m_layout->addWidget(m_button, 1);
         connect(m_button, &QPushButton::clicked, this, [this] {
-            QColor chosen = QColorDialog::getColor(m_colour, this, tr("Colour"), QColorDialog::ShowAlphaChannel);
+            QColor chosen = QColorDialog::getColor(m_colour, this, tr("Colour"),
+                                                   QColorDialog::ShowAlphaChannel);
             if (!chosen.isValid()) return;
-            core::Colour c{float(chosen.redF()), float(chosen.greenF()), float(chosen.blueF()), float(chosen.alphaF())};
+            core::Colour c{float(chosen.redF()), float(chosen.greenF()), float(chosen.blueF()),
+                           float(chosen.alphaF())};
             Q_EMIT edited(QString::fromStdString(core::formatValue(c)), false);
         });
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         auto value = parse(text, core::PropertyKind::Colour);
         core::Colour c = value ? std::get<core::Colour>(*value) : core::Colour{};
-        m_colour = QColor::fromRgbF(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f), std::clamp(c.b, 0.f, 1.f),
-                                    std::clamp(c.a, 0.f, 1.f));
+        m_colour = QColor::fromRgbF(std::clamp(c.r, 0.f, 1.f), std::clamp(c.g, 0.f, 1.f),
+                                    std::clamp(c.b, 0.f, 1.f), std::clamp(c.a, 0.f, 1.f));
         m_button->setText(text);
-        m_button->setStyleSheet(QStringLiteral("background-color: %1; color: %2")
-                                    .arg(m_colour.name(), m_colour.lightnessF() > 0.5 ? "black" : "white"));
+        m_button->setStyleSheet(
+            QStringLiteral("background-color: %1; color: %2")
+                .arg(m_colour.name(), m_colour.lightnessF() > 0.5 ? "black" : "white"));
     }
 
 private:
@@ -215,7 +233,8 @@ private:
 /** string, reference, custom types, and assets (with a picker of the project's package files). */
 class TextEditor : public RowEditor {
 public:
-    TextEditor(const scene::PropertyDesc& desc, QWidget* parent) : RowEditor(parent), m_edit(new QLineEdit(this)) {
+    TextEditor(const scene::PropertyDesc& desc, QWidget* parent)
+        : RowEditor(parent), m_edit(new QLineEdit(this)) {
         m_edit->setToolTip(QString::fromStdString(desc.doc));
         m_layout->addWidget(m_edit, 1);
         connect(m_edit, &QLineEdit::editingFinished, this, [this] {
@@ -223,18 +242,29 @@ public:
         });
     }
     void setValueText(const QString& text) override {
+        clearMixed();
         m_shown = text;
         m_edit->setText(text);
+        m_edit->setPlaceholderText({});
     }
-    void addPicker(QStringList choices) {
+    void setMixedValues(const QStringList& values) override {
+        PropertyEditor::setMixedValues(values);
+        m_shown.clear();
+        m_edit->clear(); // typing a value sets it on every selected entity
+        m_edit->setPlaceholderText(tr("(mixed)"));
+    }
+    /** A "…" button offering `choices()` (asked when clicked) in a list. */
+    void addPicker(std::function<QStringList()> choices, const QString& title, const QString& tip) {
         auto* pick = new QToolButton(this);
         pick->setText(QStringLiteral("…"));
-        pick->setToolTip(tr("Choose a file from the project's packages"));
+        pick->setObjectName(QStringLiteral("picker"));
+        pick->setToolTip(tip);
         m_layout->addWidget(pick);
-        connect(pick, &QToolButton::clicked, this, [this, choices] {
+        connect(pick, &QToolButton::clicked, this, [this, choices, title] {
+            QStringList list = choices();
             bool ok = false;
-            QString chosen = QInputDialog::getItem(this, tr("Choose asset"), tr("Package path:"), choices,
-                                                   std::max<int>(0, int(choices.indexOf(m_shown))), false, &ok);
+            QString chosen = QInputDialog::getItem(
+                this, title, title, list, std::max<int>(0, int(list.indexOf(m_shown))), false, &ok);
             if (ok && chosen != m_shown) Q_EMIT edited(chosen, false);
         });
     }
@@ -246,33 +276,113 @@ private:
 
 } // namespace
 
-PropertyEditor* createPropertyEditor(const scene::PropertyDesc& desc, const scene::PropertyTypeRegistry& types,
-                                     const io::PackageFileSystem& files, const std::vector<std::string>& packages,
-                                     QWidget* parent) {
+void PropertyEditor::setMixedValues(const QStringList& values) {
+    if (!values.isEmpty()) setValueText(values.front());
+    m_mixed = true;
+    setToolTip(tr("Mixed values:\n%1").arg(values.join(QLatin1Char('\n'))));
+    setStyleSheet(QStringLiteral(
+        "QAbstractSpinBox, QLineEdit, QComboBox { font-style: italic; color: #b06000; }"));
+}
+
+void PropertyEditor::clearMixed() {
+    if (!m_mixed) return;
+    m_mixed = false;
+    setToolTip({});
+    setStyleSheet({});
+}
+
+QStringList assetFoldersFor(const scene::PropertyDesc& desc) {
+    struct Kind {
+        const char* folder;
+        std::initializer_list<const char*> words;
+    };
+    static const Kind kinds[] = {
+        {"meshes", {"mesh", "obj,", "gltf"}},
+        {"materials", {"material", ".kmaterial"}},
+        {"textures", {"texture", "image", ".png"}},
+        {"sounds", {"sound", "music", ".wav", ".ogg"}},
+        {"behaviours", {".ssmap", "behaviour table"}},
+        {"scripts", {"script", "lua"}},
+        {"shaders", {"shader", "glsl"}},
+    };
+    // The property's name says it best (`material` of a Mesh is a material); else its description.
+    for (const QString& text : {QString::fromStdString(desc.name).toLower(),
+                                QString::fromStdString(desc.doc).toLower()}) {
+        QStringList folders;
+        for (const Kind& kind : kinds)
+            for (const char* word : kind.words)
+                if (text.contains(QLatin1String(word))) {
+                    folders << QString::fromLatin1(kind.folder);
+                    break;
+                }
+        if (!folders.isEmpty()) return folders;
+    }
+    return {};
+}
+
+QStringList assetChoices(const scene::PropertyDesc& desc, const io::PackageFileSystem& files,
+                         const std::vector<std::string>& packages) {
+    QStringList folders = assetFoldersFor(desc);
+    if (folders.isEmpty())
+        folders = QStringList{"meshes",  "materials",  "textures", "sounds",
+                              "scripts", "behaviours", "shaders",  "scenes"};
+    // Only files of the project's own packages can be chosen: an asset never leaves them.
+    QStringList choices{QString()};
+    for (const std::string& package : packages)
+        for (const QString& folder : folders)
+            for (const std::string& path : files.list(package + "/" + folder.toStdString(), {}))
+                choices << QString::fromStdString(path);
+    return choices;
+}
+
+PropertyEditor* createPropertyEditor(const scene::PropertyDesc& desc,
+                                     const scene::PropertyTypeRegistry& types,
+                                     const io::PackageFileSystem& files,
+                                     const std::vector<std::string>& packages, QWidget* parent,
+                                     ReferenceSource references) {
     const scene::PropertyType* type = types.find(desc.type);
     core::PropertyKind kind = type ? type->kind : core::PropertyKind::Custom;
     switch (kind) {
-    case core::PropertyKind::Bool: return new BoolEditor(parent);
-    case core::PropertyKind::Int: return new IntEditor(desc, parent);
-    case core::PropertyKind::Float: return new VectorEditor(desc, 1, parent);
-    case core::PropertyKind::Vec2: return new VectorEditor(desc, 2, parent);
-    case core::PropertyKind::Vec3: return new VectorEditor(desc, 3, parent);
-    case core::PropertyKind::Vec4: return new VectorEditor(desc, 4, parent);
-    case core::PropertyKind::Quat: return new QuatEditor(desc, parent);
-    case core::PropertyKind::Enum: return new EnumEditor(desc, parent);
-    case core::PropertyKind::Colour: return new ColourEditor(parent);
+    case core::PropertyKind::Bool:
+        return new BoolEditor(parent);
+    case core::PropertyKind::Int:
+        return new IntEditor(desc, parent);
+    case core::PropertyKind::Float:
+        return new VectorEditor(desc, 1, parent);
+    case core::PropertyKind::Vec2:
+        return new VectorEditor(desc, 2, parent);
+    case core::PropertyKind::Vec3:
+        return new VectorEditor(desc, 3, parent);
+    case core::PropertyKind::Vec4:
+        return new VectorEditor(desc, 4, parent);
+    case core::PropertyKind::Quat:
+        return new QuatEditor(desc, parent);
+    case core::PropertyKind::Enum:
+        return new EnumEditor(desc, parent);
+    case core::PropertyKind::Colour:
+        return new ColourEditor(parent);
     case core::PropertyKind::AssetPath: {
         auto* editor = new TextEditor(desc, parent);
-        // Only files of the project's own packages can be chosen: an asset never leaves them.
-        QStringList choices{QString()};
-        for (const std::string& package : packages)
-            for (const char* folder : {"meshes", "materials", "textures", "sounds", "scripts", "behaviours", "shaders"})
-                for (const std::string& path : files.list(package + "/" + folder, {}))
-                    choices << QString::fromStdString(path);
-        editor->addPicker(choices);
+        QStringList choices = assetChoices(desc, files, packages);
+        QStringList folders = assetFoldersFor(desc);
+        editor->addPicker([choices] { return choices; }, PropertyEditor::tr("Choose asset"),
+                          folders.isEmpty()
+                              ? PropertyEditor::tr("Choose a file from the project's packages")
+                              : PropertyEditor::tr("Choose a file from the project's packages (%1)")
+                                    .arg(folders.join(QStringLiteral(", "))));
         return editor;
     }
-    default: return new TextEditor(desc, parent);
+    case core::PropertyKind::Reference: {
+        auto* editor = new TextEditor(desc, parent);
+        if (references)
+            editor->addPicker(references, PropertyEditor::tr("Choose entity and component"),
+                              PropertyEditor::tr(
+                                  "Choose an entity's component (@Entity.Component) or one of this "
+                                  "entity's (@this.Component)"));
+        return editor;
+    }
+    default:
+        return new TextEditor(desc, parent);
     }
 }
 

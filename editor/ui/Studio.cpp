@@ -52,11 +52,14 @@ int runStudio(QApplication& app) {
     QCommandLineParser parser;
     parser.setApplicationDescription("Kage Studio: the level and behaviour editor.");
     parser.addHelpOption();
-    parser.addPositionalArgument("PROJECT", "A .kproject file or its folder (default: the bundled demo).", "[PROJECT]");
-    QCommandLineOption screenshot("screenshot", "Write the window as a PNG once it has rendered, then exit.", "FILE");
+    parser.addPositionalArgument(
+        "PROJECT", "A .kproject file or its folder (default: the bundled demo).", "[PROJECT]");
+    QCommandLineOption screenshot(
+        "screenshot", "Write the window as a PNG once it has rendered, then exit.", "FILE");
     parser.addOption(screenshot);
     if (!parser.parse(app.arguments())) {
-        std::fprintf(stderr, "kage-studio: %s\n%s", qPrintable(parser.errorText()), qPrintable(parser.helpText()));
+        std::fprintf(stderr, "kage-studio: %s\n%s", qPrintable(parser.errorText()),
+                     qPrintable(parser.helpText()));
         return 2;
     }
     if (parser.isSet("help")) {
@@ -70,6 +73,9 @@ int runStudio(QApplication& app) {
     QString project = parser.positionalArguments().value(
         0, QString::fromStdString(io::dataRoot()) + QStringLiteral("/projects/SilenceOfNight"));
 
+    // A screenshot run neither asks about nor touches a recovery file the user may have.
+    if (parser.isSet(screenshot) && qEnvironmentVariableIsEmpty("KAGE_STUDIO_RECOVERY"))
+        qputenv("KAGE_STUDIO_RECOVERY", "ignore");
     MainWindow window;
     QString error;
     if (!window.openProject(project, &error)) {

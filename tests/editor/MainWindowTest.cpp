@@ -1,9 +1,9 @@
 // Kage Studio in a real window (xvfb-run): open the demo, select, edit in the inspector, save,
 // undo back to the same bytes, shortcuts, console, viewport picking.
+#include "editor/ui/MainWindow.h"
 #include "editor/ui/ConsoleView.h"
 #include "editor/ui/Inspector.h"
 #include "editor/ui/LogView.h"
-#include "editor/ui/MainWindow.h"
 #include "editor/ui/Outliner.h"
 #include "editor/ui/PropertyEditors.h"
 #if KAGE_STUDIO_HAS_VIEWPORT
@@ -15,22 +15,22 @@
 #include <glm/gtc/quaternion.hpp>
 
 #include <QAction>
-#include <QCheckBox>
-#include <QDockWidget>
-#include <QToolButton>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDirIterator>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QTimer>
 #include <QSettings>
 #include <QSortFilterProxyModel>
 #include <QTemporaryDir>
+#include <QTimer>
+#include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
 
@@ -60,7 +60,8 @@ class MainWindowTest : public QObject {
     Q_OBJECT
 
 private:
-    QTemporaryDir m_tree; // a copy of projects/ and packages/, so saving never touches the source tree
+    QTemporaryDir
+        m_tree; // a copy of projects/ and packages/, so saving never touches the source tree
     QString m_sceneFile;
     QByteArray m_original;
     std::unique_ptr<MainWindow> m_window;
@@ -73,7 +74,8 @@ private:
     }
     void shortcut(int key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
         QApplication::setActiveWindow(m_window.get());
-        // Keys go where a designer's focus would be: the outliner (a line edit keeps Ctrl+Z for itself).
+        // Keys go where a designer's focus would be: the outliner (a line edit keeps Ctrl+Z for
+        // itself).
         QWidget* tree = m_window->outliner()->view();
         tree->setFocus();
         QTest::keyClick(tree, Qt::Key(key), modifiers);
@@ -88,7 +90,8 @@ private:
         return {};
     }
     void undoAll() {
-        while (m_window->document().undoStack().canUndo()) m_window->document().undoStack().undo();
+        while (m_window->document().undoStack().canUndo())
+            m_window->document().undoStack().undo();
     }
 
 private Q_SLOTS:
@@ -105,7 +108,8 @@ private Q_SLOTS:
 
         m_window = std::make_unique<MainWindow>();
         QString error;
-        QVERIFY2(m_window->openProject(m_tree.path() + "/projects/SilenceOfNight", &error), qPrintable(error));
+        QVERIFY2(m_window->openProject(m_tree.path() + "/projects/SilenceOfNight", &error),
+                 qPrintable(error));
         m_window->resize(1400, 860);
         m_window->show();
         QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
@@ -126,7 +130,8 @@ private Q_SLOTS:
     }
 
     void opensTheDemo() {
-        QCOMPARE(QFileInfo(m_window->document().sceneFile()).canonicalFilePath(), QFileInfo(m_sceneFile).canonicalFilePath());
+        QCOMPARE(QFileInfo(m_window->document().sceneFile()).canonicalFilePath(),
+                 QFileInfo(m_sceneFile).canonicalFilePath());
         QStringList names = m_window->outliner()->visibleEntities();
         QVERIFY(names.contains("priPhysics"));
         QVERIFY(names.contains("Guard1"));
@@ -134,7 +139,8 @@ private Q_SLOTS:
         QVERIFY(m_window->windowTitle().contains("Village"));
         QVERIFY(!m_window->isWindowModified());
         QVERIFY(!m_window->playAction()->isEnabled());
-        QCOMPARE(m_window->playAction()->toolTip(), QString("Play in editor arrives with its own work"));
+        QCOMPARE(m_window->playAction()->toolTip(),
+                 QString("Play in editor arrives with its own work"));
         QTRY_VERIFY(m_window->logView()->shownText().contains("opened SilenceOfNight"));
     }
 
@@ -163,8 +169,9 @@ private Q_SLOTS:
     void outlinerSelectionIsSyncedAndMultiple() {
         QTreeView* view = m_window->outliner()->view();
         auto find = [&](const QString& name) {
-            QModelIndexList hits = view->model()->match(view->model()->index(1, 0), Qt::DisplayRole, name, 1,
-                                                        Qt::MatchExactly | Qt::MatchRecursive);
+            QModelIndexList hits =
+                view->model()->match(view->model()->index(1, 0), Qt::DisplayRole, name, 1,
+                                     Qt::MatchExactly | Qt::MatchRecursive);
             return hits.isEmpty() ? QModelIndex() : hits.front();
         };
         QModelIndex guard1 = find("Guard1"), guard2 = find("Guard2");
@@ -172,7 +179,8 @@ private Q_SLOTS:
         QTest::mouseClick(view->viewport(), Qt::LeftButton, {}, view->visualRect(guard1).center());
         QCOMPARE(m_window->document().selection(), QStringList{"Guard1"});
         QCOMPARE(m_window->inspector()->shownEntity(), QString("Guard1"));
-        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier, view->visualRect(guard2).center());
+        QTest::mouseClick(view->viewport(), Qt::LeftButton, Qt::ControlModifier,
+                          view->visualRect(guard2).center());
         QCOMPARE(m_window->document().selection(), (QStringList{"Guard1", "Guard2"}));
         m_window->document().setSelection({"House"});
         QModelIndexList rows = view->selectionModel()->selectedRows();
@@ -182,8 +190,10 @@ private Q_SLOTS:
 
     void renameInTheOutlinerKeepsNamesUnique() {
         QTreeView* view = m_window->outliner()->view();
-        QModelIndex guard1 = view->model()->match(view->model()->index(1, 0), Qt::DisplayRole, "Guard1", 1,
-                                                  Qt::MatchExactly | Qt::MatchRecursive).value(0);
+        QModelIndex guard1 = view->model()
+                                 ->match(view->model()->index(1, 0), Qt::DisplayRole, "Guard1", 1,
+                                         Qt::MatchExactly | Qt::MatchRecursive)
+                                 .value(0);
         QVERIFY(guard1.isValid());
         view->model()->setData(guard1, "Guard2"); // taken
         QTRY_VERIFY(m_window->outliner()->visibleEntities().contains("Guard1"));
@@ -200,29 +210,42 @@ private Q_SLOTS:
         auto* inspector = m_window->inspector();
         QVERIFY(inspector->findChild<QWidget*>("component:Transform"));
         QVERIFY(inspector->findChild<QWidget*>("component:Health"));
-        QCOMPARE(inspector->editor("Transform", "position")->findChildren<QDoubleSpinBox*>().size(), 3);
-        QCOMPARE(inspector->editor("Transform", "rotation")->findChildren<QDoubleSpinBox*>().size(), 3); // Euler
+        QCOMPARE(inspector->editor("Transform", "position")->findChildren<QDoubleSpinBox*>().size(),
+                 3);
+        QCOMPARE(inspector->editor("Transform", "rotation")->findChildren<QDoubleSpinBox*>().size(),
+                 3); // Euler
         QCOMPARE(spinOf("Transform", "position", 0)->value(), -6.0);
         QDoubleSpinBox* scale = spinOf("Transform", "scale");
         QCOMPARE(scale->minimum(), 0.0001); // the PropertyDesc's range
         QVERIFY(inspector->editor("Mesh", "visible")->findChild<QCheckBox*>());
         // Guard2 is turned half round (0 0 1 0): its Euler angles give back that rotation.
         m_window->document().setSelection({"Guard2"});
-        glm::vec3 degrees(spinOf("Transform", "rotation", 0)->value(), spinOf("Transform", "rotation", 1)->value(),
+        glm::vec3 degrees(spinOf("Transform", "rotation", 0)->value(),
+                          spinOf("Transform", "rotation", 1)->value(),
                           spinOf("Transform", "rotation", 2)->value());
         glm::quat q(glm::radians(degrees));
         QVERIFY(std::abs(glm::dot(q, glm::quat(0, 0, 1, 0))) > 0.9999f);
         QVERIFY(std::abs(degrees.x) + std::abs(degrees.y) + std::abs(degrees.z) > 179.0f);
     }
 
-    void componentCommandsAreShownButNeedALiveWorld() {
+    void componentCommandsRunLikeConsoleLines() {
         m_window->document().setSelection({"Guard1"});
         QPushButton* takeDamage = nullptr;
         for (QPushButton* button : m_window->inspector()->findChildren<QPushButton*>())
             if (button->text() == "TakeDamage") takeDamage = button;
         QVERIFY(takeDamage);
-        QVERIFY(!takeDamage->isEnabled());
-        QVERIFY(takeDamage->toolTip().contains("play in editor"));
+        QVERIFY(takeDamage->isEnabled());
+        QVERIFY(takeDamage->toolTip().contains("Guard1.Health.TakeDamage"));
+        QList<QLineEdit*> arguments =
+            m_window->inspector()->commandArguments("Health", "TakeDamage");
+        QCOMPARE(arguments.size(), 1);
+        arguments.front()->setText("30");
+        QTest::mouseClick(takeDamage, Qt::LeftButton);
+        // What the command changed is an override, one undo step.
+        QCOMPARE(m_window->document().valueText("Guard1", "Health", "health"), QString("50"));
+        QCOMPARE(m_window->document().undoStack().count(), 1);
+        m_window->document().undoStack().undo();
+        QCOMPARE(m_window->document().valueText("Guard1", "Health", "health"), QString("80"));
     }
 
     void closingWithUnsavedChangesAsks() {
@@ -254,7 +277,11 @@ private Q_SLOTS:
         m_window->document().setSelection({"Guard1"});
         QDoubleSpinBox* maxHealth = spinOf("Health", "maxHealth");
         QVERIFY(maxHealth);
-        QLabel* origin = m_window->inspector()->editor("Health", "maxHealth")->parentWidget()->findChildren<QLabel*>().value(0);
+        QLabel* origin = m_window->inspector()
+                             ->editor("Health", "maxHealth")
+                             ->parentWidget()
+                             ->findChildren<QLabel*>()
+                             .value(0);
         QVERIFY(origin);
         QCOMPARE(origin->text(), QString("Samurai"));
         QVERIFY(origin->toolTip().contains("SilenceOfNight/Samurai"));
@@ -269,7 +296,8 @@ private Q_SLOTS:
         shortcut(Qt::Key_S, Qt::ControlModifier);
         QVERIFY(!m_window->isWindowModified());
         QByteArray saved = readAll(m_sceneFile);
-        QVERIFY(saved.contains("<component name=\"Health\">\n                <property name=\"maxHealth\" value=\"123\"/>"));
+        QVERIFY(saved.contains("<component name=\"Health\">\n                <property "
+                               "name=\"maxHealth\" value=\"123\"/>"));
 
         shortcut(Qt::Key_Z, Qt::ControlModifier);
         QCOMPARE(spinOf("Health", "maxHealth")->value(), 80.0);
@@ -284,7 +312,8 @@ private Q_SLOTS:
         auto* reset = line->findChild<QToolButton*>();
         QVERIFY(reset && reset->isEnabled());
         QTest::mouseClick(reset, Qt::LeftButton);
-        QCOMPARE(m_window->document().valueText("House", "Transform", "position"), QString("0 0 0"));
+        QCOMPARE(m_window->document().valueText("House", "Transform", "position"),
+                 QString("0 0 0"));
         QVERIFY(!reset->isEnabled());
     }
 
@@ -297,7 +326,8 @@ private Q_SLOTS:
         QVERIFY(!m_window->document().contains("Guard3"));
         m_window->document().setSelection({"Guard1", "Player"});
         shortcut(Qt::Key_Delete);
-        QVERIFY(!m_window->document().contains("Guard1") && !m_window->document().contains("Player"));
+        QVERIFY(!m_window->document().contains("Guard1") &&
+                !m_window->document().contains("Player"));
         shortcut(Qt::Key_Z, Qt::ControlModifier);
         QVERIFY(m_window->document().contains("Guard1") && m_window->document().contains("Player"));
         shortcut(Qt::Key_Z, Qt::ControlModifier | Qt::ShiftModifier);
@@ -320,13 +350,12 @@ private Q_SLOTS:
         QCOMPARE(m_window->document().valueText("Guard2", "Health", "maxHealth"), QString("80"));
     }
 
-
 #if KAGE_STUDIO_HAS_VIEWPORT
     void viewportShowsTheMeshesSharingGeometry() {
         auto* view = m_window->sceneViewport();
         QVERIFY(view);
         QTRY_VERIFY(view->hasRendered());
-        QCOMPARE(view->meshActorCount(), 5); // Ground, House, Player, Guard1, Guard2
+        QCOMPARE(view->meshActorCount(), 5);  // Ground, House, Player, Guard1, Guard2
         QCOMPARE(view->loadedMeshCount(), 4); // the two guards share guard.obj
         auto centre = view->entityCentre("Guard1");
         QVERIFY(centre);
@@ -349,7 +378,8 @@ private Q_SLOTS:
         QCOMPARE(rows.front().data().toString(), QString("Guard1"));
         QVERIFY(view->isHighlighted("Guard1"));
         QVERIFY(!view->isHighlighted("Guard2"));
-        m_window->screenshot().save(QDir::current().filePath("studio-selected.png")); // for a human to look at
+        m_window->screenshot().save(
+            QDir::current().filePath("studio-selected.png")); // for a human to look at
         // Ctrl+click adds; a click on empty sky clears.
         auto other = view->entityScreenPosition("Guard2");
         QVERIFY(other);
@@ -374,7 +404,8 @@ private Q_SLOTS:
         QDoubleSpinBox* x = spinOf("Transform", "position", 0);
         QVERIFY(x);
         x->setValue(2.5); // as the arrows or the wheel would
-        QCOMPARE(m_window->document().valueText("Guard1", "Transform", "position"), QString("2.5 0 0"));
+        QCOMPARE(m_window->document().valueText("Guard1", "Transform", "position"),
+                 QString("2.5 0 0"));
         QCOMPARE(view->entityCentre("Guard1")->x(), 2.5f);
         m_window->document().undoStack().undo();
         QCOMPARE(view->entityCentre("Guard1")->x(), -6.0f);

@@ -1,0 +1,60 @@
+#pragma once
+
+#include <QDateTime>
+#include <QObject>
+#include <QString>
+#include <QTimer>
+
+#include <optional>
+#include <string>
+
+namespace kage::studio::model {
+
+class Document;
+
+/**
+ * No lost work: every interval (60 s; the QSettings value `autosave/intervalSeconds`, or the
+ * environment's KAGE_AUTOSAVE_INTERVAL_MS, which tests shorten) a modified document's scene is
+ * written atomically to a recovery file in the user's state folder (`$XDG_STATE_HOME/kage/`,
+ * default `~/.local/state/kage/`), named after the document. The file is never written over the
+ * document itself, survives the studio quitting or crashing, and is removed once the document is
+ * saved (or undone back to what is on disk) or the user declines to recover it. At the next start
+ * the studio finds it (hasRecovery) and offers it (Document::applyRecovery).
+ * \code
+ * Autosave autosave(document);
+ * if (autosave.hasRecovery()) document.applyRecovery(*autosave.recoveryText());
+ * \endcode
+ */
+class Autosave : public QObject {
+    Q_OBJECT
+public:
+    explicit Autosave(Document& document, QObject* parent = nullptr);
+
+    /** `$XDG_STATE_HOME/kage`, else `~/.local/state/kage`. */
+    static QString stateDirectory();
+    /** The recovery file of a scene file: `<state>/<scene>-<hash of its absolute
+     * path>.kscene.recovery`. */
+    static QString recoveryFileFor(const QString& sceneFile);
+    QString recoveryFile() const;
+
+    int intervalMs() const { return m_timer.interval(); }
+    void setIntervalMs(int milliseconds);
+
+    /** Writes the recovery file when the document changed since it was saved or last autosaved. */
+    bool autosaveNow(QString* error = nullptr);
+    bool hasRecovery() const;
+    std::optional<std::string> recoveryText() const;
+    QDateTime recoveryTime() const;
+    /** Removes the recovery file (the document was saved, or the user declined it). */
+    void discardRecovery();
+
+Q_SIGNALS:
+    void autosaved(const QString& file);
+
+private:
+    Document& m_document;
+    QTimer m_timer;
+    bool m_changedSinceAutosave = false;
+};
+
+} // namespace kage::studio::model

@@ -1,0 +1,326 @@
+#include "editor/ui/LodPanel.h"
+
+#include "editor/model/Document.h"
+
+#include "runtime/core/Log.h"
+#include "runtime/geometry/MeshImport.h"
+#include "runtime/geometry/ObjFormat.h"
+#include "runtime/io/Xml.h"
+
+#include <QCheckBox>
+#include <QDoubleSpinBox>
+#include <QFileInfo>
+#include <QFormLayout>
+#include <QHBoxLayout>
+#include <QHeaderView>
+#include <QLabel>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QTableWidget>
+#include <QVBoxLayout>
+#include <QtConcurrent/QtConcurrentRun>
+
+#include <glm/trigonometric.hpp>
+
+namespace kage::studio::ui {
+
+namespace {
+
+QString qs(const std::string& text) {
+    return QString::fromStdString(text);
+}
+
+/** The camera the suggested switch distances assume: 60° vertical field of view, 1080 pixels high.
+ */
+constexpr float kFovDegrees = 60.0f;
+constexpr float kViewportPixels = 1080.0f;
+
+std::shared_ptr<geometry::Mesh> loadMesh(const model::Document& document,
+                                         const QString& packagePath, QString* error) {
+    auto file = document.files().tryResolve(packagePath.toStdString());
+    if (!file) {
+        if (error) *error = QObject::tr("%1 is not in the project's packages").arg(packagePath);
+        return nullptr;
+    }
+    core::Diagnostics diagnostics;
+    auto mesh = geometry::importMesh(*file, diagnostics, packagePath.toStdString());
+    if (!mesh) {
+        if (error) *error = qs(diagnostics.toString()).trimmed();
+        return nullptr;
+    }
+    return std::make_shared<geometry::Mesh>(std::move(*mesh));
+}
+
+} // namespace
+
+LodPanel::LodPanel(model::Document& document, QWidget* parent)
+    : QWidget(parent), m_document(document) {
+    auto* layout = new QVBoxLayout(this);
+    m_title = new QLabel(this);
+    m_title->setWordWrap(true);
+    layout->addWidget(m_title);
+    m_table = new QTableWidget(0, 5, this);
+    m_table->setObjectName("lodTable");
+    m_table->setHorizontalHeaderLabels(
+        {tr("Level"), tr("Mesh"), tr("Triangles"), tr("Error"), tr("Distance")});
+    m_table->horizontalHeader()->setSectionResizeMode(1, QHeaderView::Stretch);
+    m_table->verticalHeader()->hide();
+    m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
+    layout->addWidget(m_table, 1);
+
+    auto* form = new QFormLayout;
+    auto* ratios = new QHBoxLayout;
+    const double defaults[3] = {0.5, 0.25, 0.1};
+    for (int i = 0; i < 3; ++i) {
+        m_ratios[i] = new QDoubleSpinBox(this);
+        m_ratios[i]->setRange(0.001, 1.0);
+        m_ratios[i]->setDecimals(3);
+        m_ratios[i]->setSingleStep(0.05);
+        m_ratios[i]->setValue(defaults[i]);
+        m_ratios[i]->setPrefix(tr("lod%1 ").arg(i + 1));
+        m_ratios[i]->setToolTip(
+            tr("Fraction of the full mesh's triangles level %1 keeps").arg(i + 1));
+        ratios->addWidget(m_ratios[i]);
+    }
+    form->addRow(tr("Ratios"), ratios);
+    auto* buttons = new QHBoxLayout;
+    m_generate = new QPushButton(tr("Generate"), this);
+    m_cancel = new QPushButton(tr("Cancel"), this);
+    m_cancel->setEnabled(false);
+    m_apply = new QPushButton(tr("Apply"), this);
+    m_apply->setEnabled(false);
+    m_apply->setToolTip(
+        tr("Write the generated levels beside the mesh and set the entity's LOD properties"));
+    buttons->addWidget(m_generate);
+    buttons->addWidget(m_cancel);
+    buttons->addWidget(m_apply);
+    form->addRow(buttons);
+    m_progress = new QProgressBar(this);
+    m_progress->setRange(0, 3);
+    m_progress->setValue(0);
+    m_progress->setFormat(tr("%v of %m levels"));
+    form->addRow(m_progress);
+    auto* preview = new QHBoxLayout;
+    m_previewOn = new QCheckBox(tr("Preview at"), this);
+    m_previewDistance = new QDoubleSpinBox(this);
+    m_previewDistance->setRange(0, 100000);
+    m_previewDistance->setSuffix(tr(" m"));
+    m_previewDistance->setValue(30);
+    preview->addWidget(m_previewOn);
+    preview->addWidget(m_previewDistance, 1);
+    form->addRow(tr("LOD preview"), preview);
+    layout->addLayout(form);
+
+    auto previewChanged = [this] {
+        if (m_preview)
+            m_preview(m_previewOn->isChecked() ? std::optional<double>(m_previewDistance->value())
+                                               : std::nullopt);
+    };
+    connect(m_previewOn, &QCheckBox::toggled, this, previewChanged);
+    connect(m_previewDistance, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+            [this, previewChanged] {
+                if (m_previewOn->isChecked()) previewChanged();
+            });
+    connect(m_generate, &QPushButton::clicked, this, [this] { generate(); });
+    connect(m_cancel, &QPushButton::clicked, this, &LodPanel::cancel);
+    connect(m_apply, &QPushButton::clicked, this, [this] {
+        QString error;
+        if (!apply(&error)) Q_EMIT statusMessage(error);
+    });
+    connect(&m_watcher, &QFutureWatcher<Result>::finished, this, [this] {
+        Result result = m_watcher.result();
+        m_cancelled = result.cancelled;
+        m_generated = std::move(result.levels);
+        m_cancel->setEnabled(false);
+        m_generate->setEnabled(!meshComponent().isEmpty());
+        m_apply->setEnabled(!m_generated.empty() && m_generatedFor == m_entity);
+        QString message =
+            !result.error.isEmpty() ? result.error
+            : m_cancelled ? tr("LOD generation cancelled after %1 level(s)").arg(m_generated.size())
+                          : tr("Generated %1 LOD levels").arg(m_generated.size());
+        Q_EMIT statusMessage(message);
+        fillTable();
+        Q_EMIT generationFinished(m_cancelled);
+    });
+    connect(&m_document, &model::Document::selectionChanged, this, &LodPanel::showEntity);
+    connect(&m_document, &model::Document::opened, this, &LodPanel::showEntity);
+    connect(&m_document, &model::Document::entityChanged, this, [this](const QString& name) {
+        if (name == m_entity && !isRunning()) fillTable();
+    });
+    showEntity();
+}
+
+LodPanel::~LodPanel() {
+    // The job must not outlive the panel: stop it at its next level and wait.
+    if (m_cancelFlag) m_cancelFlag->store(true);
+    m_watcher.waitForFinished();
+}
+
+QString LodPanel::meshComponent() const {
+    for (const model::ComponentInfo& c : m_document.components(m_entity))
+        if (c.typeName == QLatin1String("Mesh")) return c.name;
+    return {};
+}
+
+void LodPanel::showEntity() {
+    QString entity = m_document.currentEntity();
+    if (entity == m_entity && m_base) return;
+    m_entity = entity;
+    m_base.reset();
+    m_basePath.clear();
+    QString component = meshComponent();
+    if (component.isEmpty()) {
+        m_title->setText(m_entity.isEmpty() ? tr("Select an entity with a Mesh component.")
+                                            : tr("%1 has no Mesh component.").arg(m_entity));
+    } else {
+        m_basePath = m_document.valueText(m_entity, component, "mesh");
+        m_title->setText(
+            tr("<b>%1</b> — %2").arg(m_entity.toHtmlEscaped(), m_basePath.toHtmlEscaped()));
+    }
+    m_generate->setEnabled(!component.isEmpty() && !m_basePath.isEmpty() && !isRunning());
+    m_apply->setEnabled(!m_generated.empty() && m_generatedFor == m_entity && !isRunning());
+    fillTable();
+}
+
+void LodPanel::fillTable() {
+    m_table->setRowCount(0);
+    QString component = meshComponent();
+    if (component.isEmpty()) return;
+    bool generatedHere = m_generatedFor == m_entity && !m_generated.empty();
+    auto addRow = [this](const QString& level, const QString& mesh, const QString& triangles,
+                         const QString& error, const QString& distance) {
+        int row = m_table->rowCount();
+        m_table->insertRow(row);
+        const QString cells[5] = {level, mesh, triangles, error, distance};
+        for (int c = 0; c < 5; ++c)
+            m_table->setItem(row, c, new QTableWidgetItem(cells[c]));
+    };
+    QString baseTriangles =
+        m_base ? QString::number(m_base->triangleCount()) : tr("(counted on Generate)");
+    addRow(tr("0 (full)"), m_basePath, baseTriangles, QStringLiteral("0"), QStringLiteral("0"));
+    for (int level = 1; level <= 3; ++level) {
+        QString n = QString::number(level);
+        if (generatedHere && std::size_t(level) <= m_generated.size()) {
+            const geometry::LodLevel& l = m_generated[std::size_t(level - 1)];
+            float distance = geometry::lodSwitchDistance(
+                l.geometricError, 1.0f, glm::radians(kFovDegrees), kViewportPixels);
+            addRow(tr("%1 (generated)").arg(level),
+                   tr("ratio %1").arg(m_ratios[level - 1]->value()),
+                   QString::number(l.mesh.triangleCount()),
+                   QStringLiteral("%1 (%2%)")
+                       .arg(l.geometricError, 0, 'g', 3)
+                       .arg(l.relativeError * 100.0, 0, 'f', 2),
+                   QString::number(distance, 'f', 1));
+            continue;
+        }
+        QString mesh = m_document.valueText(m_entity, component, "lod" + n + "Mesh");
+        QString distance = m_document.valueText(m_entity, component, "lod" + n + "Distance");
+        if (mesh.isEmpty())
+            addRow(tr("%1").arg(level), tr("(none)"), QString(), QString(), distance);
+        else
+            addRow(tr("%1 (authored)").arg(level), mesh, QString(), QString(), distance);
+    }
+}
+
+bool LodPanel::generate() {
+    if (isRunning() || m_entity.isEmpty() || m_basePath.isEmpty()) return false;
+    if (!m_base) {
+        QString error;
+        m_base = loadMesh(m_document, m_basePath, &error);
+        if (!m_base) {
+            Q_EMIT statusMessage(tr("Cannot load %1: %2").arg(m_basePath, error));
+            return false;
+        }
+    }
+    m_generated.clear();
+    m_generatedFor = m_entity;
+    m_cancelled = false;
+    m_cancelFlag = std::make_shared<std::atomic<bool>>(false);
+    std::vector<float> ratios;
+    for (QDoubleSpinBox* spin : m_ratios)
+        ratios.push_back(float(spin->value()));
+    m_progress->setRange(0, int(ratios.size()));
+    m_progress->setValue(0);
+    m_generate->setEnabled(false);
+    m_apply->setEnabled(false);
+    m_cancel->setEnabled(true);
+    std::shared_ptr<const geometry::Mesh> base = m_base;
+    std::shared_ptr<std::atomic<bool>> cancel = m_cancelFlag;
+    QProgressBar* progress = m_progress;
+    m_watcher.setFuture(QtConcurrent::run([base, cancel, ratios, progress] {
+        Result result;
+        // generateLod has no cancel hook: one level at a time, the flag checked between levels.
+        for (std::size_t i = 0; i < ratios.size(); ++i) {
+            if (cancel->load()) {
+                result.cancelled = true;
+                break;
+            }
+            try {
+                result.levels.push_back(geometry::generateLod(*base, {.ratio = ratios[i]}));
+            } catch (const std::exception& e) {
+                result.error = QObject::tr("LOD generation failed: %1").arg(e.what());
+                break;
+            }
+            QMetaObject::invokeMethod(progress, "setValue", Qt::QueuedConnection,
+                                      Q_ARG(int, int(i + 1)));
+        }
+        if (cancel->load() && result.levels.size() < ratios.size()) result.cancelled = true;
+        return result;
+    }));
+    Q_EMIT statusMessage(tr("Generating LOD levels of %1…").arg(m_basePath));
+    fillTable();
+    return true;
+}
+
+void LodPanel::cancel() {
+    if (m_cancelFlag) m_cancelFlag->store(true);
+    m_cancel->setEnabled(false);
+}
+
+bool LodPanel::apply(QString* error) {
+    auto fail = [&](const QString& message) {
+        if (error) *error = message;
+        return false;
+    };
+    if (m_generated.empty() || m_generatedFor != m_entity) return fail(tr("Generate levels first"));
+    QString component = meshComponent();
+    auto file = m_document.files().tryResolve(m_basePath.toStdString());
+    auto packagePath = m_basePath;
+    if (component.isEmpty() || !file) return fail(tr("%1 has no loadable mesh").arg(m_entity));
+    QFileInfo base(qs(*file));
+    QString folderPath = packagePath.section(QLatin1Char('/'), 0, -2);
+    std::vector<std::pair<QString, QString>> properties; // name, value
+    for (std::size_t i = 0; i < m_generated.size(); ++i) {
+        QString n = QString::number(i + 1);
+        QString name = QStringLiteral("%1_lod%2.obj").arg(base.completeBaseName(), n);
+        std::string text = geometry::writeObj(m_generated[i].mesh);
+        std::string message;
+        if (!io::writeFileAtomically((base.absolutePath() + QLatin1Char('/') + name).toStdString(),
+                                     text, &message))
+            return fail(tr("Cannot write %1: %2").arg(name, qs(message)));
+        float distance = geometry::lodSwitchDistance(m_generated[i].geometricError, 1.0f,
+                                                     glm::radians(kFovDegrees), kViewportPixels);
+        // Distances must grow with the level; a coarse level with a tiny error still comes later.
+        float previous = properties.empty() ? 0.0f : properties.back().second.toFloat();
+        distance = std::max(distance, previous + 1.0f);
+        properties.push_back(
+            {QStringLiteral("lod%1Mesh").arg(n), folderPath + QLatin1Char('/') + name});
+        properties.push_back(
+            {QStringLiteral("lod%1Distance").arg(n), QString::number(std::ceil(distance), 'f', 0)});
+    }
+    model::UndoStack& undo = m_document.undoStack();
+    undo.beginMacro(tr("Apply %1 LOD levels to %2").arg(m_generated.size()).arg(m_entity));
+    QString message;
+    bool ok = true;
+    for (const auto& [property, value] : properties)
+        ok = m_document.setProperty(m_entity, component, property, value, &message) && ok;
+    undo.endMacro();
+    if (!ok) return fail(message);
+    core::log(core::LogLevel::Info, "studio",
+              "wrote " + std::to_string(m_generated.size()) + " LOD levels of " +
+                  m_basePath.toStdString());
+    Q_EMIT statusMessage(tr("Applied %1 LOD levels to %2").arg(m_generated.size()).arg(m_entity));
+    return true;
+}
+
+} // namespace kage::studio::ui

@@ -1,0 +1,105 @@
+#pragma once
+
+#include "runtime/geometry/Lod.h"
+
+#include <QFutureWatcher>
+#include <QString>
+#include <QWidget>
+
+#include <atomic>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <vector>
+
+class QCheckBox;
+class QDoubleSpinBox;
+class QLabel;
+class QProgressBar;
+class QPushButton;
+class QTableWidget;
+
+namespace kage::studio::model {
+class Document;
+}
+
+namespace kage::studio::ui {
+
+/**
+ * The LOD panel: for the selected entity's Mesh component, its levels (the full mesh, then the
+ * authored or generated lod1..lod3 meshes) with triangle counts, the error estimate of generated
+ * levels and the switch distances. "Generate" builds the levels in the background with
+ * runtime/geometry's decimation by ratio (geometry::generateLod), with a progress bar and Cancel.
+ * generateLod has no progress or cancel hook of its own, so the job runs level by level and
+ * checks the cancel flag between levels (a level already being decimated finishes first).
+ * "Apply" writes the levels as OBJ files beside the mesh (atomically) and sets the lodNMesh /
+ * lodNDistance properties in one undo step; the distance suggested for a level is where its
+ * error projects to under one pixel. A preview distance colours the viewport by the level each
+ * entity would use, where the viewport offers it (setLodPreview).
+ */
+class LodPanel : public QWidget {
+    Q_OBJECT
+public:
+    explicit LodPanel(model::Document& document, QWidget* parent = nullptr);
+    ~LodPanel() override;
+
+    /** Called with the preview distance (nullopt: preview off). */
+    void setPreviewHandler(std::function<void(std::optional<double>)> handler) {
+        m_preview = std::move(handler);
+    }
+
+    QString shownEntity() const { return m_entity; }
+    QTableWidget* table() const { return m_table; }
+    QPushButton* generateButton() const { return m_generate; }
+    QPushButton* cancelButton() const { return m_cancel; }
+    QPushButton* applyButton() const { return m_apply; }
+    QProgressBar* progress() const { return m_progress; }
+    QDoubleSpinBox* ratio(int level) const { return m_ratios[level - 1]; }
+    bool isRunning() const { return m_watcher.isRunning(); }
+    /** Levels of the last finished generation (fewer than asked when cancelled). */
+    const std::vector<geometry::LodLevel>& generated() const { return m_generated; }
+    bool lastRunCancelled() const { return m_cancelled; }
+
+    /** Starts generating (as the button does); false when no mesh is shown or a job runs. */
+    bool generate();
+    void cancel();
+    /** Writes the generated levels and sets the entity's LOD properties (one undo step). */
+    bool apply(QString* error = nullptr);
+
+Q_SIGNALS:
+    void statusMessage(const QString& message);
+    void generationFinished(bool cancelled);
+
+private:
+    struct Result {
+        std::vector<geometry::LodLevel> levels;
+        bool cancelled = false;
+        QString error;
+    };
+    void showEntity();
+    void fillTable();
+    QString meshComponent() const;
+
+    model::Document& m_document;
+    QString m_entity;
+    QLabel* m_title = nullptr;
+    QTableWidget* m_table = nullptr;
+    QDoubleSpinBox* m_ratios[3] = {};
+    QPushButton* m_generate = nullptr;
+    QPushButton* m_cancel = nullptr;
+    QPushButton* m_apply = nullptr;
+    QProgressBar* m_progress = nullptr;
+    QCheckBox* m_previewOn = nullptr;
+    QDoubleSpinBox* m_previewDistance = nullptr;
+    std::function<void(std::optional<double>)> m_preview;
+
+    std::shared_ptr<geometry::Mesh> m_base; // the full mesh of the shown entity
+    QString m_basePath;
+    std::vector<geometry::LodLevel> m_generated;
+    QString m_generatedFor; // entity the generated levels belong to
+    bool m_cancelled = false;
+    std::shared_ptr<std::atomic<bool>> m_cancelFlag;
+    QFutureWatcher<Result> m_watcher;
+};
+
+} // namespace kage::studio::ui

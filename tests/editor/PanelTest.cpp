@@ -1,0 +1,564 @@
+// The studio's panels in a real window (xvfb-run): project browser, template editor, inspector
+// with several entities, commands and pickers, rename with references, comments kept on save,
+// command palette, recent projects, LOD generation with cancel, and autosave with recovery after
+// a simulated crash.
+#include "editor/model/Autosave.h"
+#include "editor/ui/CommandPalette.h"
+#include "editor/ui/Inspector.h"
+#include "editor/ui/LodPanel.h"
+#include "editor/ui/MainWindow.h"
+#include "editor/ui/ProjectBrowser.h"
+#include "editor/ui/PropertyEditors.h"
+#include "editor/ui/TemplateEditor.h"
+#if KAGE_STUDIO_HAS_VIEWPORT
+#include "editor/viewport/SceneViewport.h"
+#endif
+
+#include "runtime/geometry/ObjFormat.h"
+#include "runtime/geometry/Primitives.h"
+#include "runtime/io/Schema.h"
+
+#include <QAction>
+#include <QApplication>
+#include <QDir>
+#include <QDirIterator>
+#include <QDoubleSpinBox>
+#include <QFile>
+#include <QLineEdit>
+#include <QListWidget>
+#include <QMenu>
+#include <QMessageBox>
+#include <QMimeData>
+#include <QProgressBar>
+#include <QPushButton>
+#include <QSettings>
+#include <QSignalSpy>
+#include <QTableWidget>
+#include <QTemporaryDir>
+#include <QTimer>
+#include <QTreeWidget>
+#include <QtTest>
+
+using kage::studio::ui::MainWindow;
+
+namespace {
+
+bool copyTree(const QString& from, const QString& to) {
+    QDirIterator it(from, QDir::Files | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
+    while (it.hasNext()) {
+        QString file = it.next();
+        QString target = to + file.mid(from.size());
+        QDir().mkpath(QFileInfo(target).absolutePath());
+        if (!QFile::copy(file, target)) return false;
+    }
+    return true;
+}
+
+QByteArray readAll(const QString& path) {
+    QFile file(path);
+    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
+}
+
+bool writeAll(const QString& path, const QByteArray& bytes) {
+    QFile file(path);
+    return file.open(QIODevice::WriteOnly | QIODevice::Truncate) &&
+           file.write(bytes) == bytes.size();
+}
+
+/** Clicks `button` of the next modal message box, shortly after the call that opens it. */
+void answerNextMessageBox(QMessageBox::StandardButton button, QString* text = nullptr) {
+    QTimer::singleShot(300, [button, text] {
+        if (auto* box = qobject_cast<QMessageBox*>(QApplication::activeModalWidget())) {
+            if (text) *text = box->text();
+            box->button(button)->click();
+        }
+    });
+}
+
+} // namespace
+
+class PanelTest : public QObject {
+    Q_OBJECT
+
+private:
+    QTemporaryDir m_tree;
+    QString m_project;
+    QString m_sceneFile;
+    QByteArray m_original;
+    std::unique_ptr<MainWindow> m_window;
+
+    kage::studio::model::Document& document() { return m_window->document(); }
+    void undoAll() {
+        while (document().undoStack().canUndo())
+            document().undoStack().undo();
+    }
+    QDoubleSpinBox* spinOf(kage::studio::ui::PropertyEditor* editor, int index = 0) {
+        if (!editor) return nullptr;
+        auto spins = editor->findChildren<QDoubleSpinBox*>();
+        return index < spins.size() ? spins[index] : nullptr;
+    }
+    void saveAndCompareWithOriginal() {
+        undoAll();
+        QVERIFY(m_window->save());
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+private Q_SLOTS:
+    void initTestCase() {
+        QCoreApplication::setOrganizationName("KageStudioPanelTest");
+        QSettings().clear();
+        QVERIFY(m_tree.isValid());
+        QVERIFY(qEnvironmentVariableIsSet("XDG_STATE_HOME")); // never the user's own state folder
+        QDir(kage::studio::model::Autosave::stateDirectory()).removeRecursively();
+        QString root = QString::fromStdString(kage::io::dataRoot());
+        QVERIFY(copyTree(root + "/projects", m_tree.path() + "/projects"));
+        QVERIFY(copyTree(root + "/packages", m_tree.path() + "/packages"));
+        m_project = m_tree.path() + "/projects/SilenceOfNight";
+        m_sceneFile = m_tree.path() + "/packages/SilenceOfNight/scenes/Village.kscene";
+        m_original = readAll(m_sceneFile);
+        QVERIFY(!m_original.isEmpty());
+        m_window = std::make_unique<MainWindow>();
+        QString error;
+        QVERIFY2(m_window->openProject(m_project, &error), qPrintable(error));
+        m_window->resize(1400, 860);
+        m_window->show();
+        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+    }
+
+    void cleanup() {
+        if (m_window) {
+            undoAll();
+            document().setSelection({});
+        }
+    }
+
+    void cleanupTestCase() {
+        if (!m_window) return;
+        undoAll();
+        document().undoStack().setClean();
+        m_window->close();
+        m_window.reset();
+    }
+
+    void projectBrowserListsPackagesByKind() {
+        auto* browser = m_window->projectBrowser();
+        QTreeWidget* tree = browser->view();
+        QStringList packages;
+        for (int i = 0; i < tree->topLevelItemCount(); ++i)
+            packages << tree->topLevelItem(i)->text(0);
+        QCOMPARE(packages, (QStringList{"Base", "Reference", "SilenceOfNight"}));
+        QTreeWidgetItem* village = browser->findItem("SilenceOfNight/scenes/Village.kscene");
+        QVERIFY(village);
+        QVERIFY(village->parent()->text(0).startsWith("Scenes"));
+        QTreeWidgetItem* guard = browser->findItem("SilenceOfNight/meshes/guard.obj");
+        QVERIFY(guard && guard->parent()->text(0).startsWith("Meshes"));
+        QTreeWidgetItem* samurai = browser->findItem("SilenceOfNight/Samurai");
+        QVERIFY(samurai && samurai->parent()->text(0).startsWith("Templates"));
+        // The filter keeps matches (and their package and kind).
+        browser->filter()->setText("guard.obj");
+        QVERIFY(!guard->isHidden() && !guard->parent()->isHidden());
+        QVERIFY(village->isHidden());
+        browser->filter()->clear();
+        QVERIFY(!village->isHidden());
+        // Another asset is described: its file, and a mesh's triangles.
+        QString line = browser->describe("SilenceOfNight/meshes/guard.obj", "meshes");
+        QVERIFY2(line.contains("guard.obj") && line.contains("triangles"), qPrintable(line));
+    }
+
+    void draggingATemplateCarriesItsName() {
+        auto* browser = m_window->projectBrowser();
+        QTreeWidgetItem* samurai = browser->findItem("SilenceOfNight/Samurai");
+        QVERIFY(samurai->flags() & Qt::ItemIsDragEnabled);
+        QVERIFY(!(browser->findItem("SilenceOfNight/meshes/guard.obj")->flags() &
+                  Qt::ItemIsDragEnabled));
+        // The MIME data the tree's drag carries (a real drag cannot be driven under Xvfb).
+        QAbstractItemModel* model = browser->view()->model();
+        browser->view()->setCurrentItem(samurai);
+        QModelIndex index = browser->view()->currentIndex();
+        std::unique_ptr<QMimeData> data(model->mimeData({index}));
+        QVERIFY(data);
+        QVERIFY(data->hasFormat(kage::studio::ui::kTemplateMimeType));
+        QCOMPARE(QString::fromUtf8(data->data(kage::studio::ui::kTemplateMimeType)),
+                 QString("SilenceOfNight/Samurai"));
+    }
+
+    void doubleClickingATemplateOpensTheTemplateEditor() {
+        auto* browser = m_window->projectBrowser();
+        browser->activate(browser->findItem("SilenceOfNight/Samurai"));
+        QCOMPARE(m_window->templateEditor()->currentTemplate(), QString("SilenceOfNight/Samurai"));
+        QVERIFY(m_window->templateEditor()->parentsField()->text() == "Base/Guard");
+        // The tree shows the inheritance: Samurai under Base/Guard.
+        QList<QTreeWidgetItem*> hits =
+            m_window->templateEditor()->tree()->findItems("Samurai", Qt::MatchRecursive);
+        QVERIFY(!hits.isEmpty());
+        QVERIFY(hits.front()->parent());
+        QCOMPARE(hits.front()->parent()->data(0, Qt::UserRole).toString(), QString("Base/Guard"));
+    }
+
+    void templateEditReachesInstancesAndIsUndoable() {
+        // Guard2 overrides maxHealth; Guard1 does not.
+        QVERIFY(document().setProperty("Guard2", "Health", "maxHealth", "95"));
+        auto* editor = m_window->templateEditor();
+        editor->showTemplate("SilenceOfNight/Samurai");
+        QCOMPARE(editor->originText("Health", "maxHealth"), QString("<b>set here</b>"));
+        QCOMPARE(editor->originText("Health", "regeneration").isEmpty(), true); // no such property
+        QSignalSpy changed(&document(), &kage::studio::model::Document::entityChanged);
+        QDoubleSpinBox* spin = spinOf(editor->editor("Health", "maxHealth"));
+        QVERIFY(spin);
+        spin->setValue(120);
+        QCOMPARE(document().valueText("Guard1", "Health", "maxHealth"), QString("120"));
+        QCOMPARE(document().valueText("Guard2", "Health", "maxHealth"),
+                 QString("95")); // its override wins
+        QStringList notified;
+        for (const QList<QVariant>& call : changed)
+            notified << call.at(0).toString();
+        QVERIFY(notified.contains("Guard1") && notified.contains("Guard2"));
+        QVERIFY(!notified.contains("House"));
+        // The inspector of an instance shows the new template value.
+        document().setSelection({"Guard1"});
+        QCOMPARE(spinOf(m_window->inspector()->editor("Health", "maxHealth"))->value(), 120.0);
+        // Saving writes the template's canonical file; undo brings both files back.
+        QString templateFile =
+            m_tree.path() + "/packages/SilenceOfNight/templates/Samurai.ktemplate";
+        QByteArray templateBefore = readAll(templateFile);
+        QVERIFY(m_window->save());
+        QVERIFY(readAll(templateFile).contains("<property name=\"maxHealth\" value=\"120\"/>"));
+        document().undoStack().undo();
+        QCOMPARE(document().valueText("Guard1", "Health", "maxHealth"), QString("80"));
+        undoAll();
+        QVERIFY(m_window->save());
+        QCOMPARE(readAll(templateFile), templateBefore);
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void deriveAndCreateTemplates() {
+        auto* editor = m_window->templateEditor();
+        QString name =
+            editor->createTemplate("SilenceOfNight", "Captain", {"SilenceOfNight/Samurai"});
+        QCOMPARE(name, QString("SilenceOfNight/Captain"));
+        QCOMPARE(editor->currentTemplate(), name);
+        QCOMPARE(editor->originText("Health", "maxHealth"), QString("Samurai")); // inherited
+        QVERIFY(document().setTemplateValue(name, "Health", "maxHealth", "200"));
+        QString placed = document().createEntity(name);
+        QCOMPARE(document().valueText(placed, "Health", "maxHealth"), QString("200"));
+        QVERIFY(m_window->projectBrowser()->findItem(name)); // listed before it is saved
+        // Multiple ordered parents; a cycle is refused.
+        QString error;
+        QVERIFY(!document().setTemplateParents("SilenceOfNight/Samurai", {name}, &error));
+        QVERIFY2(error.contains("cycle") || error.contains("Captain"), qPrintable(error));
+        QVERIFY(
+            document().setTemplateParents(name, {"SilenceOfNight/Samurai", "Base/Camera"}, &error));
+        QCOMPARE(document().templateComponents(name).back().typeName, QString("Camera"));
+        QVERIFY(editor->createTemplate("SilenceOfNight", "Captain", {}).isEmpty()); // taken
+        QVERIFY(m_window->save());
+        QString file = m_tree.path() + "/packages/SilenceOfNight/templates/Captain.ktemplate";
+        QByteArray text = readAll(file);
+        QVERIFY(text.contains(
+            "<parent name=\"SilenceOfNight/Samurai\"/>\n    <parent name=\"Base/Camera\"/>"));
+        QVERIFY(text.contains("<property name=\"maxHealth\" value=\"200\"/>"));
+        undoAll();
+        QVERIFY(m_window->save());
+        QVERIFY(!QFileInfo::exists(file)); // created by this session, undone, gone again
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void inspectorEditsSeveralEntities() {
+        QVERIFY(document().setProperty("Guard2", "Health", "maxHealth", "60"));
+        document().setSelection({"Guard1", "Guard2"});
+        auto* inspector = m_window->inspector();
+        QCOMPARE(inspector->shownEntities(), (QStringList{"Guard1", "Guard2"}));
+        QVERIFY(inspector->editor("Health", "maxHealth"));
+        QVERIFY(inspector->editor("Health", "maxHealth")->isMixed());
+        QCOMPARE(inspector->originText("Health", "maxHealth"), QString("<i>mixed</i>"));
+        QVERIFY(!inspector->editor("Transform", "scale")->isMixed()); // both 1 1 1
+        // With the House too, only the shared components are shown.
+        document().setSelection({"Guard1", "Guard2", "House"});
+        QVERIFY(!inspector->editor("Health", "maxHealth"));
+        QVERIFY(inspector->editor("Transform", "position"));
+        document().setSelection({"Guard1", "Guard2"});
+        int steps = document().undoStack().index();
+        QDoubleSpinBox* spin = spinOf(inspector->editor("Health", "maxHealth"));
+        spin->setValue(42);
+        QCOMPARE(document().valueText("Guard1", "Health", "maxHealth"), QString("42"));
+        QCOMPARE(document().valueText("Guard2", "Health", "maxHealth"), QString("42"));
+        QCOMPARE(document().undoStack().index(), steps + 1); // one step for both
+        QVERIFY(!inspector->editor("Health", "maxHealth")->isMixed());
+        QVERIFY(m_window->save());
+        QByteArray saved = readAll(m_sceneFile);
+        QCOMPARE(saved.count("<property name=\"maxHealth\" value=\"42\"/>"), 2);
+        document().undoStack().undo();
+        QCOMPARE(document().valueText("Guard1", "Health", "maxHealth"), QString("80"));
+        QCOMPARE(document().valueText("Guard2", "Health", "maxHealth"), QString("60"));
+        saveAndCompareWithOriginal();
+    }
+
+    void commandButtonsRunOnEverySelectedEntity() {
+        document().setSelection({"Guard1", "Guard2"});
+        auto* inspector = m_window->inspector();
+        QPushButton* run = inspector->commandButton("Health", "TakeDamage");
+        QVERIFY(run && run->isEnabled());
+        inspector->commandArguments("Health", "TakeDamage").front()->setText("25");
+        int steps = document().undoStack().index();
+        QTest::mouseClick(run, Qt::LeftButton);
+        QCOMPARE(document().valueText("Guard1", "Health", "health"), QString("55"));
+        QCOMPARE(document().valueText("Guard2", "Health", "health"), QString("55"));
+        QCOMPARE(document().undoStack().index(), steps + 1);
+        document().undoStack().undo();
+        QCOMPARE(document().valueText("Guard1", "Health", "health"), QString("80"));
+    }
+
+    void assetPickerIsLimitedByKind() {
+        const kage::scene::ComponentType* mesh =
+            document().registries().componentTypes.find("Mesh");
+        QVERIFY(mesh);
+        QStringList choices = kage::studio::ui::assetChoices(
+            *mesh->property("mesh"), document().files(), document().project().packages);
+        QVERIFY(choices.contains("SilenceOfNight/meshes/guard.obj"));
+        for (const QString& choice : choices)
+            QVERIFY2(choice.isEmpty() || choice.contains("/meshes/"), qPrintable(choice));
+        QStringList materials = kage::studio::ui::assetChoices(
+            *mesh->property("material"), document().files(), document().project().packages);
+        QVERIFY(materials.size() > 1);
+        for (const QString& choice : materials)
+            QVERIFY2(choice.isEmpty() || choice.contains("/materials/"), qPrintable(choice));
+        // Every choice is in one of the project's packages.
+        for (const QString& choice : choices)
+            QVERIFY(choice.isEmpty() || document().files().exists(choice.toStdString()));
+    }
+
+    void renameUpdatesReferencesInOneStep() {
+        QString camera = document().createEntity("Base/Camera");
+        QVERIFY(!camera.isEmpty());
+        QVERIFY(document().setProperty(camera, "Camera", "follow", "@Guard1.Transform"));
+        // A reference picker is offered for the reference property.
+        document().setSelection({camera});
+        QVERIFY(m_window->inspector()->editor("Camera", "follow")->findChild<QObject*>("picker"));
+        int steps = document().undoStack().index();
+        QVERIFY(document().renameEntity("Guard1", "Sentry"));
+        QCOMPARE(document().valueText(camera, "Camera", "follow"), QString("@Sentry.Transform"));
+        QCOMPARE(document().undoStack().index(), steps + 1);
+        QVERIFY(document().referencesTo("Guard1").isEmpty());
+        document().undoStack().undo();
+        QVERIFY(document().contains("Guard1"));
+        QCOMPARE(document().valueText(camera, "Camera", "follow"), QString("@Guard1.Transform"));
+        saveAndCompareWithOriginal();
+    }
+
+    void savingKeepsTheSceneFilesComments() {
+        QByteArray commented = m_original;
+        commented.replace("<scene ", "<!-- Village: the first level -->\n<scene ");
+        commented.replace("        <entity name=\"House\"",
+                          "        <!-- the only house -->\n        <entity name=\"House\"");
+        QVERIFY(writeAll(m_sceneFile, commented));
+        QString error;
+        QVERIFY(document().openScene("SilenceOfNight/scenes/Village.kscene",
+                                     &error)); // reload from disk
+        QVERIFY(document().setProperty("House", "Transform", "position", "1 2 3"));
+        QVERIFY(m_window->save());
+        QByteArray saved = readAll(m_sceneFile);
+        QVERIFY(saved.contains("<!-- Village: the first level -->\n<scene "));
+        QVERIFY(saved.contains("        <!-- the only house -->\n        <entity name=\"House\""));
+        undoAll();
+        QVERIFY(m_window->save());
+        QCOMPARE(readAll(m_sceneFile), commented); // unchanged: byte for byte, comments included
+        QVERIFY(writeAll(m_sceneFile, m_original));
+        QVERIFY(document().openScene("SilenceOfNight/scenes/Village.kscene", &error));
+    }
+
+    void openingAnotherSceneFromTheBrowserAsksAboutUnsavedChanges() {
+        QVERIFY(document().setProperty("Guard1", "Health", "maxHealth", "11"));
+        auto* browser = m_window->projectBrowser();
+        QTreeWidgetItem* other = browser->findItem("Reference/scenes/Templates.kscene");
+        QVERIFY(other);
+        QString asked;
+        answerNextMessageBox(QMessageBox::Cancel, &asked);
+        browser->activate(other);
+        QVERIFY(asked.contains("unsaved changes"));
+        QCOMPARE(document().scenePackagePath(), QString("SilenceOfNight/scenes/Village.kscene"));
+        answerNextMessageBox(QMessageBox::Discard);
+        browser->activate(other);
+        QCOMPARE(document().scenePackagePath(), QString("Reference/scenes/Templates.kscene"));
+        QVERIFY(!document().isModified());
+        QString error;
+        QVERIFY2(m_window->openScene("SilenceOfNight/scenes/Village.kscene", &error),
+                 qPrintable(error));
+        QCOMPARE(readAll(m_sceneFile), m_original); // discarded, never written
+    }
+
+    void paletteRunsAnAction() {
+        document().setSelection({"Guard2"});
+        m_window->showCommandPalette();
+        auto* palette = m_window->commandPalette();
+        QVERIFY(palette->isVisible());
+        QTest::keyClicks(palette->field(), "edit dupl");
+        QVERIFY2(palette->matches().value(0).startsWith("Edit › Duplicate"),
+                 qPrintable(palette->matches().join("|")));
+        QTest::keyClick(palette->field(), Qt::Key_Return);
+        QVERIFY(!palette->isVisible());
+        QVERIFY(document().contains("Guard3"));
+        QCOMPARE(document().selection(), QStringList{"Guard3"});
+        // Templates and entities are in it too, found fuzzily.
+        m_window->showCommandPalette();
+        QTest::keyClicks(palette->field(), "sel hous");
+        QCOMPARE(palette->matches().value(0), QString("Select House"));
+        QTest::keyClick(palette->field(), Qt::Key_Return);
+        QCOMPARE(document().selection(), QStringList{"House"});
+        m_window->showCommandPalette();
+        palette->field()->setText("House.Transform.position 4 5 6");
+        QTest::keyClick(palette->field(), Qt::Key_Return); // a console line
+        QCOMPARE(document().valueText("House", "Transform", "position"), QString("4 5 6"));
+        QVERIFY(CommandPalette_scoreOrders());
+    }
+
+    void recentProjectsAreRemembered() {
+        QStringList recent = MainWindow::recentProjects();
+        QVERIFY(!recent.isEmpty());
+        QVERIFY(recent.front().endsWith("SilenceOfNight.kproject"));
+        bool listed = false;
+        for (QAction* action : m_window->recentMenu()->actions())
+            listed = listed || action->text().contains("SilenceOfNight");
+        QVERIFY(listed);
+    }
+
+    void lodGenerationRunsInTheBackgroundAndCancels() {
+        // A dense mesh, so that a level takes long enough to cancel between levels.
+        kage::geometry::Mesh sphere = kage::geometry::makeSphere(1.0f, 320, 160);
+        QVERIFY(sphere.triangleCount() > 90000);
+        QString meshFile = m_tree.path() + "/packages/SilenceOfNight/meshes/dense.obj";
+        QVERIFY(writeAll(meshFile, QByteArray::fromStdString(kage::geometry::writeObj(sphere))));
+        QVERIFY(document().setProperty("House", "Mesh", "mesh", "SilenceOfNight/meshes/dense.obj"));
+        document().setSelection({"House"});
+        auto* lod = m_window->lodPanel();
+        QCOMPARE(lod->shownEntity(), QString("House"));
+        QSignalSpy finished(lod, &kage::studio::ui::LodPanel::generationFinished);
+        QVERIFY(lod->generate());
+        QVERIFY(lod->isRunning());
+        QVERIFY(lod->cancelButton()->isEnabled());
+        QTest::mouseClick(lod->cancelButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 1, 60000);
+        QVERIFY(lod->lastRunCancelled());
+        QVERIFY(lod->generated().size() < 3);
+        QVERIFY(!lod->isRunning());
+        // A full run: three levels, fewer triangles each, an error estimate, then applied as one
+        // step.
+        lod->ratio(1)->setValue(0.2);
+        lod->ratio(2)->setValue(0.05);
+        lod->ratio(3)->setValue(0.01);
+        QTest::mouseClick(lod->generateButton(), Qt::LeftButton);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 120000);
+        QVERIFY(!lod->lastRunCancelled());
+        QCOMPARE(lod->generated().size(), std::size_t(3));
+        QCOMPARE(lod->progress()->value(), 3);
+        std::size_t previous = sphere.triangleCount();
+        for (const kage::geometry::LodLevel& level : lod->generated()) {
+            QVERIFY(level.mesh.triangleCount() < previous);
+            QVERIFY(level.geometricError > 0.0f);
+            previous = level.mesh.triangleCount();
+        }
+        QCOMPARE(lod->table()->rowCount(), 4);
+        QVERIFY(lod->table()->item(1, 0)->text().contains("generated"));
+        int steps = document().undoStack().index();
+        QString error;
+        QVERIFY2(lod->apply(&error), qPrintable(error));
+        QCOMPARE(document().undoStack().index(), steps + 1);
+        QCOMPARE(document().valueText("House", "Mesh", "lod1Mesh"),
+                 QString("SilenceOfNight/meshes/dense_lod1.obj"));
+        QVERIFY(
+            QFileInfo::exists(m_tree.path() + "/packages/SilenceOfNight/meshes/dense_lod3.obj"));
+        double d1 = document().valueText("House", "Mesh", "lod1Distance").toDouble();
+        double d3 = document().valueText("House", "Mesh", "lod3Distance").toDouble();
+        QVERIFY(d1 > 0 && d3 > d1);
+        undoAll();
+        QVERIFY(m_window->save());
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void autosaveSurvivesACrashAndIsRecovered() {
+        // A separate window plays the session that crashes.
+        qputenv("KAGE_AUTOSAVE_INTERVAL_MS", "100");
+        auto crashing = std::make_unique<MainWindow>();
+        qunsetenv("KAGE_AUTOSAVE_INTERVAL_MS");
+        QString error;
+        QVERIFY2(crashing->openProject(m_project, &error), qPrintable(error));
+        QCOMPARE(crashing->autosave().intervalMs(), 100);
+        QString recovery = crashing->autosave().recoveryFile();
+        QVERIFY(recovery.startsWith(kage::studio::model::Autosave::stateDirectory() + "/Village-"));
+        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(crashing->document().setProperty("Guard1", "Transform", "position", "7 0 7"));
+        QTRY_VERIFY(QFileInfo::exists(recovery)); // the timer wrote it
+        QVERIFY(readAll(recovery).contains("value=\"7 0 7\""));
+        QCOMPARE(readAll(m_sceneFile), m_original); // never over the document itself
+        // The crash: the window goes without closing, saving or asking.
+        crashing.reset();
+        QVERIFY(QFileInfo::exists(recovery));
+
+        // The next start offers it; declining deletes it.
+        qputenv("KAGE_STUDIO_RECOVERY", "decline");
+        {
+            MainWindow declined;
+            QVERIFY(declined.openProject(m_project, &error));
+            QVERIFY(!declined.document().isModified());
+            QVERIFY(!QFileInfo::exists(recovery));
+        }
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY(writeAll(
+            recovery, readAll(m_sceneFile)
+                          .replace("<entity name=\"Guard1\" template=\"SilenceOfNight/Samurai\">",
+                                   "<entity name=\"Guard1\" template=\"SilenceOfNight/Samurai\">\n"
+                                   "            <component name=\"Health\">\n"
+                                   "                <property name=\"maxHealth\" value=\"77\"/>\n"
+                                   "            </component>")));
+        // Accepted in the dialog: the document holds the recovered edit, modified, undoable.
+        MainWindow recovered;
+        QString asked;
+        answerNextMessageBox(QMessageBox::Yes, &asked);
+        QVERIFY(recovered.openProject(m_project, &error));
+        QVERIFY2(asked.contains("autosaved"), qPrintable(asked));
+        QCOMPARE(recovered.document().valueText("Guard1", "Health", "maxHealth"), QString("77"));
+        QVERIFY(recovered.document().isModified());
+        QVERIFY(QFileInfo::exists(recovery)); // until saved
+        QVERIFY(recovered.save());
+        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(readAll(m_sceneFile).contains("value=\"77\""));
+        recovered.document().undoStack().undo();
+        QVERIFY(recovered.save());
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void aCleanQuitKeepsTheRecoveryFile() {
+        qputenv("KAGE_AUTOSAVE_INTERVAL_MS", "100");
+        auto window = std::make_unique<MainWindow>();
+        qunsetenv("KAGE_AUTOSAVE_INTERVAL_MS");
+        QString error;
+        QVERIFY(window->openProject(m_project, &error));
+        QVERIFY(window->document().setProperty("House", "Transform", "position", "9 9 9"));
+        QVERIFY(window->autosave().autosaveNow() ||
+                QFileInfo::exists(window->autosave().recoveryFile()));
+        QString recovery = window->autosave().recoveryFile();
+        answerNextMessageBox(QMessageBox::Discard);
+        QVERIFY(window->close());
+        window.reset();
+        QVERIFY(QFileInfo::exists(recovery)); // only saving or declining removes it
+        QFile::remove(recovery);
+    }
+
+private:
+    static bool CommandPalette_scoreOrders() {
+        using kage::studio::ui::CommandPalette;
+        return CommandPalette::score("dup", "Edit › Duplicate") >
+                   CommandPalette::score("dup", "Edit › Undo Duplicate Guard") &&
+               CommandPalette::score("xyz", "Edit › Duplicate") < 0 &&
+               CommandPalette::score("sh", "Select House") >
+                   CommandPalette::score("sh", "Select Ghost");
+    }
+};
+
+int main(int argc, char** argv) {
+#if KAGE_STUDIO_HAS_VIEWPORT
+    kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
+#endif
+    QApplication app(argc, argv);
+    PanelTest test;
+    return QTest::qExec(&test, argc, argv);
+}
+#include "PanelTest.moc"
