@@ -4,8 +4,11 @@
 
 #include <CGAL/Constrained_Delaunay_triangulation_2.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Spatial_sort_traits_adapter_2.h>
 #include <CGAL/Triangulation_face_base_with_info_2.h>
 #include <CGAL/Triangulation_vertex_base_with_info_2.h>
+#include <CGAL/property_map.h>
+#include <CGAL/spatial_sort.h>
 
 #include <limits>
 #include <utility>
@@ -39,7 +42,8 @@ using FaceHandle = Cdt::Face_handle;
 
 struct CapTriangulator::Impl {
     Cdt cdt;
-    std::vector<std::pair<Point, VertexInfo>> input;
+    std::vector<Point> input;
+    std::vector<std::size_t> order;
     std::vector<Cdt::Vertex_handle> handles;
     std::vector<FaceHandle> queue;
     std::vector<Cdt::Edge> border;
@@ -57,8 +61,10 @@ struct CapTriangulator::Impl {
             for (int i = 0; i < 3; ++i) {
                 FaceHandle n = f->neighbor(i);
                 if (n->info().nestingLevel != -1) continue;
-                if (cdt.is_constrained(Cdt::Edge(f, i))) border.push_back(Cdt::Edge(f, i));
-                else queue.push_back(n);
+                if (cdt.is_constrained(Cdt::Edge(f, i)))
+                    border.push_back(Cdt::Edge(f, i));
+                else
+                    queue.push_back(n);
             }
         }
     }
@@ -69,7 +75,8 @@ CapTriangulator::~CapTriangulator() = default;
 CapTriangulator::CapTriangulator(CapTriangulator&&) noexcept = default;
 CapTriangulator& CapTriangulator::operator=(CapTriangulator&&) noexcept = default;
 
-void CapTriangulator::triangulate(std::span<const glm::dvec2> points, std::span<const glm::uvec2> segments, Result& result) {
+void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
+                                  std::span<const glm::uvec2> segments, Result& result) {
     result.triangles.clear();
     result.triangleRegion.clear();
     result.constrainedSides.clear();
@@ -80,22 +87,36 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points, std::span<
 
     Impl& m = *m_impl;
     m.cdt.clear();
-    m.input.clear();
-    m.input.reserve(points.size());
+    // Points in a spatial order (Hilbert curve, split at the middle of each box: cheaper than
+    // the median split of the range insertion and as good for points along curves), each
+    // located from the one before.
+    m.order.resize(points.size());
     for (std::size_t i = 0; i < points.size(); ++i)
-        m.input.emplace_back(Point(points[i].x, points[i].y), VertexInfo{static_cast<std::uint32_t>(i)});
-    // Range insertion sorts spatially (much faster than one by one) and keeps each point's index.
-    m.cdt.insert(m.input.begin(), m.input.end());
-
+        m.order[i] = i;
+    using SortTraits =
+        CGAL::Spatial_sort_traits_adapter_2<Kernel, CGAL::Pointer_property_map<Point>::type>;
+    m.input.clear();
+    for (const glm::dvec2& q : points)
+        m.input.emplace_back(q.x, q.y);
+    CGAL::spatial_sort(m.order.begin(), m.order.end(), SortTraits(CGAL::make_property_map(m.input)),
+                       CGAL::Hilbert_sort_middle_policy());
     m.handles.assign(points.size(), Cdt::Vertex_handle());
-    for (auto v = m.cdt.finite_vertices_begin(); v != m.cdt.finite_vertices_end(); ++v)
-        if (v->info().index < points.size()) m.handles[v->info().index] = v;
+    Cdt::Face_handle hint;
+    for (std::size_t i : m.order) {
+        Cdt::Vertex_handle v = m.cdt.insert(m.input[i], hint);
+        if (v->info().index == kNone) {
+            v->info().index = static_cast<std::uint32_t>(i);
+            m.handles[i] = v;
+        }
+        hint = v->face();
+    }
     std::size_t merged = 0;
     for (const auto& h : m.handles)
         if (h == Cdt::Vertex_handle()) ++merged;
     if (merged) {
         result.ok = false;
-        result.problem = std::to_string(merged) + " cut point(s) coincide with another in the cut plane";
+        result.problem =
+            std::to_string(merged) + " cut point(s) coincide with another in the cut plane";
         return;
     }
 
@@ -111,7 +132,8 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points, std::span<
 
     // Nesting levels, as in CGAL's polygon-with-holes example: level 0 outside every loop, +1
     // per segment crossed. Odd levels are inside the solid.
-    for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f) f->info() = FaceInfo{};
+    for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
+        f->info() = FaceInfo{};
     m.border.clear();
     std::uint32_t regionCount = 0;
     m.flood(m.cdt.infinite_face(), 0, kNone);
@@ -127,7 +149,8 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points, std::span<
 
     for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
         if (f->info().nestingLevel % 2 != 1) continue;
-        result.triangles.emplace_back(f->vertex(0)->info().index, f->vertex(1)->info().index, f->vertex(2)->info().index);
+        result.triangles.emplace_back(f->vertex(0)->info().index, f->vertex(1)->info().index,
+                                      f->vertex(2)->info().index);
         result.triangleRegion.push_back(f->info().region);
         std::uint8_t sides = 0;
         // CGAL numbers an edge by the vertex opposite it: side k (corner k to k+1) is edge k+2.

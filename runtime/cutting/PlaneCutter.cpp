@@ -6,9 +6,12 @@
 #include <algorithm>
 #include <bit>
 #include <cmath>
+#include <compare>
+#include <iterator>
 #include <limits>
 #include <numeric>
 #include <sstream>
+#include <type_traits>
 
 namespace kage::cutting {
 
@@ -139,10 +142,75 @@ struct PieceBuild {
     std::vector<VertexRecipe> extraVertices;   // appended after them
     std::vector<std::uint32_t> indices;
     std::vector<std::uint32_t> triangleSubmesh;
+    std::vector<std::uint32_t> extraSlots; // triangles (before the cap) with a made vertex
     std::uint32_t triangleCount = 0;
     std::uint32_t written = 0; // triangles written into indices
     std::uint32_t capTriangles = 0;
     bool open = false;
+};
+
+/** Reads src[index[i]]: fills a vector from a gather in one pass (vector::assign). */
+template <typename T> struct GatherIterator {
+    using iterator_category = std::random_access_iterator_tag;
+    using value_type = T;
+    using difference_type = std::ptrdiff_t;
+    using pointer = const T*;
+    using reference = const T&;
+    const T* src = nullptr;
+    const std::uint32_t* index = nullptr;
+    const T& operator*() const { return src[*index]; }
+    const T& operator[](difference_type i) const { return src[index[i]]; }
+    GatherIterator& operator++() {
+        ++index;
+        return *this;
+    }
+    GatherIterator operator++(int) {
+        GatherIterator old = *this;
+        ++index;
+        return old;
+    }
+    GatherIterator& operator--() {
+        --index;
+        return *this;
+    }
+    GatherIterator& operator+=(difference_type n) {
+        index += n;
+        return *this;
+    }
+    GatherIterator operator+(difference_type n) const { return {src, index + n}; }
+    difference_type operator-(const GatherIterator& o) const { return index - o.index; }
+    bool operator==(const GatherIterator& o) const { return index == o.index; }
+    auto operator<=>(const GatherIterator& o) const { return index <=> o.index; }
+};
+
+/** Largest value (0 when empty), in eight independent lanes so the compiler vectorises it. */
+std::uint32_t maxOf(const std::vector<std::uint32_t>& values) {
+    std::uint32_t lane[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    const std::uint32_t* v = values.data();
+    const std::size_t n = values.size(), blocked = n & ~std::size_t(7);
+    for (std::size_t i = 0; i < blocked; i += 8)
+        for (int k = 0; k < 8; ++k)
+            lane[k] = v[i + k] > lane[k] ? v[i + k] : lane[k];
+    std::uint32_t m = 0;
+    for (std::size_t i = blocked; i < n; ++i)
+        m = v[i] > m ? v[i] : m;
+    for (std::uint32_t x : lane)
+        m = x > m ? x : m;
+    return m;
+}
+
+/** Signed volume (times 6) and first moment of a closed piece, accumulated per triangle. */
+struct MassSums {
+    double volume6 = 0;
+    glm::dvec3 moment{0.0};
+    void add(const glm::vec3& pa, const glm::vec3& pb, const glm::vec3& pc,
+             const glm::dvec3& reference) {
+        const glm::dvec3 a = glm::dvec3(pa) - reference, b = glm::dvec3(pb) - reference,
+                         c = glm::dvec3(pc) - reference;
+        const double v6 = glm::dot(a, glm::cross(b, c));
+        volume6 += v6;
+        moment += v6 * (a + b + c);
+    }
 };
 
 glm::dvec3 normalOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
@@ -162,7 +230,8 @@ struct PlaneCutter::Scratch {
     std::vector<CutPoint> cutPoints;
     std::vector<Segment> segments;
     std::vector<std::uint32_t> rootPiece;
-    std::vector<std::uint32_t> trianglePiece;
+    std::vector<std::uint32_t> pieceTriangles; // triangles of each piece (counted before writing)
+    std::vector<MassSums> pieceMass;
     std::vector<std::uint32_t> vertexRemap;
     std::vector<std::uint32_t> degree;
     std::vector<std::uint32_t> stack;
@@ -170,6 +239,8 @@ struct PlaneCutter::Scratch {
     std::vector<glm::dvec2> capPoints;
     std::vector<glm::uvec2> capSegments;
     std::vector<std::uint32_t> capPointCut; // cut point of each CDT point
+    std::vector<std::pair<std::uint32_t, std::uint32_t>>
+        capVertex; // (piece, vertex) per point and side
     FlatMap specialOf, cutPointOf, segmentOf, extraOf;
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
@@ -290,11 +361,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     if (mesh.triangleSubmesh.size() != triangleCount)
         return fail("triangleSubmesh does not match the triangle count");
     {
-        std::uint32_t maxIndex = 0, maxSubmesh = 0;
-        for (std::uint32_t i : mesh.indices)
-            maxIndex = std::max(maxIndex, i);
-        for (std::uint32_t i : mesh.triangleSubmesh)
-            maxSubmesh = std::max(maxSubmesh, i);
+        const std::uint32_t maxIndex = maxOf(mesh.indices);
+        const std::uint32_t maxSubmesh = maxOf(mesh.triangleSubmesh);
         if (maxIndex >= vertexCount)
             return fail("a triangle refers to vertex " + std::to_string(maxIndex) + " of " +
                         std::to_string(vertexCount));
@@ -329,27 +397,43 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.distance.resize(pointCount);
     s.side.resize(pointCount);
     float maxAbs = 0;
-    for (std::size_t p = 0; p < pointCount; ++p) {
-        const glm::vec3& q = topology.pointPosition(static_cast<std::uint32_t>(p));
-        double d = n.x * double(q.x) + n.y * double(q.y) + n.z * double(q.z) - offset;
-        s.distance[p] = d;
-        const float ax = std::fabs(q.x), ay = std::fabs(q.y), az = std::fabs(q.z);
-        const float a = ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
-        maxAbs = a > maxAbs ? a : maxAbs;
-        if (!std::isfinite(d)) return fail("vertex position " + formatPoint(q) + " is not finite");
+    bool finite = true;
+    {
+        const glm::vec3* q = pointCount ? &topology.pointPosition(0) : nullptr;
+        double* distance = s.distance.data();
+        for (std::size_t p = 0; p < pointCount; ++p) {
+            const double d =
+                n.x * double(q[p].x) + n.y * double(q[p].y) + n.z * double(q[p].z) - offset;
+            distance[p] = d;
+            const float ax = std::fabs(q[p].x), ay = std::fabs(q[p].y), az = std::fabs(q[p].z);
+            const float a = ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
+            maxAbs = a > maxAbs ? a : maxAbs;
+            finite &= d - d == 0; // false for inf and NaN
+        }
     }
+    if (!finite)
+        for (std::size_t p = 0; p < pointCount; ++p)
+            if (!std::isfinite(s.distance[p]))
+                return fail("vertex position " +
+                            formatPoint(topology.pointPosition(static_cast<std::uint32_t>(p))) +
+                            " is not finite");
     const double tolerance =
         options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : double(maxAbs) * 0x1p-20;
-    std::size_t above = 0, below = 0, on = 0;
-    for (std::size_t p = 0; p < pointCount; ++p) {
-        double d = s.distance[p];
-        std::int8_t c = d > tolerance ? 1 : (d < -tolerance ? -1 : 0);
-        s.side[p] = c;
-        above += c > 0;
-        below += c < 0;
-        on += c == 0;
-        result.snappedPoints += c == 0 && d != 0;
+    std::size_t above = 0, below = 0, on = 0, snapped = 0;
+    {
+        const double* distance = s.distance.data();
+        std::int8_t* side = s.side.data();
+        for (std::size_t p = 0; p < pointCount; ++p) {
+            const double d = distance[p];
+            const int isAbove = d > tolerance, isBelow = d < -tolerance;
+            side[p] = static_cast<std::int8_t>(isAbove - isBelow);
+            above += isAbove;
+            below += isBelow;
+            snapped += (isAbove | isBelow | (d == 0)) ^ 1;
+        }
+        on = pointCount - above - below;
     }
+    result.snappedPoints = static_cast<std::uint32_t>(snapped);
 
     auto wholeMesh = [&]() {
         CutPiece piece;
@@ -373,26 +457,34 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.triangleCode.resize(triangleCount);
     s.special.clear();
     enum : std::uint8_t { kBelow = 0, kAbove = 1, kSpecial = 2, kSkip = 3 };
-    for (std::size_t t = 0; t < triangleCount; ++t) {
-        glm::uvec3 p = topology.trianglePoints(t);
-        if (p.x == p.y || p.y == p.z || p.z == p.x) {
-            s.triangleCode[t] = kSkip;
-            continue;
-        }
-        int c0 = s.side[p.x], c1 = s.side[p.y], c2 = s.side[p.z];
-        if (c0 != 0 && c0 == c1 && c0 == c2) {
-            s.triangleCode[t] = c0 > 0 ? kAbove : kBelow;
-            std::uint32_t rx = s.sets.find(p.x), ry = s.sets.find(p.y), rz = s.sets.find(p.z);
-            if (rx != ry || rx != rz) {
-                std::uint32_t r =
-                    std::min({rx, ry, rz}); // the smallest id roots: deterministic labels
-                s.sets.parent[rx] = r;
-                s.sets.parent[ry] = r;
-                s.sets.parent[rz] = r;
+    const std::uint32_t* trianglePoints = topology.trianglePointIds().data();
+    std::size_t fastTriangles[2] = {0, 0}; // below, above
+    {
+        const std::int8_t* side = s.side.data();
+        std::uint8_t* code = s.triangleCode.data();
+        for (std::size_t t = 0; t < triangleCount; ++t) {
+            const std::uint32_t px = trianglePoints[3 * t], py = trianglePoints[3 * t + 1],
+                                pz = trianglePoints[3 * t + 2];
+            if (px == py || py == pz || pz == px) {
+                code[t] = kSkip;
+                continue;
             }
-        } else {
-            s.triangleCode[t] = kSpecial;
-            s.special.push_back(static_cast<std::uint32_t>(t));
+            const int c0 = side[px], c1 = side[py], c2 = side[pz];
+            if (c0 != 0 && c0 == c1 && c0 == c2) {
+                code[t] = c0 > 0 ? kAbove : kBelow;
+                ++fastTriangles[c0 > 0];
+                std::uint32_t rx = s.sets.find(px), ry = s.sets.find(py), rz = s.sets.find(pz);
+                if (rx != ry || rx != rz) {
+                    std::uint32_t r =
+                        std::min({rx, ry, rz}); // the smallest id roots: deterministic labels
+                    s.sets.parent[rx] = r;
+                    s.sets.parent[ry] = r;
+                    s.sets.parent[rz] = r;
+                }
+            } else {
+                code[t] = kSpecial;
+                s.special.push_back(static_cast<std::uint32_t>(t));
+            }
         }
     }
 
@@ -771,77 +863,63 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                                " cut chain(s) end on its boundary and were not capped");
     }
 
-    // 6. Pieces: components in first-use order over the triangles.
+    // 6. Pieces: components in first-use order over the triangles, written in one pass.
     std::vector<PieceBuild> builds;
+    // Every union is done: label each node with its root once, so the pass below looks labels
+    // up instead of walking the forest.
+    s.sets.flatten();
+    const std::uint32_t* label = s.sets.parent.data();
     s.rootPiece.assign(s.sets.parent.size(), kNone);
-    s.trianglePiece.resize(triangleCount);
+    // Triangles per side bound those of each piece on it (exact when a side is one piece, the
+    // usual case; several pieces on a side are trimmed once written).
+    std::size_t sideTriangles[2] = {fastTriangles[0], fastTriangles[1]};
+    for (const SubTriangle& sub : s.subTriangles)
+        ++sideTriangles[sub.side == CutSide::Above];
+    const std::size_t capTriangleCount = capOk ? s.cap.triangles.size() : 0;
+    s.pieceMass.clear();
     auto pieceOfNode = [&](std::uint32_t node, CutSide side) {
-        std::uint32_t r = s.sets.find(node);
+        std::uint32_t r = label[node];
         if (s.rootPiece[r] == kNone) {
             s.rootPiece[r] = static_cast<std::uint32_t>(builds.size());
-            builds.emplace_back();
-            builds.back().side = side;
+            PieceBuild& b = builds.emplace_back();
+            b.side = side;
+            const std::size_t bound = sideTriangles[side == CutSide::Above];
+            b.indices.resize(3 * (bound + capTriangleCount));
+            b.triangleSubmesh.resize(bound + capTriangleCount);
+            b.sourceVertices.reserve(vertexCount * bound / triangleCount * 9 / 8 + 64);
+            s.pieceMass.emplace_back();
         }
         return s.rootPiece[r];
     };
-    std::vector<std::uint32_t> subPiece(s.subTriangles.size());
-    {
-        std::size_t next = 0;
-        for (std::size_t t = 0; t < triangleCount; ++t) {
-            std::uint8_t code = s.triangleCode[t];
-            if (code == kSkip) continue;
-            if (code != kSpecial) {
-                std::uint32_t piece = pieceOfNode(topology.trianglePoints(t).x,
-                                                  code == kAbove ? CutSide::Above : CutSide::Below);
-                s.trianglePiece[t] = piece;
-                ++builds[piece].triangleCount;
-            } else {
-                const SpecialInfo& info = s.specialInfo[next++];
-                for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
-                    const SubTriangle& sub = s.subTriangles[k];
-                    subPiece[k] = pieceOfNode(sub.rep, sub.side);
-                    ++builds[subPiece[k]].triangleCount;
-                }
-            }
-        }
-    }
 
-    // Input vertices off the plane belong to exactly one piece: remap them in input order.
-    for (PieceBuild& b : builds)
-        b.sourceVertices.reserve(vertexCount * b.triangleCount / triangleCount * 9 / 8 + 64);
-    s.vertexRemap.resize(vertexCount);
-    const auto& vertexPoint = topology.vertexPoint();
-    for (std::size_t i = 0; i < vertexCount; ++i) {
-        std::uint32_t p = vertexPoint[i];
-        s.vertexRemap[i] = kNone;
-        if (s.side[p] == 0) continue;
-        std::uint32_t piece = s.rootPiece[s.sets.find(p)];
-        if (piece == kNone) continue;
-        PieceBuild& b = builds[piece];
-        s.vertexRemap[i] = static_cast<std::uint32_t>(b.sourceVertices.size());
-        b.sourceVertices.push_back(static_cast<std::uint32_t>(i));
-    }
-    for (PieceBuild& b : builds) {
-        const std::size_t capacity = b.triangleCount + (capOk ? s.cap.triangles.size() : 0);
-        b.indices.resize(3 * capacity);
-        b.triangleSubmesh.resize(capacity);
-    }
-
-    // Vertices made for a piece: on-plane input vertices, edge crossings, cap vertices.
-    s.extraOf.reset(8 * s.cutPoints.size() + 64);
+    // Input vertices off the plane belong to exactly one piece; each gets its index there when
+    // a triangle first uses it. Vertices made for a piece (on-plane input vertices, edge
+    // crossings, cap vertices) come after them: their indices are written as kExtraBit | n and
+    // resolved once the piece's input vertices are all known.
+    constexpr std::uint32_t kExtraBit = 0x80000000u;
+    if (vertexCount >= kExtraBit) return fail("the mesh has too many vertices to cut");
+    s.vertexRemap.assign(vertexCount, kNone);
+    std::uint32_t* remap = s.vertexRemap.data();
+    s.extraOf.reset(4 * s.cutPoints.size() + 64);
     enum : std::uint32_t { kExtraCopy = 0x40000000u, kExtraCap = 0x80000000u };
     auto extraVertex = [&](std::uint32_t piece, const VertexRecipe& recipe, FlatMap::Key key) {
         PieceBuild& b = builds[piece];
-        std::uint32_t index =
-            static_cast<std::uint32_t>(b.sourceVertices.size() + b.extraVertices.size());
+        std::uint32_t index = kExtraBit | static_cast<std::uint32_t>(b.extraVertices.size());
         auto [value, inserted] = s.extraOf.insert(key, index);
         if (inserted) b.extraVertices.push_back(recipe);
         return value;
     };
     auto cornerIndex = [&](std::uint32_t piece, const Corner& corner) -> std::uint32_t {
         if (corner.cutPoint == kNone) {
-            std::uint32_t r = s.vertexRemap[corner.a];
+            std::uint32_t& r = remap[corner.a];
             if (r != kNone) return r;
+            if (s.side[topology.pointOfVertex(corner.a)] != 0) {
+                // Off the plane: its point is in this sub-triangle's piece.
+                PieceBuild& b = builds[piece];
+                r = static_cast<std::uint32_t>(b.sourceVertices.size());
+                b.sourceVertices.push_back(corner.a);
+                return r;
+            }
             return extraVertex(piece, {VertexRecipe::Copy, corner.a, corner.a, 0.0f, kNone},
                                {kExtraCopy | piece, corner.a, 0, 0});
         }
@@ -852,37 +930,93 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                            {piece, corner.cutPoint, corner.a, corner.b});
     };
 
-    // Triangles in input order (the split parts where their triangle was).
+    // Triangles in input order (the split parts where their triangle was), with each piece's
+    // volume and moment summed on the way (relative to the plane's point, as
+    // computeMassProperties would sum the finished mesh: the figures match it up to rounding).
+    const glm::dvec3 massReference = plane.point;
+    std::vector<std::uint32_t> subPiece(s.subTriangles.size());
     {
         std::size_t next = 0;
         const std::uint32_t* idx = mesh.indices.data();
+        const glm::vec3* position = mesh.positions.data();
+        // Runs of triangles of one piece go through locals (one flush per run).
+        std::uint32_t runPiece = kNone;
+        PieceBuild* run = nullptr;
+        std::uint32_t* runIndices = nullptr;
+        std::uint32_t* runSubmesh = nullptr;
+        std::uint32_t runWritten = 0;
+        MassSums runMass;
+        auto flush = [&](std::uint32_t piece) {
+            if (run) {
+                run->written = runWritten;
+                s.pieceMass[runPiece].volume6 += runMass.volume6;
+                s.pieceMass[runPiece].moment += runMass.moment;
+            }
+            runPiece = piece;
+            runMass = MassSums{};
+            if (piece == kNone) {
+                run = nullptr;
+                return;
+            }
+            run = &builds[piece];
+            runIndices = run->indices.data();
+            runSubmesh = run->triangleSubmesh.data();
+            runWritten = run->written;
+        };
+        auto cornerPosition = [&](const Corner& c) -> const glm::vec3& {
+            return c.cutPoint == kNone ? position[c.a] : s.cutPoints[c.cutPoint].position;
+        };
+        auto vertexIndex = [&](std::uint32_t v) {
+            std::uint32_t r = remap[v];
+            if (r == kNone) {
+                r = remap[v] = static_cast<std::uint32_t>(run->sourceVertices.size());
+                run->sourceVertices.push_back(v);
+            }
+            return r;
+        };
         for (std::size_t t = 0; t < triangleCount; ++t) {
-            std::uint8_t code = s.triangleCode[t];
+            const std::uint8_t code = s.triangleCode[t];
             if (code == kSkip) continue;
             if (code != kSpecial) {
-                PieceBuild& b = builds[s.trianglePiece[t]];
-                std::uint32_t* dst = b.indices.data() + 3 * b.written;
-                dst[0] = s.vertexRemap[idx[3 * t]];
-                dst[1] = s.vertexRemap[idx[3 * t + 1]];
-                dst[2] = s.vertexRemap[idx[3 * t + 2]];
-                b.triangleSubmesh[b.written++] = mesh.triangleSubmesh[t];
+                std::uint32_t piece = s.rootPiece[label[trianglePoints[3 * t]]];
+                if (piece == kNone) {
+                    flush(kNone); // a new piece moves the others
+                    piece = pieceOfNode(trianglePoints[3 * t],
+                                        code == kAbove ? CutSide::Above : CutSide::Below);
+                }
+                if (piece != runPiece) flush(piece);
+                const std::uint32_t v0 = idx[3 * t], v1 = idx[3 * t + 1], v2 = idx[3 * t + 2];
+                std::uint32_t* dst = runIndices + 3 * runWritten;
+                dst[0] = vertexIndex(v0);
+                dst[1] = vertexIndex(v1);
+                dst[2] = vertexIndex(v2);
+                runSubmesh[runWritten++] = mesh.triangleSubmesh[t];
+                runMass.add(position[v0], position[v1], position[v2], massReference);
             } else {
                 const SpecialInfo& info = s.specialInfo[next++];
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
                     const SubTriangle& sub = s.subTriangles[k];
-                    std::uint32_t piece = subPiece[k];
+                    flush(kNone); // the sub-triangle's piece writes directly
+                    const std::uint32_t piece = subPiece[k] = pieceOfNode(sub.rep, sub.side);
                     std::uint32_t i0 = cornerIndex(piece, sub.corners[0]);
                     std::uint32_t i1 = cornerIndex(piece, sub.corners[1]);
                     std::uint32_t i2 = cornerIndex(piece, sub.corners[2]);
                     PieceBuild& b = builds[piece];
+                    if ((i0 | i1 | i2) & kExtraBit) b.extraSlots.push_back(b.written);
                     b.indices[3 * b.written] = i0;
                     b.indices[3 * b.written + 1] = i1;
                     b.indices[3 * b.written + 2] = i2;
                     b.triangleSubmesh[b.written++] = mesh.triangleSubmesh[sub.triangle];
+                    s.pieceMass[piece].add(cornerPosition(sub.corners[0]),
+                                           cornerPosition(sub.corners[1]),
+                                           cornerPosition(sub.corners[2]), massReference);
                 }
             }
         }
+        flush(kNone);
     }
+    for (PieceBuild& b : builds)
+        b.triangleCount = b.written + static_cast<std::uint32_t>(capTriangleCount);
 
     // Cap UVs: the whole cut surface scaled uniformly into the UV region, lower-left aligned.
     glm::dvec2 capMin(std::numeric_limits<double>::infinity()),
@@ -906,22 +1040,34 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
 
     // Cap triangles, mirrored: counter-clockwise about +n for the piece below, reversed above.
     if (capOk) {
+        // Each cap point's vertex on each side, by cap point (a hash lookup only where a point
+        // is in caps of two pieces on one side: where loops touch).
+        s.capVertex.assign(2 * s.capPoints.size(), {kNone, 0});
+        auto capVertex = [&](std::uint32_t piece, CutSide side, std::uint32_t capIndex,
+                             std::uint32_t cut) {
+            std::pair<std::uint32_t, std::uint32_t>& slot =
+                s.capVertex[2 * capIndex + (side == CutSide::Above)];
+            if (slot.first == piece) return slot.second;
+            const CutPoint& c = s.cutPoints[cut];
+            const std::uint32_t index =
+                extraVertex(piece, {VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cut},
+                            {kExtraCap | piece, cut, 0, 0});
+            if (slot.first == kNone) slot = {piece, index};
+            return index;
+        };
         for (std::size_t f = 0; f < s.cap.triangles.size(); ++f) {
             const glm::uvec3 tri = s.cap.triangles[f];
+            const std::uint32_t capIndex[3] = {tri.x, tri.y, tri.z};
             const std::uint32_t r = s.cap.triangleRegion[f];
             const std::uint32_t cuts[3] = {s.capPointCut[tri.x], s.capPointCut[tri.y],
                                            s.capPointCut[tri.z]};
             for (CutSide side : {CutSide::Below, CutSide::Above}) {
-                std::uint32_t piece = s.rootPiece[s.sets.find(
-                    side == CutSide::Below ? regionBelow[r] : regionAbove[r])];
+                std::uint32_t piece =
+                    s.rootPiece[label[side == CutSide::Below ? regionBelow[r] : regionAbove[r]]];
                 if (piece == kNone) continue;
                 std::uint32_t corner[3];
-                for (int k = 0; k < 3; ++k) {
-                    const CutPoint& c = s.cutPoints[cuts[k]];
-                    corner[k] = extraVertex(
-                        piece, {VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cuts[k]},
-                        {kExtraCap | piece, cuts[k], 0, 0});
-                }
+                for (int k = 0; k < 3; ++k)
+                    corner[k] = capVertex(piece, side, capIndex[k], cuts[k]);
                 PieceBuild& b = builds[piece];
                 const bool below = side == CutSide::Below;
                 b.indices[3 * b.written] = corner[0];
@@ -929,6 +1075,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 b.indices[3 * b.written + 2] = corner[below ? 2 : 1];
                 b.triangleSubmesh[b.written++] = regionSubmesh[r];
                 ++b.capTriangles;
+                const glm::vec3& p0 = s.cutPoints[cuts[0]].position;
+                const glm::vec3& p1 = s.cutPoints[cuts[1]].position;
+                const glm::vec3& p2 = s.cutPoints[cuts[2]].position;
+                if (below)
+                    s.pieceMass[piece].add(p0, p1, p2, massReference);
+                else
+                    s.pieceMass[piece].add(p0, p2, p1, massReference);
             }
         }
     }
@@ -939,7 +1092,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             for (std::uint32_t t : topology.edgeTriangles(e)) {
                 if (s.triangleCode[t] == kSkip) continue;
                 if (s.triangleCode[t] != kSpecial) {
-                    builds[s.trianglePiece[t]].open = true;
+                    builds[s.rootPiece[label[trianglePoints[3 * t]]]].open = true;
                     continue;
                 }
                 const SpecialInfo& info = s.specialInfo[s.specialOf.find({t})];
@@ -950,10 +1103,25 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     for (const Segment& g : s.segments)
         if (!g.alive || !capOk) {
             for (std::uint32_t rep : {g.belowRep, g.aboveRep}) {
-                std::uint32_t piece = s.rootPiece[s.sets.find(rep)];
+                std::uint32_t piece = s.rootPiece[label[rep]];
                 if (piece != kNone) builds[piece].open = true;
             }
         }
+
+    // Made vertices come after the piece's input vertices.
+    for (PieceBuild& b : builds) {
+        const std::uint32_t base = static_cast<std::uint32_t>(b.sourceVertices.size());
+        auto resolve = [&](std::uint32_t triangle) {
+            for (int k = 0; k < 3; ++k) {
+                std::uint32_t& i = b.indices[3 * triangle + k];
+                if (i & kExtraBit) i = base + (i & ~kExtraBit);
+            }
+        };
+        for (std::uint32_t t : b.extraSlots)
+            resolve(t);
+        for (std::uint32_t t = b.written - b.capTriangles; t < b.written; ++t)
+            resolve(t);
+    }
 
     // 7. Assemble the meshes.
     const glm::vec3 capNormal(n);
@@ -967,20 +1135,29 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         const std::size_t base = b.sourceVertices.size();
         const std::size_t count = base + b.extraVertices.size();
         const bool below = b.side == CutSide::Below;
+        // Each array is built in place (no zero fill before the copy).
         auto gather = [&](auto& dst, const auto& src, auto&& make) {
             if (src.empty()) return;
-            dst.resize(count);
-            auto* out = dst.data();
-            const auto* in = src.data();
+            using T = typename std::decay_t<decltype(src)>::value_type;
+            dst.reserve(count);
             const std::uint32_t* from = b.sourceVertices.data();
-            for (std::size_t i = 0; i < base; ++i)
-                out[i] = in[from[i]];
+            dst.assign(GatherIterator<T>{src.data(), from},
+                       GatherIterator<T>{src.data(), from + base});
             for (std::size_t i = 0; i < b.extraVertices.size(); ++i)
-                out[base + i] = make(b.extraVertices[i], src);
+                dst.push_back(make(b.extraVertices[i], src));
         };
+        // Positions, with the bounds on the way.
+        glm::vec3 lo(std::numeric_limits<float>::infinity()),
+            hi(-std::numeric_limits<float>::infinity());
         gather(out.positions, mesh.positions, [&](const VertexRecipe& r, const auto& src) {
             return r.kind == VertexRecipe::Copy ? src[r.a] : s.cutPoints[r.cutPoint].position;
         });
+        for (const glm::vec3& q : out.positions) {
+            lo.x = q.x < lo.x ? q.x : lo.x, lo.y = q.y < lo.y ? q.y : lo.y,
+            lo.z = q.z < lo.z ? q.z : lo.z;
+            hi.x = q.x > hi.x ? q.x : hi.x, hi.y = q.y > hi.y ? q.y : hi.y,
+            hi.z = q.z > hi.z ? q.z : hi.z;
+        }
         gather(out.normals, mesh.normals, [&](const VertexRecipe& r, const auto& src) {
             if (r.kind == VertexRecipe::Copy) return src[r.a];
             if (r.kind == VertexRecipe::Cap) return below ? capNormal : -capNormal;
@@ -1017,23 +1194,23 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         });
         b.indices.resize(3 * b.written);
         b.triangleSubmesh.resize(b.written);
+        if (b.written + b.written / 4 + 1024 < b.triangleSubmesh.capacity()) {
+            // One of several pieces on its side: do not keep the side's worth of memory.
+            b.indices.shrink_to_fit();
+            b.triangleSubmesh.shrink_to_fit();
+        }
         out.indices = std::move(b.indices);
         out.triangleSubmesh = std::move(b.triangleSubmesh);
         out.submeshes = mesh.submeshes;
 
-        glm::vec3 lo(std::numeric_limits<float>::infinity()),
-            hi(-std::numeric_limits<float>::infinity());
-        for (const glm::vec3& q : out.positions) {
-            lo.x = q.x < lo.x ? q.x : lo.x, lo.y = q.y < lo.y ? q.y : lo.y,
-            lo.z = q.z < lo.z ? q.z : lo.z;
-            hi.x = q.x > hi.x ? q.x : hi.x, hi.y = q.y > hi.y ? q.y : hi.y,
-            hi.z = q.z > hi.z ? q.z : hi.z;
-        }
         piece.bounds = {lo, hi};
         piece.closed = !b.open;
         piece.capTriangleCount = b.capTriangles;
         piece.hasCap = b.capTriangles > 0;
-        finishPieceProperties(piece, plane.point);
+        const MassSums& mass = s.pieceMass[pi];
+        piece.volume = mass.volume6 / 6.0;
+        piece.centerOfMass =
+            mass.volume6 != 0 ? massReference + mass.moment / (4.0 * mass.volume6) : massReference;
         if (piece.hasCap) {
             double area = 0;
             glm::dvec3 centre(0.0);

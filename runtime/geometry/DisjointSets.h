@@ -34,6 +34,15 @@ struct DisjointSets {
         }
         return x;
     }
+    /** Points every id straight at its root, in one pass: a root is the smallest id of its
+     *  set and a parent is never larger than its child, so parents are final before their
+     *  children (true when sets are joined only through unite, or by links to a smaller id).
+     *  Afterwards parent[x] is x's set label (until the next unite). */
+    void flatten() {
+        std::uint32_t* p = parent.data();
+        for (std::size_t i = 0; i < parent.size(); ++i)
+            p[i] = p[p[i]];
+    }
     void unite(std::uint32_t a, std::uint32_t b) {
         a = find(a);
         b = find(b);

@@ -54,6 +54,8 @@ public:
     const glm::vec3& pointPosition(std::uint32_t point) const { return m_pointPosition[point]; }
     /** The three point ids of a triangle. */
     glm::uvec3 trianglePoints(std::size_t t) const { return {m_trianglePoints[3 * t], m_trianglePoints[3 * t + 1], m_trianglePoints[3 * t + 2]}; }
+    /** All triangles' point ids, three per triangle (what trianglePoints reads), for tight loops. */
+    std::span<const std::uint32_t> trianglePointIds() const { return m_trianglePoints; }
 
     const Edge& edge(std::uint32_t e) const { return m_edges[e]; }
     const std::vector<Edge>& edges() const { return m_edges; }
