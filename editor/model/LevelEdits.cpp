@@ -1,0 +1,270 @@
+#include "editor/model/LevelEdits.h"
+
+#include "editor/model/Document.h"
+
+#include "runtime/core/Property.h"
+#include "runtime/core/Text.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace kage::studio::model {
+
+namespace {
+
+std::string ss(const QString& text) {
+    return text.toStdString();
+}
+
+template <class T> std::optional<T> parsed(const QString& text, core::PropertyKind kind) {
+    auto value = core::parseValue(kind, ss(text));
+    if (!value || !std::holds_alternative<T>(*value)) return std::nullopt;
+    return std::get<T>(*value);
+}
+
+/** Sets `component.property` of `entity` to `text` when the effective value differs. */
+void setIfChanged(const Document& document, const QString& name, scene::SceneEntity& entity,
+                  const QString& component, const char* property, const std::string& text) {
+    if (ss(document.valueText(name, component, property)) == text) return;
+    entity.setOverride(ss(component), property, text);
+}
+
+bool posesInto(const Document& document, const QString& name, const Pose& p,
+               scene::SceneEntity& after) {
+    QString transform = componentOfType(document, name, "Transform");
+    if (transform.isEmpty()) return false;
+    setIfChanged(document, name, after, transform, "position", core::formatValue(p.position));
+    setIfChanged(document, name, after, transform, "rotation",
+                 core::formatValue(glm::normalize(p.rotation)));
+    setIfChanged(document, name, after, transform, "scale", core::formatValue(p.scale));
+    return true;
+}
+
+std::optional<glm::vec3> vec3Attribute(const io::XmlElement& element, const char* name) {
+    auto text = element.get(name);
+    if (!text) return std::nullopt;
+    auto value = core::parseValue(core::PropertyKind::Vec3, *text);
+    if (!value) return std::nullopt;
+    return std::get<glm::vec3>(*value);
+}
+
+} // namespace
+
+QString componentOfType(const Document& document, const QString& entity, const QString& typeName) {
+    for (const ComponentInfo& c : document.components(entity))
+        if (c.typeName == typeName) return c.name;
+    return {};
+}
+
+std::optional<Pose> pose(const Document& document, const QString& entity) {
+    QString transform = componentOfType(document, entity, "Transform");
+    if (transform.isEmpty()) return std::nullopt;
+    Pose p;
+    p.position = parsed<glm::vec3>(document.valueText(entity, transform, "position"),
+                                   core::PropertyKind::Vec3)
+                     .value_or(glm::vec3(0.0f));
+    p.rotation = parsed<glm::quat>(document.valueText(entity, transform, "rotation"),
+                                   core::PropertyKind::Quat)
+                     .value_or(glm::quat(1, 0, 0, 0));
+    p.scale =
+        parsed<glm::vec3>(document.valueText(entity, transform, "scale"), core::PropertyKind::Vec3)
+            .value_or(glm::vec3(1.0f));
+    return p;
+}
+
+bool setPose(Document& document, const QString& entity, const Pose& p, const QString& text,
+             const QString& mergeKey) {
+    const scene::SceneEntity* e = document.entity(entity);
+    if (!e) return false;
+    scene::SceneEntity after = *e;
+    if (!posesInto(document, entity, p, after)) return false;
+    if (after.overrides.size() == e->overrides.size() &&
+        std::equal(after.overrides.begin(), after.overrides.end(), e->overrides.begin(),
+                   [](const scene::ValueDecl& a, const scene::ValueDecl& b) {
+                       return a.key() == b.key() && a.text == b.text;
+                   }))
+        return true; // nothing moved
+    return document.editEntity(entity, after, text, mergeKey);
+}
+
+bool setPoses(Document& document, const std::vector<std::pair<QString, Pose>>& poses,
+              const QString& text) {
+    if (poses.size() == 1)
+        return setPose(document, poses.front().first, poses.front().second, text);
+    document.undoStack().beginMacro(text);
+    bool ok = true;
+    for (const auto& [name, p] : poses)
+        ok = setPose(document, name, p, text) && ok;
+    document.undoStack().endMacro();
+    return ok;
+}
+
+std::optional<TriggerBox> triggerBox(const Document& document, const QString& entity) {
+    QString trigger = componentOfType(document, entity, "TriggerVolume");
+    auto p = pose(document, entity);
+    if (trigger.isEmpty() || !p) return std::nullopt;
+    TriggerBox box;
+    box.position = p->position;
+    box.rotation = p->rotation;
+    box.extents =
+        parsed<glm::vec3>(document.valueText(entity, trigger, "extents"), core::PropertyKind::Vec3)
+            .value_or(glm::vec3(1.0f));
+    return box;
+}
+
+bool setTriggerBox(Document& document, const QString& entity, const TriggerBox& box,
+                   const QString& mergeKey) {
+    const scene::SceneEntity* e = document.entity(entity);
+    QString trigger = componentOfType(document, entity, "TriggerVolume");
+    auto current = pose(document, entity);
+    if (!e || trigger.isEmpty() || !current) return false;
+    scene::SceneEntity after = *e;
+    Pose p = *current;
+    p.position = box.position;
+    p.rotation = box.rotation;
+    posesInto(document, entity, p, after);
+    glm::vec3 extents = glm::max(box.extents, glm::vec3(0.0f));
+    setIfChanged(document, entity, after, trigger, "extents", core::formatValue(extents));
+    return document.editEntity(entity, after, QStringLiteral("Edit trigger volume %1").arg(entity),
+                               mergeKey);
+}
+
+std::vector<ai::Waypoint> waypoints(const Document& document, const QString& entity,
+                                    const QString& component) {
+    std::vector<ai::Waypoint> result;
+    const scene::SceneEntity* e = document.entity(entity);
+    if (!e) return result;
+    std::string name = ss(component);
+    for (const scene::SceneComponent& c : e->components) {
+        if (c.name != name) continue;
+        for (const io::XmlElement* child : c.custom.childrenNamed("waypoint")) {
+            ai::Waypoint w;
+            w.position = vec3Attribute(*child, "position").value_or(glm::vec3(0.0f));
+            w.facing = vec3Attribute(*child, "facing").value_or(glm::vec3(0.0f));
+            if (auto wait = child->get("wait"))
+                if (auto seconds = core::parseDouble(*wait)) w.wait = float(*seconds);
+            result.push_back(w);
+        }
+    }
+    return result;
+}
+
+bool setWaypoints(Document& document, const QString& entity, const QString& component,
+                  const std::vector<ai::Waypoint>& list, const QString& text,
+                  const QString& mergeKey) {
+    const scene::SceneEntity* e = document.entity(entity);
+    bool isRoute = false;
+    for (const ComponentInfo& c : document.components(entity))
+        isRoute = isRoute || (c.name == component && c.typeName == "PatrolRoute");
+    if (!e || !isRoute) return false;
+    scene::SceneEntity after = *e;
+    std::string name = ss(component);
+    auto it = std::find_if(after.components.begin(), after.components.end(),
+                           [&](const scene::SceneComponent& c) { return c.name == name; });
+    if (it == after.components.end()) { // a template's component gets a section for its content
+        scene::SceneComponent section;
+        section.name = name;
+        section.custom.name = "component";
+        after.components.push_back(std::move(section));
+        it = after.components.end() - 1;
+    }
+    // Other custom children stay; the waypoints are rewritten in place of the old ones.
+    auto& children = it->custom.children;
+    auto firstWaypoint =
+        std::find_if(children.begin(), children.end(),
+                     [](const io::XmlElement& c) { return !c.isComment && c.name == "waypoint"; });
+    std::size_t at = std::size_t(firstWaypoint - children.begin());
+    std::erase_if(children,
+                  [](const io::XmlElement& c) { return !c.isComment && c.name == "waypoint"; });
+    at = std::min(at, children.size());
+    std::vector<io::XmlElement> written;
+    for (const ai::Waypoint& w : list) {
+        io::XmlElement child;
+        child.name = "waypoint";
+        child.set("position", core::formatValue(w.position));
+        child.set("wait", core::formatFloat(w.wait));
+        if (w.facing != glm::vec3(0.0f)) child.set("facing", core::formatValue(w.facing));
+        written.push_back(std::move(child));
+    }
+    children.insert(children.begin() + std::ptrdiff_t(at), written.begin(), written.end());
+    // An emptied section of a template's component with no overrides is dropped again.
+    if (it->type.empty() && children.empty() &&
+        std::none_of(after.overrides.begin(), after.overrides.end(),
+                     [&](const scene::ValueDecl& v) { return v.component == name; }))
+        after.components.erase(it);
+    return document.editEntity(entity, after, text, mergeKey);
+}
+
+ai::RouteType routeType(const Document& document, const QString& entity, const QString& component) {
+    QString type = document.valueText(entity, component, "routeType");
+    if (type == "static") return ai::RouteType::Static;
+    if (type == "oscillating") return ai::RouteType::Oscillating;
+    return ai::RouteType::Circular;
+}
+
+QStringList routesOfGuard(const Document& document, const QString& guard) {
+    QStringList routes;
+    auto components = document.components(guard);
+    for (const ComponentInfo& c : components)
+        if (c.typeName == "PatrolRoute") routes << guard;
+    for (const ComponentInfo& c : components) {
+        if (c.typeName != "Agent" || !c.type) continue;
+        for (const scene::PropertyDesc& property : c.type->properties) {
+            QString text =
+                document.valueText(guard, c.name, QString::fromStdString(property.name)).trimmed();
+            if (text.startsWith('@')) text = text.mid(1).section('.', 0, 0);
+            if (text.isEmpty() || text == guard || routes.contains(text) ||
+                !document.contains(text))
+                continue;
+            if (!componentOfType(document, text, "PatrolRoute").isEmpty()) routes << text;
+        }
+    }
+    return routes;
+}
+
+float hearingRadius(float hearingThreshold) {
+    return kNoiseRange * std::clamp(1.0f - hearingThreshold, 0.0f, 1.0f);
+}
+
+int lodLevel(const Document& document, const QString& entity, double distance) {
+    QString mesh = componentOfType(document, entity, "Mesh");
+    if (mesh.isEmpty()) return -1;
+    int level = 0;
+    for (int n = 1; n <= 3; ++n) {
+        QString file = document.valueText(entity, mesh, QStringLiteral("lod%1Mesh").arg(n));
+        auto from = core::parseDouble(
+            ss(document.valueText(entity, mesh, QStringLiteral("lod%1Distance").arg(n))));
+        if (!file.isEmpty() && from && distance >= *from) level = n;
+    }
+    return level;
+}
+
+QString placeTemplate(Document& document, const QString& templateName, const glm::vec3& position,
+                      QString* error) {
+    const scene::EntityTemplate* t = document.templates().find(ss(templateName));
+    if (!t || !t->complete) {
+        if (error)
+            *error = t ? QStringLiteral("template `%1` is only a parent and cannot be placed")
+                             .arg(templateName)
+                       : QStringLiteral("unknown template `%1`").arg(templateName);
+        return {};
+    }
+    document.undoStack().beginMacro(QStringLiteral("Place %1").arg(templateName));
+    QString name = document.createEntity(templateName, error);
+    if (!name.isEmpty()) {
+        if (auto p = pose(document, name)) {
+            Pose placed = *p;
+            placed.position = position;
+            setPose(document, name, placed, QStringLiteral("Move %1").arg(name));
+        }
+    }
+    document.undoStack().endMacro();
+    if (!name.isEmpty()) document.setSelection({name});
+    return name;
+}
+
+double snapped(double value, double step) {
+    return step > 0 ? std::round(value / step) * step : value;
+}
+
+} // namespace kage::studio::model
