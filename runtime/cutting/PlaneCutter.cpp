@@ -22,8 +22,9 @@ namespace {
 
 constexpr std::uint32_t kNone = 0xffffffffu;
 
-/** Open-addressing hash map from four 32-bit words to a 32-bit value. reset() keeps the
- *  storage, so a cutter reused across cuts does not allocate for its lookups. */
+/** Open-addressing hash map from four 32-bit words to a 32-bit value other than kNone (the
+ *  mark of an empty slot). reset() keeps the storage, so a cutter reused across cuts does not
+ *  allocate for its lookups. */
 class FlatMap {
 public:
     struct Key {
@@ -42,17 +43,17 @@ public:
     std::pair<std::uint32_t, bool> insert(const Key& key, std::uint32_t value) {
         if ((m_size + 1) * 10 > (m_mask + 1) * 7) grow();
         std::size_t i = hash(key) & m_mask;
-        while (m_slots[i].used) {
+        while (m_slots[i].value != kNone) {
             if (m_slots[i].key == key) return {m_slots[i].value, false};
             i = (i + 1) & m_mask;
         }
-        m_slots[i] = {key, value, true};
+        m_slots[i] = {key, value};
         ++m_size;
         return {value, true};
     }
     std::uint32_t find(const Key& key) const {
         std::size_t i = hash(key) & m_mask;
-        while (m_slots[i].used) {
+        while (m_slots[i].value != kNone) {
             if (m_slots[i].key == key) return m_slots[i].value;
             i = (i + 1) & m_mask;
         }
@@ -62,8 +63,7 @@ public:
 private:
     struct Slot {
         Key key;
-        std::uint32_t value = 0;
-        bool used = false;
+        std::uint32_t value = kNone;
     };
     static std::size_t hash(const Key& k) {
         std::uint64_t h = (std::uint64_t(k.a) * 0x9E3779B97F4A7C15ull) ^
@@ -80,7 +80,7 @@ private:
         m_mask = capacity - 1;
         m_size = 0;
         for (const Slot& s : old)
-            if (s.used) insert(s.key, s.value);
+            if (s.value != kNone) insert(s.key, s.value);
     }
     std::vector<Slot> m_slots;
     std::size_t m_mask = 0;
@@ -127,6 +127,11 @@ struct Segment {
     std::uint32_t belowRep = 0, aboveRep = 0;
     std::uint32_t triangle = 0; // the input triangle below it (its submesh colours the cap)
     bool alive = true;
+};
+
+/** The vertex made for a cut point on one side: in `piece`, between render vertices a and b. */
+struct CutVertex {
+    std::uint32_t piece = kNone, a = 0, b = 0, index = 0;
 };
 
 struct SpecialInfo {
@@ -220,7 +225,6 @@ glm::dvec3 normalOf(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) 
 } // namespace
 
 struct PlaneCutter::Scratch {
-    std::vector<double> distance;
     std::vector<std::int8_t> side; // per point: -1 below, 0 on, +1 above
     std::vector<std::uint8_t> triangleCode;
     std::vector<std::uint32_t> special;
@@ -240,7 +244,8 @@ struct PlaneCutter::Scratch {
     std::vector<glm::uvec2> capSegments;
     std::vector<std::uint32_t> capPointCut; // cut point of each CDT point
     std::vector<std::pair<std::uint32_t, std::uint32_t>>
-        capVertex; // (piece, vertex) per point and side
+        capVertex;                    // (piece, vertex) per point and side
+    std::vector<CutVertex> cutVertex; // per cut point and side
     FlatMap specialOf, cutPointOf, segmentOf, extraOf;
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
@@ -360,15 +365,25 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             return fail("a vertex attribute array does not match the vertex count");
     if (mesh.triangleSubmesh.size() != triangleCount)
         return fail("triangleSubmesh does not match the triangle count");
-    {
-        const std::uint32_t maxIndex = maxOf(mesh.indices);
-        const std::uint32_t maxSubmesh = maxOf(mesh.triangleSubmesh);
-        if (maxIndex >= vertexCount)
-            return fail("a triangle refers to vertex " + std::to_string(maxIndex) + " of " +
-                        std::to_string(vertexCount));
-        if (maxSubmesh >= mesh.submeshes.size())
-            return fail("a triangle refers to a missing submesh");
-    }
+    // Vertex and submesh indices are checked where the passes below read them (every
+    // triangle's are read once), or all at once where the plane misses.
+    auto checkTriangle = [&](std::size_t t) -> std::optional<std::string> {
+        for (int k = 0; k < 3; ++k)
+            if (mesh.indices[3 * t + k] >= vertexCount)
+                return "a triangle refers to vertex " + std::to_string(mesh.indices[3 * t + k]) +
+                       " of " + std::to_string(vertexCount);
+        if (mesh.triangleSubmesh[t] >= mesh.submeshes.size())
+            return std::string("a triangle refers to a missing submesh");
+        return std::nullopt;
+    };
+    auto checkAllTriangles = [&]() -> std::optional<std::string> {
+        if (maxOf(mesh.indices) < vertexCount &&
+            maxOf(mesh.triangleSubmesh) < mesh.submeshes.size())
+            return std::nullopt;
+        for (std::size_t t = 0; t < triangleCount; ++t)
+            if (auto problem = checkTriangle(t)) return problem;
+        return std::nullopt;
+    };
     if (topology.triangleCount() != triangleCount || topology.vertexPoint().size() != vertexCount)
         return fail("the topology was built for another mesh");
     if (!topology.nonManifoldEdges().empty()) {
@@ -392,50 +407,43 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     const double offset = glm::dot(n, plane.point);
     result.inputClosed = topology.isClosed();
 
-    // 1. Signed distance and side of every welded point.
+    // 1. Side of every welded point (its signed distance is recomputed where a cut needs it,
+    //    by the same formula, rather than stored for every point).
     const std::size_t pointCount = topology.pointCount();
-    s.distance.resize(pointCount);
     s.side.resize(pointCount);
-    float maxAbs = 0;
-    bool finite = true;
-    {
-        const glm::vec3* q = pointCount ? &topology.pointPosition(0) : nullptr;
-        double* distance = s.distance.data();
-        for (std::size_t p = 0; p < pointCount; ++p) {
-            const double d =
-                n.x * double(q[p].x) + n.y * double(q[p].y) + n.z * double(q[p].z) - offset;
-            distance[p] = d;
-            const float ax = std::fabs(q[p].x), ay = std::fabs(q[p].y), az = std::fabs(q[p].z);
-            const float a = ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
-            maxAbs = a > maxAbs ? a : maxAbs;
-            finite &= d - d == 0; // false for inf and NaN
-        }
-    }
-    if (!finite)
-        for (std::size_t p = 0; p < pointCount; ++p)
-            if (!std::isfinite(s.distance[p]))
-                return fail("vertex position " +
-                            formatPoint(topology.pointPosition(static_cast<std::uint32_t>(p))) +
-                            " is not finite");
+    const float maxAbs = topology.maxAbsCoordinate();
     const double tolerance =
         options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : double(maxAbs) * 0x1p-20;
+    const glm::vec3* pointPositions = pointCount ? &topology.pointPosition(0) : nullptr;
+    auto distanceOf = [&](std::uint32_t p) {
+        const glm::vec3& q = pointPositions[p];
+        return n.x * double(q.x) + n.y * double(q.y) + n.z * double(q.z) - offset;
+    };
     std::size_t above = 0, below = 0, on = 0, snapped = 0;
     {
-        const double* distance = s.distance.data();
+        bool finite = true;
         std::int8_t* side = s.side.data();
         for (std::size_t p = 0; p < pointCount; ++p) {
-            const double d = distance[p];
+            const glm::vec3& q = pointPositions[p];
+            const double d = n.x * double(q.x) + n.y * double(q.y) + n.z * double(q.z) - offset;
             const int isAbove = d > tolerance, isBelow = d < -tolerance;
             side[p] = static_cast<std::int8_t>(isAbove - isBelow);
             above += isAbove;
             below += isBelow;
             snapped += (isAbove | isBelow | (d == 0)) ^ 1;
+            finite &= d - d == 0; // false for inf and NaN
         }
+        if (!finite)
+            for (std::uint32_t p = 0; p < pointCount; ++p)
+                if (!std::isfinite(distanceOf(p)))
+                    return fail("vertex position " + formatPoint(pointPositions[p]) +
+                                " is not finite");
         on = pointCount - above - below;
     }
     result.snappedPoints = static_cast<std::uint32_t>(snapped);
 
     auto wholeMesh = [&]() {
+        if (auto problem = checkAllTriangles()) return fail(*problem);
         CutPiece piece;
         piece.mesh = mesh;
         piece.side = above > 0 ? CutSide::Above : CutSide::Below;
@@ -457,6 +465,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.triangleCode.resize(triangleCount);
     s.special.clear();
     enum : std::uint8_t { kBelow = 0, kAbove = 1, kSpecial = 2, kSkip = 3 };
+    // Triangles with a vertex index out of range are among the topology's degenerate ones (with
+    // a point id kNone): refuse them before reading anything by those ids.
+    for (std::uint32_t t : topology.degenerateTriangles())
+        if (auto problem = checkTriangle(t)) return fail(*problem);
     const std::uint32_t* trianglePoints = topology.trianglePointIds().data();
     std::size_t fastTriangles[2] = {0, 0}; // below, above
     {
@@ -526,7 +538,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             CutPoint c;
             c.pointA = p;
             c.pointB = q;
-            double dp = s.distance[p], dq = s.distance[q];
+            const double dp = distanceOf(p), dq = distanceOf(q);
             c.t = dp / (dp - dq);
             glm::dvec3 a(topology.pointPosition(p)), b(topology.pointPosition(q));
             c.position = glm::vec3(a + c.t * (b - a));
@@ -546,6 +558,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
 
     for (std::size_t i = 0; i < s.special.size(); ++i) {
         const std::uint32_t t = s.special[i];
+        if (auto problem = checkTriangle(t)) return fail(*problem);
         const glm::uvec3 pt = topology.trianglePoints(t);
         const glm::uvec3 vt = mesh.triangle(t);
         const std::uint32_t p[3] = {pt.x, pt.y, pt.z};
@@ -900,8 +913,14 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     if (vertexCount >= kExtraBit) return fail("the mesh has too many vertices to cut");
     s.vertexRemap.assign(vertexCount, kNone);
     std::uint32_t* remap = s.vertexRemap.data();
-    s.extraOf.reset(4 * s.cutPoints.size() + 64);
+    s.extraOf.reset(s.cutPoints.size() + 64);
+    s.cutVertex.assign(2 * s.cutPoints.size(), CutVertex{});
     enum : std::uint32_t { kExtraCopy = 0x40000000u, kExtraCap = 0x80000000u };
+    auto newExtraVertex = [&](std::uint32_t piece, const VertexRecipe& recipe) {
+        PieceBuild& b = builds[piece];
+        b.extraVertices.push_back(recipe);
+        return kExtraBit | static_cast<std::uint32_t>(b.extraVertices.size() - 1);
+    };
     auto extraVertex = [&](std::uint32_t piece, const VertexRecipe& recipe, FlatMap::Key key) {
         PieceBuild& b = builds[piece];
         std::uint32_t index = kExtraBit | static_cast<std::uint32_t>(b.extraVertices.size());
@@ -923,11 +942,18 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             return extraVertex(piece, {VertexRecipe::Copy, corner.a, corner.a, 0.0f, kNone},
                                {kExtraCopy | piece, corner.a, 0, 0});
         }
+        // The crossing's vertex on this side: by cut point (a hash lookup only for a second
+        // render vertex pair, at a UV seam, or a second piece, where loops touch).
+        CutVertex& slot = s.cutVertex[2 * corner.cutPoint + (builds[piece].side == CutSide::Above)];
+        if (slot.piece == piece && slot.a == corner.a && slot.b == corner.b) return slot.index;
         const CutPoint& c = s.cutPoints[corner.cutPoint];
-        return extraVertex(piece,
-                           {VertexRecipe::Interpolate, corner.a, corner.b, static_cast<float>(c.t),
-                            corner.cutPoint},
-                           {piece, corner.cutPoint, corner.a, corner.b});
+        const VertexRecipe recipe{VertexRecipe::Interpolate, corner.a, corner.b,
+                                  static_cast<float>(c.t), corner.cutPoint};
+        if (slot.piece == kNone) {
+            slot = {piece, corner.a, corner.b, newExtraVertex(piece, recipe)};
+            return slot.index;
+        }
+        return extraVertex(piece, recipe, {piece, corner.cutPoint, corner.a, corner.b});
     };
 
     // Triangles in input order (the split parts where their triangle was), with each piece's
@@ -939,6 +965,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::size_t next = 0;
         const std::uint32_t* idx = mesh.indices.data();
         const glm::vec3* position = mesh.positions.data();
+        const std::size_t submeshCount = mesh.submeshes.size();
+        const std::uint32_t* vertexPoint = topology.vertexPoint().data();
         // Runs of triangles of one piece go through locals (one flush per run).
         std::uint32_t runPiece = kNone;
         PieceBuild* run = nullptr;
@@ -978,19 +1006,24 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             const std::uint8_t code = s.triangleCode[t];
             if (code == kSkip) continue;
             if (code != kSpecial) {
-                std::uint32_t piece = s.rootPiece[label[trianglePoints[3 * t]]];
+                const std::uint32_t v0 = idx[3 * t], v1 = idx[3 * t + 1], v2 = idx[3 * t + 2];
+                const std::uint32_t submesh = mesh.triangleSubmesh[t];
+                if ((v0 >= vertexCount) | (v1 >= vertexCount) | (v2 >= vertexCount) |
+                    (submesh >= submeshCount))
+                    return fail(*checkTriangle(t));
+                // The piece, by the first corner's point (the index array is read anyway).
+                const std::uint32_t p0 = vertexPoint[v0];
+                std::uint32_t piece = s.rootPiece[label[p0]];
                 if (piece == kNone) {
                     flush(kNone); // a new piece moves the others
-                    piece = pieceOfNode(trianglePoints[3 * t],
-                                        code == kAbove ? CutSide::Above : CutSide::Below);
+                    piece = pieceOfNode(p0, code == kAbove ? CutSide::Above : CutSide::Below);
                 }
                 if (piece != runPiece) flush(piece);
-                const std::uint32_t v0 = idx[3 * t], v1 = idx[3 * t + 1], v2 = idx[3 * t + 2];
                 std::uint32_t* dst = runIndices + 3 * runWritten;
                 dst[0] = vertexIndex(v0);
                 dst[1] = vertexIndex(v1);
                 dst[2] = vertexIndex(v2);
-                runSubmesh[runWritten++] = mesh.triangleSubmesh[t];
+                runSubmesh[runWritten++] = submesh;
                 runMass.add(position[v0], position[v1], position[v2], massReference);
             } else {
                 const SpecialInfo& info = s.specialInfo[next++];
@@ -1049,11 +1082,12 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 s.capVertex[2 * capIndex + (side == CutSide::Above)];
             if (slot.first == piece) return slot.second;
             const CutPoint& c = s.cutPoints[cut];
-            const std::uint32_t index =
-                extraVertex(piece, {VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cut},
-                            {kExtraCap | piece, cut, 0, 0});
-            if (slot.first == kNone) slot = {piece, index};
-            return index;
+            const VertexRecipe recipe{VertexRecipe::Cap, c.vertexA, c.vertexB, c.vertexT, cut};
+            if (slot.first == kNone) {
+                slot = {piece, newExtraVertex(piece, recipe)};
+                return slot.second;
+            }
+            return extraVertex(piece, recipe, {kExtraCap | piece, cut, 0, 0});
         };
         for (std::size_t f = 0; f < s.cap.triangles.size(); ++f) {
             const glm::uvec3 tri = s.cap.triangles[f];
@@ -1152,11 +1186,25 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         gather(out.positions, mesh.positions, [&](const VertexRecipe& r, const auto& src) {
             return r.kind == VertexRecipe::Copy ? src[r.a] : s.cutPoints[r.cutPoint].position;
         });
-        for (const glm::vec3& q : out.positions) {
-            lo.x = q.x < lo.x ? q.x : lo.x, lo.y = q.y < lo.y ? q.y : lo.y,
-            lo.z = q.z < lo.z ? q.z : lo.z;
-            hi.x = q.x > hi.x ? q.x : hi.x, hi.y = q.y > hi.y ? q.y : hi.y,
-            hi.z = q.z > hi.z ? q.z : hi.z;
+        {
+            // Two independent min/max chains (the loop is latency bound).
+            auto extend = [](glm::vec3& l, glm::vec3& h, const glm::vec3& q) {
+                l.x = q.x < l.x ? q.x : l.x, l.y = q.y < l.y ? q.y : l.y,
+                l.z = q.z < l.z ? q.z : l.z;
+                h.x = q.x > h.x ? q.x : h.x, h.y = q.y > h.y ? q.y : h.y,
+                h.z = q.z > h.z ? q.z : h.z;
+            };
+            glm::vec3 lo2 = lo, hi2 = hi;
+            const glm::vec3* q = out.positions.data();
+            const std::size_t m = out.positions.size();
+            std::size_t i = 0;
+            for (; i + 1 < m; i += 2) {
+                extend(lo, hi, q[i]);
+                extend(lo2, hi2, q[i + 1]);
+            }
+            if (i < m) extend(lo, hi, q[i]);
+            lo = glm::min(lo, lo2);
+            hi = glm::max(hi, hi2);
         }
         gather(out.normals, mesh.normals, [&](const VertexRecipe& r, const auto& src) {
             if (r.kind == VertexRecipe::Copy) return src[r.a];

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <bit>
+#include <cmath>
 #include <cstring>
 
 namespace kage::geometry {
@@ -81,6 +82,10 @@ Topology Topology::build(const Mesh& mesh) {
         }
     }
     const std::size_t pointCount = t.m_pointPosition.size();
+    for (const glm::vec3& q : t.m_pointPosition) {
+        const float a = std::max({std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
+        t.m_maxAbsCoordinate = a > t.m_maxAbsCoordinate ? a : t.m_maxAbsCoordinate; // NaN ignored
+    }
 
     // Triangle points; indices out of range make a triangle degenerate rather than crash.
     t.m_trianglePoints.resize(triangleCount * 3);

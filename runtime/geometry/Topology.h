@@ -52,19 +52,29 @@ public:
     std::uint32_t pointOfVertex(std::uint32_t vertex) const { return m_vertexPoint[vertex]; }
     /** Position of a point (that of its first vertex). */
     const glm::vec3& pointPosition(std::uint32_t point) const { return m_pointPosition[point]; }
+    /** Largest absolute coordinate of any point (0 without points; NaN coordinates ignored):
+     *  the scale of the mesh's float rounding. */
+    float maxAbsCoordinate() const { return m_maxAbsCoordinate; }
     /** The three point ids of a triangle. */
-    glm::uvec3 trianglePoints(std::size_t t) const { return {m_trianglePoints[3 * t], m_trianglePoints[3 * t + 1], m_trianglePoints[3 * t + 2]}; }
-    /** All triangles' point ids, three per triangle (what trianglePoints reads), for tight loops. */
+    glm::uvec3 trianglePoints(std::size_t t) const {
+        return {m_trianglePoints[3 * t], m_trianglePoints[3 * t + 1], m_trianglePoints[3 * t + 2]};
+    }
+    /** All triangles' point ids, three per triangle (what trianglePoints reads), for tight loops.
+     */
     std::span<const std::uint32_t> trianglePointIds() const { return m_trianglePoints; }
 
     const Edge& edge(std::uint32_t e) const { return m_edges[e]; }
     const std::vector<Edge>& edges() const { return m_edges; }
     /** Triangles using edge e, in increasing order. */
     std::span<const std::uint32_t> edgeTriangles(std::uint32_t e) const {
-        return {m_edgeTriangles.data() + m_edgeTriangleOffset[e], m_edgeTriangleOffset[e + 1] - m_edgeTriangleOffset[e]};
+        return {m_edgeTriangles.data() + m_edgeTriangleOffset[e],
+                m_edgeTriangleOffset[e + 1] - m_edgeTriangleOffset[e]};
     }
-    std::uint32_t edgeTriangleCount(std::uint32_t e) const { return m_edgeTriangleOffset[e + 1] - m_edgeTriangleOffset[e]; }
-    /** The triangle across edge e from triangle t, or kNone (boundary, non-manifold, or t not on e). */
+    std::uint32_t edgeTriangleCount(std::uint32_t e) const {
+        return m_edgeTriangleOffset[e + 1] - m_edgeTriangleOffset[e];
+    }
+    /** The triangle across edge e from triangle t, or kNone (boundary, non-manifold, or t not on
+     * e). */
     std::uint32_t oppositeTriangle(std::uint32_t e, std::uint32_t t) const;
     /** Edge of triangle t's side k (corner k to corner k+1), kNone when that side is degenerate. */
     std::uint32_t triangleEdge(std::size_t t, int k) const { return m_triangleEdges[3 * t + k]; }
@@ -82,7 +92,10 @@ public:
     /** Manifold edges whose two triangles run it in the same direction (one of them is flipped). */
     const std::vector<std::uint32_t>& inconsistentEdges() const { return m_inconsistentEdges; }
 
-    bool isClosed() const { return triangleCount() > m_degenerateTriangles.size() && m_boundaryEdges.empty() && m_nonManifoldEdges.empty(); }
+    bool isClosed() const {
+        return triangleCount() > m_degenerateTriangles.size() && m_boundaryEdges.empty() &&
+               m_nonManifoldEdges.empty();
+    }
     bool isManifold() const { return m_nonManifoldEdges.empty() && m_nonManifoldPoints.empty(); }
     bool isConsistentlyOriented() const { return m_inconsistentEdges.empty(); }
 
@@ -94,7 +107,8 @@ public:
     std::size_t componentCount() const { return m_componentCount; }
     const std::vector<std::uint32_t>& triangleComponent() const { return m_triangleComponent; }
 
-    /** V - E + F over used points, edges and non-degenerate triangles (2 for a sphere, 0 for a torus). */
+    /** V - E + F over used points, edges and non-degenerate triangles (2 for a sphere, 0 for a
+     * torus). */
     long long eulerCharacteristic() const;
 
 private:
@@ -105,7 +119,8 @@ private:
     std::vector<std::uint32_t> m_edgeTriangleOffset; // edgeCount + 1
     std::vector<std::uint32_t> m_edgeTriangles;
     std::vector<std::uint32_t> m_triangleEdges;
-    std::vector<std::uint32_t> m_pointEdgeOffset; // CSR over low point: edges with a == p are [off[p], off[p+1])
+    std::vector<std::uint32_t>
+        m_pointEdgeOffset; // CSR over low point: edges with a == p are [off[p], off[p+1])
     std::vector<std::uint32_t> m_boundaryEdges;
     std::vector<std::uint32_t> m_nonManifoldEdges;
     std::vector<std::uint32_t> m_nonManifoldPoints;
@@ -115,6 +130,7 @@ private:
     std::size_t m_componentCount = 0;
     std::size_t m_boundaryLoopCount = 0;
     std::size_t m_usedPointCount = 0;
+    float m_maxAbsCoordinate = 0;
 };
 
 } // namespace kage::geometry
