@@ -9,6 +9,7 @@
 #include "runtime/geometry/ObjFormat.h"
 #include "runtime/geometry/Primitives.h"
 
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
@@ -20,7 +21,8 @@ using namespace kage::app;
 
 namespace {
 
-const char* kUsage = R"(usage: kage cut MESH --plane px,py,pz,nx,ny,nz --out DIR [--uv-region u0,v0,u1,v1]
+const char* kUsage =
+    R"(usage: kage cut MESH --plane px,py,pz,nx,ny,nz --out DIR [--uv-region u0,v0,u1,v1]
                 [--fixed-point x,y,z] [--report json]
 
 Cuts MESH (.obj .ply .off .gltf .glb) by the infinite plane through point (px,py,pz) with
@@ -35,7 +37,9 @@ faces outward on both sides and takes its UVs from the reserved texture rectangl
   --fixed-point x,y,z      the object's fixed point: the piece holding it stays static
   --report json            print one JSON object: pieces (triangles, vertices, closed,
                            volume, mass, holds_fixed_point, side), input_volume, cap_loops,
-                           holes, open_chains and ms (the cut in memory, file I/O excluded)
+                           holes, open_chains, ms (the steady time of the cut in memory:
+                           median of repeated cuts after a warm-up one, file I/O excluded)
+                           and first_ms (the first cut, with its cold allocations)
 
 A plane that misses the mesh gives one piece, the input. A mesh that cannot be cut (for
 example a non-manifold edge) gives file: error: message and exit 1; bad usage exit 2.
@@ -48,12 +52,54 @@ std::vector<double> parseList(const std::string& text, std::size_t count, const 
     while (std::getline(stream, part, ',')) {
         std::optional<double> v = core::parseDouble(part);
         if (!v || !std::isfinite(*v))
-            throw UsageError{std::string(option) + " takes " + std::to_string(count) + " comma-separated numbers, not `" + text + "`"};
+            throw UsageError{std::string(option) + " takes " + std::to_string(count) +
+                             " comma-separated numbers, not `" + text + "`"};
         values.push_back(*v);
     }
     if (values.size() != count || (!text.empty() && text.back() == ','))
-        throw UsageError{std::string(option) + " takes " + std::to_string(count) + " comma-separated numbers, not `" + text + "`"};
+        throw UsageError{std::string(option) + " takes " + std::to_string(count) +
+                         " comma-separated numbers, not `" + text + "`"};
     return values;
+}
+
+/**
+ * What `ms` in the report measures: the cut of the mesh in memory to render-ready pieces (caps,
+ * piece separation and mass properties included; file I/O and the adjacency index, which a
+ * cuttable object builds once, excluded), as a game sees it on every cut after the first: the
+ * median of a few cuts by one PlaneCutter after one warm-up cut. The first cut of a process
+ * also pays for first-touch page faults of the cutter's scratch buffers and the allocator
+ * growing its heap; that time is `first_ms`.
+ */
+struct CutTiming {
+    cutting::CutResult result;
+    double firstMs = 0;
+    double steadyMs = 0;
+};
+
+CutTiming timeCut(const geometry::Mesh& mesh, const geometry::Topology& topology,
+                  const cutting::CutPlane& plane, const cutting::CutOptions& options) {
+    using Clock = std::chrono::steady_clock;
+    auto msSince = [](Clock::time_point start) {
+        return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
+    };
+    cutting::PlaneCutter cutter;
+    CutTiming timing;
+    Clock::time_point start = Clock::now();
+    timing.result = cutter.cut(mesh, topology, plane, options);
+    timing.firstMs = msSince(start);
+    if (!timing.result.ok) return timing;
+    // Up to 7 more cuts (the same input gives the same result), within about half a second.
+    std::vector<double> times;
+    const Clock::time_point budgetStart = Clock::now();
+    while (times.empty() || (times.size() < 7 && msSince(budgetStart) < 500.0)) {
+        start = Clock::now();
+        cutting::CutResult again = cutter.cut(mesh, topology, plane, options);
+        times.push_back(msSince(start));
+        if (!again.ok) break;
+    }
+    std::sort(times.begin(), times.end());
+    timing.steadyMs = times[times.size() / 2];
+    return timing;
 }
 
 int run(Arguments& args) {
@@ -67,7 +113,8 @@ int run(Arguments& args) {
     if (rest.size() > 1) throw UsageError{"unexpected argument `" + rest[1] + "`"};
     if (!planeText) throw UsageError{"missing --plane px,py,pz,nx,ny,nz"};
     if (!outText) throw UsageError{"missing --out DIR"};
-    if (report && *report != "json") throw UsageError{"--report takes `json`, not `" + *report + "`"};
+    if (report && *report != "json")
+        throw UsageError{"--report takes `json`, not `" + *report + "`"};
     const bool json = report.has_value();
     const std::string path = rest[0];
 
@@ -77,7 +124,8 @@ int run(Arguments& args) {
     cutting::CutOptions options;
     if (uvText) {
         std::vector<double> r = parseList(*uvText, 4, "--uv-region");
-        if (!(r[0] < r[2]) || !(r[1] < r[3])) throw UsageError{"--uv-region needs u0 < u1 and v0 < v1"};
+        if (!(r[0] < r[2]) || !(r[1] < r[3]))
+            throw UsageError{"--uv-region needs u0 < u1 and v0 < v1"};
         options.capUvRegion = {{float(r[0]), float(r[1])}, {float(r[2]), float(r[3])}};
     }
     if (fixedText) {
@@ -101,17 +149,18 @@ int run(Arguments& args) {
     if (mesh->normals.empty()) mesh->computeNormals();
     if (mesh->uv0.empty()) mesh->uv0.assign(mesh->vertexCount(), glm::vec2(0.0f));
 
-    // The adjacency index is built once per mesh (a cuttable object keeps it), outside the cut's time.
+    // The adjacency index is built once per mesh (a cuttable object keeps it), outside the cut's
+    // time.
     std::shared_ptr<const geometry::Topology> topology = mesh->sharedTopology();
-    cutting::PlaneCutter cutter;
-    auto start = std::chrono::steady_clock::now();
-    cutting::CutResult result = cutter.cut(*mesh, *topology, plane, options);
-    double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    CutTiming timing = timeCut(*mesh, *topology, plane, options);
+    cutting::CutResult result = std::move(timing.result);
+    const double ms = timing.steadyMs;
     if (!result.ok) {
         std::cerr << path << ": error: " << result.error << "\n";
         return kExitBadInput;
     }
-    for (const std::string& note : result.notes) std::cerr << path << ": note: " << note << "\n";
+    for (const std::string& note : result.notes)
+        std::cerr << path << ": note: " << note << "\n";
 
     std::error_code ec;
     std::filesystem::create_directories(*outText, ec);
@@ -122,7 +171,8 @@ int run(Arguments& args) {
     for (std::size_t i = 0; i < result.pieces.size(); ++i) {
         geometry::ObjWriteOptions write;
         write.header = "Kage cut piece " + std::to_string(i) + " of " + path;
-        std::string file = (std::filesystem::path(*outText) / ("piece_" + std::to_string(i) + ".obj")).string();
+        std::string file =
+            (std::filesystem::path(*outText) / ("piece_" + std::to_string(i) + ".obj")).string();
         if (!geometry::saveObj(result.pieces[i].mesh, file, diagnostics, write)) {
             std::cerr << diagnostics.toString();
             return kExitBadInput;
@@ -131,27 +181,39 @@ int run(Arguments& args) {
 
     if (json) {
         std::ostringstream o;
-        o << "{\"mesh\":" << core::jsonQuote(path) << ",\"cut\":" << (result.cut ? "true" : "false") << ",\"pieces\":[";
+        o << "{\"mesh\":" << core::jsonQuote(path) << ",\"cut\":" << (result.cut ? "true" : "false")
+          << ",\"pieces\":[";
         for (std::size_t i = 0; i < result.pieces.size(); ++i) {
             const cutting::CutPiece& piece = result.pieces[i];
-            o << (i ? "," : "") << "{\"file\":" << core::jsonQuote("piece_" + std::to_string(i) + ".obj")
-              << ",\"side\":\"" << (piece.side == cutting::CutSide::Above ? "above" : "below") << "\""
-              << ",\"triangles\":" << piece.mesh.triangleCount() << ",\"vertices\":" << piece.mesh.vertexCount()
-              << ",\"closed\":" << (piece.closed ? "true" : "false") << ",\"volume\":" << core::formatNumber(piece.volume)
-              << ",\"mass\":" << core::formatNumber(piece.mass) << ",\"center_of_mass\":[" << core::formatNumber(piece.centerOfMass.x)
-              << "," << core::formatNumber(piece.centerOfMass.y) << "," << core::formatNumber(piece.centerOfMass.z) << "]"
+            o << (i ? "," : "")
+              << "{\"file\":" << core::jsonQuote("piece_" + std::to_string(i) + ".obj")
+              << ",\"side\":\"" << (piece.side == cutting::CutSide::Above ? "above" : "below")
+              << "\""
+              << ",\"triangles\":" << piece.mesh.triangleCount()
+              << ",\"vertices\":" << piece.mesh.vertexCount()
+              << ",\"closed\":" << (piece.closed ? "true" : "false")
+              << ",\"volume\":" << core::formatNumber(piece.volume)
+              << ",\"mass\":" << core::formatNumber(piece.mass) << ",\"center_of_mass\":["
+              << core::formatNumber(piece.centerOfMass.x) << ","
+              << core::formatNumber(piece.centerOfMass.y) << ","
+              << core::formatNumber(piece.centerOfMass.z) << "]"
               << ",\"holds_fixed_point\":" << (piece.holdsFixedPoint ? "true" : "false")
-              << ",\"cap_triangles\":" << piece.capTriangleCount << ",\"cap_area\":" << core::formatNumber(piece.capArea);
+              << ",\"cap_triangles\":" << piece.capTriangleCount
+              << ",\"cap_area\":" << core::formatNumber(piece.capArea);
             if (piece.hasCap)
-                o << ",\"cap_center\":[" << core::formatNumber(piece.capCenter.x) << "," << core::formatNumber(piece.capCenter.y)
-                  << "," << core::formatNumber(piece.capCenter.z) << "]";
+                o << ",\"cap_center\":[" << core::formatNumber(piece.capCenter.x) << ","
+                  << core::formatNumber(piece.capCenter.y) << ","
+                  << core::formatNumber(piece.capCenter.z) << "]";
             o << "}";
         }
         o << "],\"input_volume\":" << core::formatNumber(geometry::signedVolume(*mesh))
-          << ",\"input_closed\":" << (result.inputClosed ? "true" : "false") << ",\"cap_loops\":" << result.capLoops
-          << ",\"holes\":" << result.holes << ",\"open_chains\":" << result.openChains << ",\"notes\":[";
-        for (std::size_t i = 0; i < result.notes.size(); ++i) o << (i ? "," : "") << core::jsonQuote(result.notes[i]);
-        o << "],\"ms\":" << core::formatNumber(ms) << "}";
+          << ",\"input_closed\":" << (result.inputClosed ? "true" : "false")
+          << ",\"cap_loops\":" << result.capLoops << ",\"holes\":" << result.holes
+          << ",\"open_chains\":" << result.openChains << ",\"notes\":[";
+        for (std::size_t i = 0; i < result.notes.size(); ++i)
+            o << (i ? "," : "") << core::jsonQuote(result.notes[i]);
+        o << "],\"ms\":" << core::formatNumber(ms)
+          << ",\"first_ms\":" << core::formatNumber(timing.firstMs) << "}";
         std::cout << o.str() << "\n";
     }
     return kExitOk;
