@@ -9,3 +9,6 @@ kage_library(kage_cutting
     PRIVATE CGAL::CGAL)
 # CGAL's headers trip GCC 12's maybe-uninitialized in their own templates.
 set_source_files_properties(CapTriangulator.cpp ReferenceClip.cpp PROPERTIES COMPILE_OPTIONS -Wno-maybe-uninitialized)
+# The cut's passes over every triangle and vertex gain 5-8% from -O3's unrolling and
+# vectorisation (measured on the 100k torus and 60k character of kage_cutting_benchmark).
+set_source_files_properties(PlaneCutter.cpp PROPERTIES COMPILE_OPTIONS $<$<NOT:$<CONFIG:Debug>>:-O3>)

@@ -119,6 +119,7 @@ struct CutPoint {
     float vertexT = 0;
     glm::dvec2 plane2d{0.0};
     std::uint32_t capIndex = kNone; // index among the points given to the CDT
+    std::uint32_t edge = kNone;     // the topology's edge pointA-pointB
 };
 
 /** A piece of the cut curve, directed as the cap of the piece below runs along it. */
@@ -246,7 +247,22 @@ struct PlaneCutter::Scratch {
     std::vector<std::pair<std::uint32_t, std::uint32_t>>
         capVertex;                    // (piece, vertex) per point and side
     std::vector<CutVertex> cutVertex; // per cut point and side
-    FlatMap specialOf, cutPointOf, segmentOf, extraOf;
+    FlatMap segmentOf, extraOf;
+    // Dense lookups kept between cuts with every entry kNone; a cut sets few of them (its cut
+    // points and special triangles) and resetLookups() puts those back.
+    std::vector<std::uint32_t> edgeCut, pointCut, triangleSpecial;
+
+    void prepareLookups(std::size_t edges, std::size_t points, std::size_t triangles) {
+        if (edgeCut.size() < edges) edgeCut.resize(edges, kNone);
+        if (pointCut.size() < points) pointCut.resize(points, kNone);
+        if (triangleSpecial.size() < triangles) triangleSpecial.resize(triangles, kNone);
+    }
+    void resetLookups() {
+        for (const CutPoint& c : cutPoints)
+            (c.pointB == kNone ? pointCut[c.pointA] : edgeCut[c.edge]) = kNone;
+        for (std::uint32_t t : special)
+            triangleSpecial[t] = kNone;
+    }
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
 };
@@ -346,6 +362,11 @@ CutResult PlaneCutter::cut(const Mesh& mesh, const Topology& topology, const Cut
 CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, const CutPlane& plane,
                                   const CutOptions& options, int attempt) {
     Scratch& s = *m_scratch;
+    // Whichever way the cut ends, the dense lookups go back to all kNone.
+    struct LookupGuard {
+        Scratch& s;
+        ~LookupGuard() { s.resetLookups(); }
+    } lookupGuard{s};
     CutResult result;
     auto fail = [&result](std::string message) {
         result.ok = false;
@@ -386,6 +407,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     };
     if (topology.triangleCount() != triangleCount || topology.vertexPoint().size() != vertexCount)
         return fail("the topology was built for another mesh");
+    s.prepareLookups(topology.edgeCount(), topology.pointCount(), triangleCount);
     if (!topology.nonManifoldEdges().empty()) {
         std::uint32_t e = topology.nonManifoldEdges().front();
         auto tris = topology.edgeTriangles(e);
@@ -505,17 +527,15 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     s.subTriangles.clear();
     s.cutPoints.clear();
     s.segments.clear();
-    s.specialOf.reset(s.special.size());
-    s.cutPointOf.reset(s.special.size());
     std::uint32_t planeNodes =
         0; // union-find nodes of triangles lying in the plane (after the points)
     for (std::size_t i = 0; i < s.special.size(); ++i)
-        s.specialOf.insert({s.special[i]}, static_cast<std::uint32_t>(i));
+        s.triangleSpecial[s.special[i]] = static_cast<std::uint32_t>(i);
 
     auto cutPointOfPoint = [&](std::uint32_t point, std::uint32_t vertex) {
-        auto [id, inserted] =
-            s.cutPointOf.insert({point, kNone}, static_cast<std::uint32_t>(s.cutPoints.size()));
-        if (inserted) {
+        std::uint32_t& id = s.pointCut[point];
+        if (id == kNone) {
+            id = static_cast<std::uint32_t>(s.cutPoints.size());
             CutPoint c;
             c.pointA = point;
             c.position = topology.pointPosition(point);
@@ -526,18 +546,19 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     };
     // The crossing of the edge between points p and q; positions depend only on the points (in
     // id order), so both triangles of the edge get bit-identical positions.
-    auto cutPointOfEdge = [&](std::uint32_t p, std::uint32_t q, std::uint32_t vp,
-                              std::uint32_t vq) {
+    auto cutPointOfEdge = [&](std::uint32_t p, std::uint32_t q, std::uint32_t vp, std::uint32_t vq,
+                              std::uint32_t edge) {
         if (p > q) {
             std::swap(p, q);
             std::swap(vp, vq);
         }
-        auto [id, inserted] =
-            s.cutPointOf.insert({p, q}, static_cast<std::uint32_t>(s.cutPoints.size()));
-        if (inserted) {
+        std::uint32_t& id = s.edgeCut[edge];
+        if (id == kNone) {
+            id = static_cast<std::uint32_t>(s.cutPoints.size());
             CutPoint c;
             c.pointA = p;
             c.pointB = q;
+            c.edge = edge;
             const double dp = distanceOf(p), dq = distanceOf(q);
             c.t = dp / (dp - dq);
             glm::dvec3 a(topology.pointPosition(p)), b(topology.pointPosition(q));
@@ -610,7 +631,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         if (onCorner >= 0) {
             // (on, x, -x): A on the plane, B and C on opposite sides; X where BC crosses.
             const int a = onCorner, b = (a + 1) % 3, cc = (a + 2) % 3;
-            std::uint32_t x = cutPointOfEdge(p[b], p[cc], v[b], v[cc]);
+            std::uint32_t x = cutPointOfEdge(p[b], p[cc], v[b], v[cc], topology.triangleEdge(t, b));
             std::uint32_t aCut = cutPointOfPoint(p[a], v[a]);
             Corner cx = edgeCorner(x, p[b], v[b], v[cc]);
             SubTriangle s1{t, p[b], sideOf(c[b]), {plainCorner(v[a]), plainCorner(v[b]), cx}};
@@ -630,8 +651,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             for (int k = 0; k < 3; ++k)
                 if (c[k] != c[(k + 1) % 3] && c[k] != c[(k + 2) % 3]) a = k;
             const int b = (a + 1) % 3, cc = (a + 2) % 3;
-            std::uint32_t x = cutPointOfEdge(p[a], p[b], v[a], v[b]);
-            std::uint32_t y = cutPointOfEdge(p[cc], p[a], v[cc], v[a]);
+            std::uint32_t x = cutPointOfEdge(p[a], p[b], v[a], v[b], topology.triangleEdge(t, a));
+            std::uint32_t y =
+                cutPointOfEdge(p[cc], p[a], v[cc], v[a], topology.triangleEdge(t, cc));
             Corner cx = edgeCorner(x, p[a], v[a], v[b]);
             Corner cy = edgeCorner(y, p[a], v[a], v[cc]);
             s.sets.unite(p[b], p[cc]);
@@ -675,7 +697,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             if (e == Topology::kNone || topology.edgeTriangleCount(e) != 2) continue;
             std::uint32_t other = topology.oppositeTriangle(e, t);
             if (other == Topology::kNone) continue;
-            std::uint32_t j = s.specialOf.find({other});
+            std::uint32_t j = s.triangleSpecial[other];
             if (j == kNone || s.specialInfo[j].split) continue;
             const SpecialInfo& otherInfo = s.specialInfo[j];
             if (otherInfo.side == info.side) {
@@ -710,6 +732,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     }
 
     if (touchingEdge && attempt < 4) {
+        s.resetLookups(); // the next attempt reuses them
         const double step =
             std::max({tolerance, double(maxAbs) * 0x1p-20, 1e-30}) * (2.5 + 3.0 * attempt);
         CutPlane moved = plane;
@@ -1129,7 +1152,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     builds[s.rootPiece[label[trianglePoints[3 * t]]]].open = true;
                     continue;
                 }
-                const SpecialInfo& info = s.specialInfo[s.specialOf.find({t})];
+                const SpecialInfo& info = s.specialInfo[s.triangleSpecial[t]];
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k)
                     builds[subPiece[k]].open = true;
             }

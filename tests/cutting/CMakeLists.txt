@@ -9,7 +9,7 @@ kage_test(kage_cutting_reference_tests
     SOURCES ReferenceClipTest.cpp
     LIBS kage_cutting kage_geometry)
 
-kage_benchmark(kage_cutting_benchmark SOURCES CuttingBenchmark.cpp LIBS kage_cutting kage_geometry)
+# The benchmark (against CGAL's clip and the classify floor) is tests/bench/CuttingBenchmark.cpp.
 
 # `kage cut` end to end (needs the kage executable of this build).
 if(TARGET kage)
