@@ -24,12 +24,30 @@ namespace kage::render {
 namespace {
 
 const char* kDefaultMaterial = "Base/materials/Lit.kmaterial";
-constexpr int kMaxLights = 16;        // lighting.glsl
-constexpr int kMaxSoundSources = 128; // soundwaves.glsl
-constexpr int kEntriesWidth = 1024;   // soundwaves.glsl
+constexpr int kMaxLights = 16; // lights drawn at once
 
-enum Unit { kUnitDiffuse = 0, kUnitNormal, kUnitSpecular, kUnitMap, kUnitBoxAttenuation, kUnitHalo, kUnitFalloff,
-            kUnitWaveform, kUnitGrid, kUnitEntries, kUnitExtra };
+/** The compile-time light count lighting.glsl is built with for `n` lights of one type. */
+int lightBudgetFor(int n) {
+    for (int budget : {0, 1, 2, 3, 4, 6, 8, 12, 16})
+        if (n <= budget) return budget;
+    return n;
+}
+constexpr int kMaxSoundSources = 128; // soundwaves.glsl
+constexpr int kEntriesWidth = 4096;   // texels per row of the wavefront entries texture
+
+enum Unit {
+    kUnitDiffuse = 0,
+    kUnitNormal,
+    kUnitSpecular,
+    kUnitMap,
+    kUnitBoxAttenuation,
+    kUnitHalo,
+    kUnitFalloff,
+    kUnitWaveform,
+    kUnitGrid,
+    kUnitEntries,
+    kUnitExtra
+};
 
 glm::vec4 parseVec4(const std::string& text, glm::vec4 fallback) {
     std::istringstream in(text);
@@ -111,7 +129,8 @@ struct Renderer::Program {
 };
 
 Renderer::Renderer(const io::PackageFileSystem& files)
-    : m_files(files), m_materials(std::make_unique<MaterialLibrary>(files)), m_textures(std::make_unique<TextureCache>(files)) {}
+    : m_files(files), m_materials(std::make_unique<MaterialLibrary>(files)),
+      m_textures(std::make_unique<TextureCache>(files)) {}
 
 Renderer::~Renderer() {
     if (m_initialized) {
@@ -133,21 +152,28 @@ Renderer::~Renderer() {
 bool Renderer::initialize(core::Diagnostics& diagnostics) {
     int version = epoxy_gl_version();
     if (epoxy_is_desktop_gl() == 0 || version < 33) {
-        diagnostics.error({}, "the renderer needs desktop OpenGL 3.3 or later; the current context offers " +
-                                  std::to_string(version / 10) + "." + std::to_string(version % 10));
+        diagnostics.error(
+            {}, "the renderer needs desktop OpenGL 3.3 or later; the current context offers " +
+                    std::to_string(version / 10) + "." + std::to_string(version % 10));
         return false;
     }
-    for (const char* t : {"Base/textures/box_attenuation.png", "Base/textures/halo.png", "Base/textures/box_falloff.png"})
+    for (const char* t : {"Base/textures/box_attenuation.png", "Base/textures/halo.png",
+                          "Base/textures/box_falloff.png"})
         if (!m_textures->get(t, diagnostics)) return false;
     glGenTextures(1, &m_gridTexture);
     glGenTextures(1, &m_entriesTexture);
     glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
     for (GLuint t : {m_gridTexture, m_entriesTexture}) {
+        // Read with textureLod at texel centres: nearest, and zero (an empty list) outside the
+        // grid.
         glBindTexture(GL_TEXTURE_2D, t);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
         glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        std::uint32_t zero = 0;
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, 1, 1, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
+        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
+        const float border[4] = {0, 0, 0, 0};
+        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, border);
     }
     const float quad[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
     glGenVertexArrays(1, &m_quadVao);
@@ -173,7 +199,8 @@ MeshId Renderer::uploadMesh(const geometry::Mesh& source) {
     if (mesh.uv0.size() != mesh.positions.size()) {
         // Planar projection so textures still show on meshes without UVs.
         mesh.uv0.resize(mesh.positions.size());
-        for (std::size_t i = 0; i < mesh.positions.size(); ++i) mesh.uv0[i] = {mesh.positions[i].x, mesh.positions[i].z};
+        for (std::size_t i = 0; i < mesh.positions.size(); ++i)
+            mesh.uv0[i] = {mesh.positions[i].x, mesh.positions[i].z};
     }
     if (mesh.tangents.size() != mesh.positions.size()) mesh.computeTangents();
     auto gpu = std::make_unique<GpuMesh>();
@@ -191,9 +218,11 @@ MeshId Renderer::uploadMesh(const geometry::Mesh& source) {
     attribute(2, 4, mesh.tangents.data(), mesh.tangents.size() * sizeof(glm::vec4));
     attribute(3, 2, mesh.uv0.data(), mesh.uv0.size() * sizeof(glm::vec2));
     gpu->hasColours = mesh.colors.size() == mesh.positions.size() && !mesh.colors.empty();
-    if (gpu->hasColours) attribute(4, 4, mesh.colors.data(), mesh.colors.size() * sizeof(glm::vec4));
+    if (gpu->hasColours)
+        attribute(4, 4, mesh.colors.data(), mesh.colors.size() * sizeof(glm::vec4));
     glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, gpu->buffers[5]);
-    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4), mesh.indices.data(), GL_STATIC_DRAW);
+    glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(mesh.indices.size() * 4), mesh.indices.data(),
+                 GL_STATIC_DRAW);
     glBindVertexArray(0);
     gpu->indexCount = GLsizei(mesh.indices.size());
     if (!mesh.positions.empty()) {
@@ -212,7 +241,8 @@ MeshId Renderer::meshFile(const std::string& packagePath, core::Diagnostics& dia
     MeshId id = -1;
     std::string error;
     if (auto file = m_files.tryResolve(packagePath, &error)) {
-        if (auto mesh = geometry::importMesh(*file, diagnostics, packagePath)) id = uploadMesh(*mesh);
+        if (auto mesh = geometry::importMesh(*file, diagnostics, packagePath))
+            id = uploadMesh(*mesh);
     } else {
         diagnostics.error({packagePath}, "unknown mesh `" + packagePath + "`: " + error);
     }
@@ -228,11 +258,21 @@ void Renderer::beginFrame() {
     m_particles.clear();
 }
 
-void Renderer::submit(const DrawItem& item) { m_items.push_back(item); }
-void Renderer::submit(const Light& light) { m_lights.push_back(light); }
-void Renderer::submit(const SoundWaveSource& source) { m_sources.push_back(source); }
-void Renderer::submit(const OverlayQuad& overlay) { m_overlays.push_back(overlay); }
-void Renderer::submit(const ParticleSystem& particles) { m_particles.push_back(&particles); }
+void Renderer::submit(const DrawItem& item) {
+    m_items.push_back(item);
+}
+void Renderer::submit(const Light& light) {
+    m_lights.push_back(light);
+}
+void Renderer::submit(const SoundWaveSource& source) {
+    m_sources.push_back(source);
+}
+void Renderer::submit(const OverlayQuad& overlay) {
+    m_overlays.push_back(overlay);
+}
+void Renderer::submit(const ParticleSystem& particles) {
+    m_particles.push_back(&particles);
+}
 
 MeshId Renderer::planeMesh(float width, float depth) {
     auto key = std::make_pair(width, depth);
@@ -250,7 +290,8 @@ MeshId Renderer::planeMesh(float width, float depth) {
 }
 
 void Renderer::ensureGlowTargets() {
-    if (m_glowTargets && m_glowTargets->width == m_width && m_glowTargets->height == m_height) return;
+    if (m_glowTargets && m_glowTargets->width == m_width && m_glowTargets->height == m_height)
+        return;
     m_glowTargets = std::make_unique<GlowTargets>();
     GlowTargets& g = *m_glowTargets;
     g.width = m_width;
@@ -274,19 +315,26 @@ void Renderer::ensureGlowTargets() {
     glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.colour, 0);
     glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.glow, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER, g.depth);
+    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
+                              g.depth);
     glGenFramebuffers(2, g.blurFramebuffer);
     for (int i = 0; i < 2; ++i) {
         texture(g.blurTexture[i], std::max(1, m_width / 2), std::max(1, m_height / 2));
         glBindFramebuffer(GL_FRAMEBUFFER, g.blurFramebuffer[i]);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.blurTexture[i], 0);
+        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
+                               g.blurTexture[i], 0);
     }
 }
 
 void Renderer::compositeGlow(int host, double time, core::Diagnostics& diagnostics) {
     GlowTargets& g = *m_glowTargets;
-    MaterialPass blur{"glowBlur", "Base/shaders/fullscreen.vert", "Base/shaders/glow.frag", {{"GLOW_BLUR", ""}}, false};
-    MaterialPass composite{"glowComposite", "Base/shaders/fullscreen.vert", "Base/shaders/glow.frag", {}, false};
+    MaterialPass blur{"glowBlur",
+                      "Base/shaders/fullscreen.vert",
+                      "Base/shaders/glow.frag",
+                      {{"GLOW_BLUR", ""}},
+                      false};
+    MaterialPass composite{
+        "glowComposite", "Base/shaders/fullscreen.vert", "Base/shaders/glow.frag", {}, false};
     Program* blurProgram = program(blur, false, diagnostics);
     Program* compositeProgram = program(composite, false, diagnostics);
     glDisable(GL_DEPTH_TEST);
@@ -302,7 +350,8 @@ void Renderer::compositeGlow(int host, double time, core::Diagnostics& diagnosti
             glBindFramebuffer(GL_FRAMEBUFFER, g.blurFramebuffer[i]);
             glActiveTexture(GL_TEXTURE0 + kUnitExtra);
             glBindTexture(GL_TEXTURE_2D, sources[i]);
-            glUniform2f(blurProgram->shader->uniform("uDirection"), i == 0 ? 2.0f / float(g.width) : 0.0f,
+            glUniform2f(blurProgram->shader->uniform("uDirection"),
+                        i == 0 ? 2.0f / float(g.width) : 0.0f,
                         i == 1 ? 2.0f / float(g.height) : 0.0f);
             glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
         }
@@ -327,7 +376,8 @@ void Renderer::compositeGlow(int host, double time, core::Diagnostics& diagnosti
 void Renderer::drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time,
                              core::Diagnostics& diagnostics) {
     glm::vec3 forward = glm::normalize(camera.forward);
-    glm::vec3 right = glm::normalize(glm::cross(forward, std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : camera.up));
+    glm::vec3 right = glm::normalize(
+        glm::cross(forward, std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : camera.up));
     glm::vec3 up = glm::cross(right, forward);
     if (!m_particleVao) {
         glGenVertexArrays(1, &m_particleVao);
@@ -338,9 +388,11 @@ void Renderer::drawParticles(const Camera& camera, const glm::mat4& viewProjecti
         glEnableVertexAttribArray(0);
         glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
         glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * sizeof(float)));
+        glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(3 * sizeof(float)));
         glEnableVertexAttribArray(4);
-        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(5 * sizeof(float)));
+        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride,
+                              reinterpret_cast<void*>(5 * sizeof(float)));
         glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_particleBuffers[1]);
     }
     std::vector<float> vertices;
@@ -351,10 +403,12 @@ void Renderer::drawParticles(const Camera& camera, const glm::mat4& viewProjecti
         const Material* material = resolveMaterial(system->settings().material(), diagnostics);
         if (!material) continue;
         order.clear();
-        for (const Particle& p : system->particles()) order.push_back(&p);
+        for (const Particle& p : system->particles())
+            order.push_back(&p);
         // Back to front, so alpha-blended particles composite correctly.
         std::sort(order.begin(), order.end(), [&](const Particle* a, const Particle* b) {
-            return glm::dot(a->position - camera.position, forward) > glm::dot(b->position - camera.position, forward);
+            return glm::dot(a->position - camera.position, forward) >
+                   glm::dot(b->position - camera.position, forward);
         });
         vertices.clear();
         indices.clear();
@@ -363,22 +417,26 @@ void Renderer::drawParticles(const Camera& camera, const glm::mat4& viewProjecti
             auto base = std::uint32_t(vertices.size() / 9);
             for (const auto& c : corners) {
                 glm::vec3 v = p->position + (right * c[0] + up * c[1]) * p->size;
-                vertices.insert(vertices.end(), {v.x, v.y, v.z, c[0] * 0.5f + 0.5f, c[1] * 0.5f + 0.5f, p->colour.r,
-                                                 p->colour.g, p->colour.b, p->colour.a});
+                vertices.insert(vertices.end(),
+                                {v.x, v.y, v.z, c[0] * 0.5f + 0.5f, c[1] * 0.5f + 0.5f, p->colour.r,
+                                 p->colour.g, p->colour.b, p->colour.a});
             }
             indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
         }
         glBindVertexArray(m_particleVao);
         glBindBuffer(GL_ARRAY_BUFFER, m_particleBuffers[0]);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(), GL_STREAM_DRAW);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(), GL_STREAM_DRAW);
+        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
+                     GL_STREAM_DRAW);
+        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(),
+                     GL_STREAM_DRAW);
         applyStates(material->states);
         for (const MaterialPass& pass : material->passes) {
             Program* p = program(pass, false, diagnostics);
             if (!p) continue;
             p->shader->use();
             bindMaterial(*p, *material, time, diagnostics);
-            glUniformMatrix4fv(p->shader->uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+            glUniformMatrix4fv(p->shader->uniform("uViewProjection"), 1, GL_FALSE,
+                               glm::value_ptr(viewProjection));
             glBindVertexArray(m_particleVao);
             glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, nullptr);
             ++m_statistics.drawCalls;
@@ -401,13 +459,18 @@ void Renderer::applyStates(const MaterialStates& st) {
         glDisable(GL_BLEND);
     } else {
         glEnable(GL_BLEND);
-        if (st.blending == Blending::Alpha) glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        else if (st.blending == Blending::Additive) glBlendFunc(GL_SRC_ALPHA, GL_ONE);
-        else glBlendFunc(GL_DST_COLOR, GL_ZERO);
+        if (st.blending == Blending::Alpha)
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
+        else if (st.blending == Blending::Additive)
+            glBlendFunc(GL_SRC_ALPHA, GL_ONE);
+        else
+            glBlendFunc(GL_DST_COLOR, GL_ZERO);
     }
     glEnable(GL_DEPTH_TEST);
-    glDepthFunc(st.depthTest == DepthTest::Less ? GL_LESS : st.depthTest == DepthTest::LessEqual ? GL_LEQUAL
-                : st.depthTest == DepthTest::Equal ? GL_EQUAL : GL_ALWAYS);
+    glDepthFunc(st.depthTest == DepthTest::Less        ? GL_LESS
+                : st.depthTest == DepthTest::LessEqual ? GL_LEQUAL
+                : st.depthTest == DepthTest::Equal     ? GL_EQUAL
+                                                       : GL_ALWAYS);
     glDepthMask(st.depthWrite ? GL_TRUE : GL_FALSE);
     if (st.culling == Culling::None) {
         glDisable(GL_CULL_FACE);
@@ -417,8 +480,10 @@ void Renderer::applyStates(const MaterialStates& st) {
     }
 }
 
-void Renderer::drawScreenPasses(const std::string& materialPath, const glm::mat4& inverseViewProjection,
-                                const std::vector<OverlayQuad>* overlays, double time, core::Diagnostics& diagnostics) {
+void Renderer::drawScreenPasses(const std::string& materialPath,
+                                const glm::mat4& inverseViewProjection,
+                                const std::vector<OverlayQuad>* overlays, double time,
+                                core::Diagnostics& diagnostics) {
     auto drawOne = [&](const std::string& path, const OverlayQuad* quad) {
         const Material* material = resolveMaterial(path, diagnostics);
         if (!material) return;
@@ -429,11 +494,14 @@ void Renderer::drawScreenPasses(const std::string& materialPath, const glm::mat4
             ShaderProgram& s = *p->shader;
             s.use();
             bindMaterial(*p, *material, time, diagnostics);
-            glUniformMatrix4fv(s.uniform("uInverseViewProjection"), 1, GL_FALSE, glm::value_ptr(inverseViewProjection));
+            glUniformMatrix4fv(s.uniform("uInverseViewProjection"), 1, GL_FALSE,
+                               glm::value_ptr(inverseViewProjection));
             if (quad) {
                 // Pixels from the top left to NDC.
-                float x0 = quad->position.x / float(m_width) * 2 - 1, x1 = (quad->position.x + quad->size.x) / float(m_width) * 2 - 1;
-                float y0 = 1 - (quad->position.y + quad->size.y) / float(m_height) * 2, y1 = 1 - quad->position.y / float(m_height) * 2;
+                float x0 = quad->position.x / float(m_width) * 2 - 1,
+                      x1 = (quad->position.x + quad->size.x) / float(m_width) * 2 - 1;
+                float y0 = 1 - (quad->position.y + quad->size.y) / float(m_height) * 2,
+                      y1 = 1 - quad->position.y / float(m_height) * 2;
                 glUniform4f(s.uniform("uRect"), x0, y0, x1, y1);
                 glUniform4fv(s.uniform("uUvRect"), 1, glm::value_ptr(quad->uv));
                 glUniform4fv(s.uniform("uColour"), 1, glm::value_ptr(quad->colour));
@@ -447,7 +515,8 @@ void Renderer::drawScreenPasses(const std::string& materialPath, const glm::mat4
         }
     };
     if (overlays) {
-        for (const OverlayQuad& quad : *overlays) drawOne(quad.material, &quad);
+        for (const OverlayQuad& quad : *overlays)
+            drawOne(quad.material, &quad);
     } else {
         drawOne(materialPath, nullptr);
     }
@@ -465,25 +534,31 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
             position = propertyOr<glm::vec3>(*t, "position", glm::vec3(0));
             rotation = propertyOr<glm::quat>(*t, "rotation", glm::quat(1, 0, 0, 0));
             glm::vec3 scale = propertyOr<glm::vec3>(*t, "scale", glm::vec3(1));
-            model = glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(rotation) * glm::scale(glm::mat4(1.0f), scale);
+            model = glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(rotation) *
+                    glm::scale(glm::mat4(1.0f), scale);
         }
-        if (scene::Component* m = entity->componentOfType("Mesh"); m && propertyOr<bool>(*m, "visible", true)) {
+        if (scene::Component* m = entity->componentOfType("Mesh");
+            m && propertyOr<bool>(*m, "visible", true)) {
             std::array<std::string, 4> files{propertyOr<core::AssetPath>(*m, "mesh", {}).path};
             std::array<float, 3> distances{};
             int levels = 0;
             for (int level = 1; level <= 3; ++level) {
                 std::string n = std::to_string(level);
-                files[std::size_t(level)] = propertyOr<core::AssetPath>(*m, ("lod" + n + "Mesh").c_str(), {}).path;
-                distances[std::size_t(level - 1)] = float(propertyOr<double>(*m, ("lod" + n + "Distance").c_str(), 20.0 * level));
+                files[std::size_t(level)] =
+                    propertyOr<core::AssetPath>(*m, ("lod" + n + "Mesh").c_str(), {}).path;
+                distances[std::size_t(level - 1)] =
+                    float(propertyOr<double>(*m, ("lod" + n + "Distance").c_str(), 20.0 * level));
                 if (!files[std::size_t(level)].empty() && levels == level - 1) levels = level;
             }
             int& state = m_lodState[entity->name()];
             float distance = glm::distance(camera.position, position);
-            state = selectLevelOfDetail(distance, state, distances, levels, float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
+            state = selectLevelOfDetail(distance, state, distances, levels,
+                                        float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
             if (!files[std::size_t(state)].empty()) {
                 MeshId id = meshFile(files[std::size_t(state)], diagnostics);
                 if (id >= 0) {
-                    m_items.push_back({id, propertyOr<core::AssetPath>(*m, "material", {}).path, model});
+                    m_items.push_back(
+                        {id, propertyOr<core::AssetPath>(*m, "material", {}).path, model});
                     ++m_statistics.meshesPerLod[std::size_t(state)];
                 }
             }
@@ -491,7 +566,9 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
         if (scene::Component* l = entity->componentOfType("Light")) {
             Light light;
             std::string type = propertyOr<core::EnumValue>(*l, "type", {"point"}).name;
-            light.type = type == "box" ? LightType::Box : type == "directional" ? LightType::Directional : LightType::Point;
+            light.type = type == "box"           ? LightType::Box
+                         : type == "directional" ? LightType::Directional
+                                                 : LightType::Point;
             core::Colour c = propertyOr<core::Colour>(*l, "colour", {});
             light.colour = {c.r, c.g, c.b};
             light.intensity = float(propertyOr<double>(*l, "intensity", 1));
@@ -506,8 +583,10 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
                 halo.end = propertyOr<double>(*h, "end", 1);
                 halo.startExtents = propertyOr<glm::vec3>(*h, "startExtents", halo.startExtents);
                 halo.endExtents = propertyOr<glm::vec3>(*h, "endExtents", halo.endExtents);
-                halo.startIntensity = float(propertyOr<double>(*h, "startIntensity", halo.startIntensity));
-                halo.endIntensity = float(propertyOr<double>(*h, "endIntensity", halo.endIntensity));
+                halo.startIntensity =
+                    float(propertyOr<double>(*h, "startIntensity", halo.startIntensity));
+                halo.endIntensity =
+                    float(propertyOr<double>(*h, "endIntensity", halo.endIntensity));
                 on = halo.at(time, light);
             }
             if (on) m_lights.push_back(light);
@@ -515,7 +594,8 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
         if (scene::Component* w = entity->componentOfType("Water")) {
             glm::vec2 size = propertyOr<glm::vec2>(*w, "size", glm::vec2(10));
             std::string material = propertyOr<core::AssetPath>(*w, "material", {}).path;
-            m_items.push_back({planeMesh(size.x, size.y), material.empty() ? "Base/materials/Water.kmaterial" : material,
+            m_items.push_back({planeMesh(size.x, size.y),
+                               material.empty() ? "Base/materials/Water.kmaterial" : material,
                                glm::translate(glm::mat4(1.0f), position)});
         }
         if (scene::Component* sky = entity->componentOfType("Skydome")) {
@@ -535,11 +615,17 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
     }
 }
 
-Renderer::Program* Renderer::program(const MaterialPass& pass, bool sound, core::Diagnostics& diagnostics) {
+Renderer::Program* Renderer::program(const MaterialPass& pass, bool sound,
+                                     core::Diagnostics& diagnostics, const ShaderDefines& extra) {
     ShaderDefines defines = pass.defines;
-    if (sound) defines.emplace_back(m_soundMode == SoundWaveMode::Reference ? "KAGE_SOUND_WAVES_REFERENCE" : "KAGE_SOUND_WAVES", "1");
+    defines.insert(defines.end(), extra.begin(), extra.end());
+    if (sound)
+        defines.emplace_back(m_soundMode == SoundWaveMode::Reference ? "KAGE_SOUND_WAVES_REFERENCE"
+                                                                     : "KAGE_SOUND_WAVES",
+                             "1");
     std::string key = pass.vertex + "|" + pass.fragment;
-    for (const auto& [n, v] : defines) key += "|" + n + "=" + v;
+    for (const auto& [n, v] : defines)
+        key += "|" + n + "=" + v;
     if (auto it = m_programs.find(key); it != m_programs.end()) return it->second.get();
     core::Diagnostics local;
     std::unique_ptr<Program> result;
@@ -556,33 +642,93 @@ Renderer::Program* Renderer::program(const MaterialPass& pass, bool sound, core:
     return m_programs.emplace(key, std::move(result)).first->second.get();
 }
 
-void Renderer::uploadSoundWaves(const std::vector<glm::vec4>& source, const std::vector<glm::vec4>& shape) {
+void Renderer::uploadSoundWaves(const std::vector<glm::vec4>& source,
+                                const std::vector<glm::vec4>& shape) {
+    // soundwaves.glsl reads only floats at texel centres (llvmpipe pays more for integer
+    // textures and integer address maths than for the fetch itself): per cell (u, v, count)
+    // of its first entry, and per entry two neighbouring texels, the source's position/front
+    // and its shape. A cell's list never crosses a row, so the shader steps along u only.
+    const int cellCount = m_soundGrid.width * m_soundGrid.height;
+    std::vector<glm::vec4>& grid = m_soundUploadGrid;
+    std::vector<glm::vec4>& entries = m_soundUploadEntries;
+    grid.assign(std::size_t(std::max(1, cellCount)), glm::vec4(0));
+    int rows = 1, column = 0;
+    for (int c = 0; c < cellCount; ++c) { // place each list, never across a row
+        int count = int(m_soundGrid.cells[std::size_t(c)] & 255u);
+        if (count == 0) continue;
+        if (column + 2 * count > kEntriesWidth) {
+            ++rows;
+            column = 0;
+        }
+        grid[std::size_t(c)] = glm::vec4(float(column), float(rows - 1), float(count), 0);
+        column += 2 * count;
+    }
+    entries.resize(std::size_t(rows) * kEntriesWidth);
+    for (int c = 0; c < cellCount; ++c) {
+        glm::vec4& g = grid[std::size_t(c)];
+        if (g.z == 0) continue;
+        std::size_t at = std::size_t(g.y) * kEntriesWidth + std::size_t(g.x);
+        std::uint32_t first = m_soundGrid.cells[std::size_t(c)] >> 8;
+        for (std::uint32_t e = 0; e < std::uint32_t(g.z); ++e) {
+            std::uint32_t index = m_soundGrid.entries[first + e];
+            entries[at + 2 * e] = source[index];
+            entries[at + 2 * e + 1] = shape[index];
+        }
+        g.x = (g.x + 0.5f) / float(kEntriesWidth);
+        g.y = (g.y + 0.5f) / float(rows);
+    }
+    // Storage is reallocated only when it must grow (entries) or change size (the grid, whose
+    // zero border is what the shader reads outside it); otherwise the texels are replaced.
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
     glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
     glBindTexture(GL_TEXTURE_2D, m_gridTexture);
-    if (m_soundGrid.cells.empty()) {
-        std::uint32_t zero = 0;
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, 1, 1, 0, GL_RED_INTEGER, GL_UNSIGNED_INT, &zero);
+    glm::ivec2 gridSize(std::max(1, m_soundGrid.width), std::max(1, m_soundGrid.height));
+    if (gridSize != m_soundGridTextureSize) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, gridSize.x, gridSize.y, 0, GL_RGBA, GL_FLOAT,
+                     grid.data());
+        m_soundGridTextureSize = gridSize;
     } else {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32UI, m_soundGrid.width, m_soundGrid.height, 0, GL_RED_INTEGER, GL_UNSIGNED_INT,
-                     m_soundGrid.cells.data());
-    }
-    // Two texels per entry: the source's position/front and its shape (soundwaves.glsl).
-    std::size_t texels = std::max<std::size_t>(1, m_soundGrid.entries.size() * 2);
-    int rows = int((texels + kEntriesWidth - 1) / kEntriesWidth);
-    std::vector<glm::vec4> data(std::size_t(rows) * kEntriesWidth, glm::vec4(0));
-    for (std::size_t e = 0; e < m_soundGrid.entries.size(); ++e) {
-        data[2 * e] = source[m_soundGrid.entries[e]];
-        data[2 * e + 1] = shape[m_soundGrid.entries[e]];
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, gridSize.x, gridSize.y, GL_RGBA, GL_FLOAT,
+                        grid.data());
     }
     glBindTexture(GL_TEXTURE_2D, m_entriesTexture);
-    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kEntriesWidth, rows, 0, GL_RGBA, GL_FLOAT, data.data());
+    if (rows != m_soundEntryRows) {
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kEntriesWidth, rows, 0, GL_RGBA, GL_FLOAT,
+                     entries.data());
+        m_soundEntryRows = rows;
+    } else {
+        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kEntriesWidth, rows, GL_RGBA, GL_FLOAT,
+                        entries.data());
+    }
 }
 
-void Renderer::bindMaterial(Program& p, const Material& material, double time, core::Diagnostics& diagnostics) {
+ShaderDefines Renderer::textureDefines(const Material& material, core::Diagnostics& diagnostics) {
+    ShaderDefines defines;
+    for (const char* alias : {"diffuse", "normal", "specular", "map"}) {
+        auto it = material.textures.find(alias);
+        if (it == material.textures.end()) continue;
+        Texture* t = m_textures->get(it->second.file, diagnostics);
+        if (t && t->constant() && it->second.scroll == glm::vec2(0)) {
+            std::string name = alias;
+            for (char& c : name)
+                c = char(std::toupper(static_cast<unsigned char>(c)));
+            defines.emplace_back("KAGE_CONSTANT_" + name, "1");
+        }
+    }
+    auto diffuse = material.textures.find("diffuse"), specular = material.textures.find("specular");
+    if (diffuse != material.textures.end() && specular != material.textures.end() &&
+        diffuse->second.file == specular->second.file && diffuse->second.scroll == glm::vec2(0))
+        defines.emplace_back("KAGE_SPECULAR_FROM_DIFFUSE", "1");
+    return defines;
+}
+
+void Renderer::bindMaterial(Program& p, const Material& material, double time,
+                            core::Diagnostics& diagnostics) {
     ShaderProgram& s = *p.shader;
-    static const std::map<std::string, int> kUnits{{"diffuse", kUnitDiffuse}, {"normal", kUnitNormal},
-                                                   {"specular", kUnitSpecular}, {"map", kUnitMap}};
+    static const std::map<std::string, int> kUnits{{"diffuse", kUnitDiffuse},
+                                                   {"normal", kUnitNormal},
+                                                   {"specular", kUnitSpecular},
+                                                   {"map", kUnitMap}};
     int extra = kUnitExtra;
     for (const auto& [alias, texture] : material.textures) {
         auto unit = kUnits.find(alias);
@@ -595,31 +741,45 @@ void Renderer::bindMaterial(Program& p, const Material& material, double time, c
         std::string uniform = "u" + alias;
         uniform[1] = char(std::toupper(uniform[1]));
         glUniform1i(s.uniform(uniform), u);
-        if (alias == "diffuse") glUniform2f(s.uniform("uDiffuseScroll"), texture.scroll.x, texture.scroll.y);
-        glUniform2f(s.uniform("u" + std::string(1, char(std::toupper(alias[0]))) + alias.substr(1) + "Scroll"),
+        if (t->constant()) {
+            glm::vec4 c = t->constantColour();
+            glUniform4f(s.uniform(uniform + "Constant"), c.r, c.g, c.b, c.a);
+        }
+        if (alias == "diffuse")
+            glUniform2f(s.uniform("uDiffuseScroll"), texture.scroll.x, texture.scroll.y);
+        glUniform2f(s.uniform("u" + std::string(1, char(std::toupper(alias[0]))) + alias.substr(1) +
+                              "Scroll"),
                     texture.scroll.x, texture.scroll.y);
     }
     glUniform1f(s.uniform("uSpecularPower"), material.number("specularPower", 32));
     glUniform1f(s.uniform("uGlowStrength"), material.number("glowStrength", 1));
     glUniform1f(s.uniform("uAlphaCutoff"), material.states.alphaCutoff);
     auto tint = material.parameters.find("tint");
-    glm::vec4 t = tint == material.parameters.end() ? glm::vec4(1) : parseVec4(tint->second, glm::vec4(1));
+    glm::vec4 t =
+        tint == material.parameters.end() ? glm::vec4(1) : parseVec4(tint->second, glm::vec4(1));
     glUniform4f(s.uniform("uTint"), t.r, t.g, t.b, t.a);
     glUniform1f(s.uniform("uTime"), float(time));
-    if (material.parameters.find("uvScale") == material.parameters.end()) glUniform2f(s.uniform("uUvScale"), 1, 1);
+    if (material.parameters.find("uvScale") == material.parameters.end())
+        glUniform2f(s.uniform("uUvScale"), 1, 1);
     for (const auto& [name, value] : material.parameters) {
         if (name == "tint" || name == "specularPower" || name == "glowStrength") continue;
-        int location = s.uniform("u" + std::string(1, char(std::toupper(name[0]))) + name.substr(1));
+        int location =
+            s.uniform("u" + std::string(1, char(std::toupper(name[0]))) + name.substr(1));
         if (location < 0) continue;
         // The number of values says the GLSL type: float, vec2, vec3 or vec4.
         std::istringstream in(value);
         float v[4] = {0, 0, 0, 0};
         int n = 0;
-        while (n < 4 && (in >> v[n])) ++n;
-        if (n == 1) glUniform1f(location, v[0]);
-        else if (n == 2) glUniform2f(location, v[0], v[1]);
-        else if (n == 3) glUniform3f(location, v[0], v[1], v[2]);
-        else if (n == 4) glUniform4f(location, v[0], v[1], v[2], v[3]);
+        while (n < 4 && (in >> v[n]))
+            ++n;
+        if (n == 1)
+            glUniform1f(location, v[0]);
+        else if (n == 2)
+            glUniform2f(location, v[0], v[1]);
+        else if (n == 3)
+            glUniform3f(location, v[0], v[1], v[2]);
+        else if (n == 4)
+            glUniform4f(location, v[0], v[1], v[2], v[3]);
     }
 }
 
@@ -629,7 +789,8 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
     m_statistics.meshesPerLod = {0, 0, 0, 0};
     GLint host = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host);
-    const GLenum kColourOnly[1] = {GL_COLOR_ATTACHMENT0}, kColourAndGlow[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
+    const GLenum kColourOnly[1] = {GL_COLOR_ATTACHMENT0},
+                 kColourAndGlow[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
     if (m_glow) {
         ensureGlowTargets();
         glBindFramebuffer(GL_FRAMEBUFFER, m_glowTargets->framebuffer);
@@ -655,12 +816,15 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
     glm::vec3 sceneMin(1e30f), sceneMax(-1e30f);
     for (const DrawItem& item : m_items) {
         if (item.mesh < 0 || item.mesh >= MeshId(m_meshes.size())) continue;
-        const Material* material = resolveMaterial(item.material.empty() ? kDefaultMaterial : item.material, diagnostics);
+        const Material* material =
+            resolveMaterial(item.material.empty() ? kDefaultMaterial : item.material, diagnostics);
         if (!material) continue;
         const GpuMesh& mesh = *m_meshes[std::size_t(item.mesh)];
-        glm::vec3 centre = glm::vec3(item.model * glm::vec4((mesh.boundsMin + mesh.boundsMax) * 0.5f, 1));
+        glm::vec3 centre =
+            glm::vec3(item.model * glm::vec4((mesh.boundsMin + mesh.boundsMax) * 0.5f, 1));
         for (int corner = 0; corner < 8; ++corner) {
-            glm::vec3 p(corner & 1 ? mesh.boundsMax.x : mesh.boundsMin.x, corner & 2 ? mesh.boundsMax.y : mesh.boundsMin.y,
+            glm::vec3 p(corner & 1 ? mesh.boundsMax.x : mesh.boundsMin.x,
+                        corner & 2 ? mesh.boundsMax.y : mesh.boundsMin.y,
                         corner & 4 ? mesh.boundsMax.z : mesh.boundsMin.z);
             glm::vec3 w = glm::vec3(item.model * glm::vec4(p, 1));
             sceneMin = glm::min(sceneMin, w);
@@ -669,7 +833,8 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
         draws.push_back({&item, material, glm::distance(centre, camera.position)});
     }
     std::stable_sort(draws.begin(), draws.end(), [](const Draw& a, const Draw& b) {
-        if (a.material->states.sort != b.material->states.sort) return a.material->states.sort < b.material->states.sort;
+        if (a.material->states.sort != b.material->states.sort)
+            return a.material->states.sort < b.material->states.sort;
         if (a.material->states.sort == SortType::Transparent) return a.distance > b.distance;
         return a.material < b.material;
     });
@@ -680,29 +845,51 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
         if (s.active(time) && int(active.size()) < kMaxSoundSources) active.push_back(s);
     stats.soundSources = int(active.size());
     bool sound = !active.empty();
-    if (sound) {
-        m_soundGrid.build(active, time, sceneMin, sceneMax);
+    if (sound && m_soundMode == SoundWaveMode::Culled) {
+        m_soundGrid.build(active, time, sceneMin, sceneMax, m_soundCellSize);
         stats.soundGridEntries = int(m_soundGrid.entries.size());
     }
 
-    // Light uniforms, shared by every lit program.
+    // Light uniforms, shared by every lit program: points, then boxes, then directionals, each
+    // type padded with black lights up to its budget (lighting.glsl compiles the loops with
+    // these counts; budgets come in a few sizes so lights coming and going rarely compile).
     std::vector<glm::vec4> lightPosition, lightColour, lightShape;
-    glm::ivec3 lightCounts(0);
+    glm::ivec3 lightCounts(0), lightBudget(0);
+    int realLights = 0;
     for (LightType type : {LightType::Point, LightType::Box, LightType::Directional}) {
+        int index = type == LightType::Point ? 0 : type == LightType::Box ? 1 : 2;
         for (const Light& l : m_lights) {
-            if (l.type != type || int(lightPosition.size()) == kMaxLights) continue;
+            if (l.type != type || realLights == kMaxLights) continue;
             lightPosition.emplace_back(l.position, 0);
-            lightColour.emplace_back(l.colour * l.intensity, l.range);
-            lightShape.push_back(type == LightType::Directional ? glm::vec4(l.direction, 0) : glm::vec4(l.extents, l.halo ? 1.f : 0.f));
-            ++lightCounts[type == LightType::Point ? 0 : type == LightType::Box ? 1 : 2];
+            lightColour.emplace_back(l.colour * l.intensity, 1.0f / std::max(1e-4f, l.range));
+            if (type == LightType::Directional) {
+                glm::vec3 d = glm::length(l.direction) > 0 ? -glm::normalize(l.direction)
+                                                           : glm::vec3(0, 1, 0);
+                lightShape.emplace_back(d, 0);
+            } else {
+                lightShape.emplace_back(l.extents, l.halo ? 1.f : 0.f);
+            }
+            ++lightCounts[index];
+            ++realLights;
+        }
+        lightBudget[index] = lightBudgetFor(lightCounts[index]);
+        for (int pad = lightCounts[index]; pad < lightBudget[index]; ++pad) {
+            lightPosition.emplace_back(0, 1e6f, 0, 0);
+            lightColour.emplace_back(0, 0, 0, 1);
+            lightShape.emplace_back(type == LightType::Directional ? glm::vec4(0, 1, 0, 0)
+                                                                   : glm::vec4(1, 1, 1, 0));
         }
     }
-    stats.lights = int(lightPosition.size());
+    const ShaderDefines lightDefines{{"KAGE_POINT_LIGHTS", std::to_string(lightBudget.x)},
+                                     {"KAGE_BOX_LIGHTS", std::to_string(lightBudget.y)},
+                                     {"KAGE_DIRECTIONAL_LIGHTS", std::to_string(lightBudget.z)}};
+    stats.lights = realLights;
     std::vector<glm::vec4> soundSource, soundShape;
     for (const SoundWaveSource& s : active) {
         soundSource.emplace_back(s.position, s.front(time));
         float width = std::max(1e-4f, s.speed * s.duration);
-        soundShape.emplace_back(1.0f / width, s.range, 1.0f / std::max(1e-4f, s.range), s.intensity);
+        soundShape.emplace_back(1.0f / width, s.range, 1.0f / std::max(1e-4f, s.range),
+                                s.intensity);
     }
 
     if (sound && m_soundMode == SoundWaveMode::Culled) uploadSoundWaves(soundSource, soundShape);
@@ -713,7 +900,9 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
     m_textures->get("Base/textures/halo.png", diagnostics)->bind(kUnitHalo);
     m_textures->get("Base/textures/box_falloff.png", diagnostics)->bind(kUnitFalloff);
     if (sound) {
-        if (Texture* waveform = m_textures->get(m_waveformPath, diagnostics, Texture::Kind::Texture1D)) waveform->bind(kUnitWaveform);
+        if (Texture* waveform =
+                m_textures->get(m_waveformPath, diagnostics, Texture::Kind::Texture1D))
+            waveform->bind(kUnitWaveform);
         glActiveTexture(GL_TEXTURE0 + kUnitGrid);
         glBindTexture(GL_TEXTURE_2D, m_gridTexture);
         glActiveTexture(GL_TEXTURE0 + kUnitEntries);
@@ -722,7 +911,8 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
 
     m_statistics.drawCalls = 0;
     m_statistics.trianglesDrawn = 0;
-    if (!m_skyMaterial.empty()) drawScreenPasses(m_skyMaterial, glm::inverse(viewProjection), nullptr, time, diagnostics);
+    if (!m_skyMaterial.empty())
+        drawScreenPasses(m_skyMaterial, glm::inverse(viewProjection), nullptr, time, diagnostics);
 
     Program* current = nullptr;
     const Material* boundMaterial = nullptr;
@@ -731,40 +921,56 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
         applyStates(material.states);
         const GpuMesh& mesh = *m_meshes[std::size_t(draw.item->mesh)];
         for (const MaterialPass& pass : material.passes) {
-            Program* p = program(pass, pass.lighting && sound, diagnostics);
+            ShaderDefines extra;
+            if (pass.lighting) {
+                extra = lightDefines;
+                ShaderDefines textures = textureDefines(material, diagnostics);
+                extra.insert(extra.end(), textures.begin(), textures.end());
+            }
+            Program* p = program(pass, pass.lighting && sound, diagnostics, extra);
             if (!p) continue;
             if (m_glow) {
-                if (pass.lighting) glDrawBuffers(2, kColourAndGlow);
-                else glDrawBuffers(1, kColourOnly);
+                if (pass.lighting)
+                    glDrawBuffers(2, kColourAndGlow);
+                else
+                    glDrawBuffers(1, kColourOnly);
             }
             ShaderProgram& s = *p->shader;
             if (p != current) {
                 s.use();
                 current = p;
                 boundMaterial = nullptr;
-                glUniformMatrix4fv(s.uniform("uViewProjection"), 1, GL_FALSE, glm::value_ptr(viewProjection));
+                glUniformMatrix4fv(s.uniform("uViewProjection"), 1, GL_FALSE,
+                                   glm::value_ptr(viewProjection));
                 glUniform3fv(s.uniform("uCameraPosition"), 1, glm::value_ptr(camera.position));
                 glUniform3fv(s.uniform("uAmbient"), 1, glm::value_ptr(m_ambient));
-                glUniform3i(s.uniform("uLightCounts"), lightCounts.x, lightCounts.y, lightCounts.z);
                 if (!lightPosition.empty()) {
-                    glUniform4fv(s.uniform("uLightPosition[0]"), GLsizei(lightPosition.size()), glm::value_ptr(lightPosition[0]));
-                    glUniform4fv(s.uniform("uLightColour[0]"), GLsizei(lightColour.size()), glm::value_ptr(lightColour[0]));
-                    glUniform4fv(s.uniform("uLightShape[0]"), GLsizei(lightShape.size()), glm::value_ptr(lightShape[0]));
+                    glUniform4fv(s.uniform("uLightPosition[0]"), GLsizei(lightPosition.size()),
+                                 glm::value_ptr(lightPosition[0]));
+                    glUniform4fv(s.uniform("uLightColour[0]"), GLsizei(lightColour.size()),
+                                 glm::value_ptr(lightColour[0]));
+                    glUniform4fv(s.uniform("uLightShape[0]"), GLsizei(lightShape.size()),
+                                 glm::value_ptr(lightShape[0]));
                 }
                 glUniform1i(s.uniform("uBoxAttenuation"), kUnitBoxAttenuation);
                 glUniform1i(s.uniform("uHaloAttenuation"), kUnitHalo);
                 glUniform1i(s.uniform("uBoxFalloff"), kUnitFalloff);
                 if (p->sound) {
                     glUniform1i(s.uniform("uSoundCount"), GLint(soundSource.size()));
-                    glUniform4fv(s.uniform("uSoundSource[0]"), GLsizei(soundSource.size()), glm::value_ptr(soundSource[0]));
-                    glUniform4fv(s.uniform("uSoundShape[0]"), GLsizei(soundShape.size()), glm::value_ptr(soundShape[0]));
+                    glUniform4fv(s.uniform("uSoundSource[0]"), GLsizei(soundSource.size()),
+                                 glm::value_ptr(soundSource[0]));
+                    glUniform4fv(s.uniform("uSoundShape[0]"), GLsizei(soundShape.size()),
+                                 glm::value_ptr(soundShape[0]));
                     glUniform3fv(s.uniform("uSoundColour"), 1, glm::value_ptr(m_soundColour));
                     glUniform1i(s.uniform("uSoundWaveform"), kUnitWaveform);
                     glUniform1i(s.uniform("uSoundGrid"), kUnitGrid);
                     glUniform1i(s.uniform("uSoundEntries"), kUnitEntries);
-                    glUniform4f(s.uniform("uSoundGridTransform"), m_soundGrid.origin.x, m_soundGrid.origin.z,
-                                1.0f / m_soundGrid.cellSize, 1.0f / m_soundGrid.cellSize);
-                    glUniform2i(s.uniform("uSoundGridSize"), std::max(1, m_soundGrid.width), std::max(1, m_soundGrid.height));
+                    glUniform4f(
+                        s.uniform("uSoundGridTransform"), m_soundGrid.origin.x,
+                        m_soundGrid.origin.z,
+                        1.0f / (m_soundGrid.cellSize * float(std::max(1, m_soundGrid.width))),
+                        1.0f / (m_soundGrid.cellSize * float(std::max(1, m_soundGrid.height))));
+                    glUniform1f(s.uniform("uSoundEntryStep"), 1.0f / float(kEntriesWidth));
                 }
             }
             if (boundMaterial != &material) {
@@ -773,7 +979,8 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
             }
             glUniformMatrix4fv(s.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(draw.item->model));
             glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(draw.item->model));
-            glUniformMatrix3fv(s.uniform("uNormalMatrix"), 1, GL_FALSE, glm::value_ptr(normalMatrix));
+            glUniformMatrix3fv(s.uniform("uNormalMatrix"), 1, GL_FALSE,
+                               glm::value_ptr(normalMatrix));
             glBindVertexArray(mesh.vao);
             if (!mesh.hasColours) glVertexAttrib4f(4, 1, 1, 1, 1);
             glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
@@ -803,7 +1010,8 @@ Image Renderer::readPixels() const {
     glReadPixels(0, 0, m_width, m_height, GL_RGBA, GL_UNSIGNED_BYTE, raw.data());
     std::size_t row = std::size_t(m_width) * 4;
     for (int y = 0; y < m_height; ++y)
-        std::copy_n(raw.data() + std::size_t(m_height - 1 - y) * row, row, image.pixels.data() + std::size_t(y) * row);
+        std::copy_n(raw.data() + std::size_t(m_height - 1 - y) * row, row,
+                    image.pixels.data() + std::size_t(y) * row);
     return image;
 }
 

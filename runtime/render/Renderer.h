@@ -3,6 +3,7 @@
 #include "runtime/core/Error.h"
 #include "runtime/render/Image.h"
 #include "runtime/render/Material.h"
+#include "runtime/render/Shader.h"
 #include "runtime/render/SoundWaves.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -10,6 +11,7 @@
 #include <glm/vec3.hpp>
 #include <glm/vec4.hpp>
 
+#include <algorithm>
 #include <array>
 #include <map>
 #include <memory>
@@ -55,10 +57,10 @@ struct Light {
     glm::vec3 position{0, 0, 0};
     glm::vec3 colour{1, 1, 1};
     float intensity = 1;
-    float range = 10;          // point
-    glm::vec3 extents{1, 1, 1}; // box: half size
+    float range = 10;              // point
+    glm::vec3 extents{1, 1, 1};    // box: half size
     glm::vec3 direction{0, -1, 0}; // directional
-    bool halo = false;          // box: use the sound halo attenuation texture
+    bool halo = false;             // box: use the sound halo attenuation texture
 };
 
 /**
@@ -78,7 +80,8 @@ struct SoundHalo {
 /** Handle of a mesh uploaded with Renderer::uploadMesh. */
 using MeshId = int;
 
-/** One thing to draw: a mesh, a material (package path; empty = Base/materials/Lit.kmaterial), a model matrix. */
+/** One thing to draw: a mesh, a material (package path; empty = Base/materials/Lit.kmaterial), a
+ * model matrix. */
 struct DrawItem {
     MeshId mesh = -1;
     std::string material;
@@ -97,7 +100,8 @@ struct OverlayQuad {
     glm::vec4 uv{0, 0, 1, 1}; // u0, v0, u1, v1 (v up)
 };
 
-/** How the wavefront is computed: culled per grid cell (the shipped path) or the plain loop (reference). */
+/** How the wavefront is computed: culled per grid cell (the shipped path) or the plain loop
+ * (reference). */
 enum class SoundWaveMode { Culled, Reference };
 
 /** What the last frame cost. */
@@ -138,7 +142,8 @@ public:
     Renderer(const Renderer&) = delete;
     Renderer& operator=(const Renderer&) = delete;
 
-    /** Needs a current context of GL 3.3 or later; loads the built-in textures. False with reasons otherwise. */
+    /** Needs a current context of GL 3.3 or later; loads the built-in textures. False with reasons
+     * otherwise. */
     bool initialize(core::Diagnostics& diagnostics);
     void resize(int width, int height);
     int width() const { return m_width; }
@@ -147,7 +152,8 @@ public:
     MeshId uploadMesh(const geometry::Mesh& mesh);
     /** Loads (once) and uploads a mesh file by package path; -1 with diagnostics when it cannot. */
     MeshId meshFile(const std::string& packagePath, core::Diagnostics& diagnostics);
-    /** A flat x-z rectangle centred on the origin, UVs in metres (water surfaces); cached by size. */
+    /** A flat x-z rectangle centred on the origin, UVs in metres (water surfaces); cached by size.
+     */
     MeshId planeMesh(float width, float depth);
     MaterialLibrary& materials() { return *m_materials; }
 
@@ -155,23 +161,32 @@ public:
     void submit(const DrawItem& item);
     void submit(const Light& light);
     void submit(const SoundWaveSource& source);
-    /** A particle system's live particles, drawn as camera-facing billboards after the meshes (the system must outlive render()). */
+    /** A particle system's live particles, drawn as camera-facing billboards after the meshes (the
+     * system must outlive render()). */
     void submit(const ParticleSystem& particles);
     std::size_t submittedLights() const { return m_lights.size(); }
     /** Overlays are drawn after the 3D scene, in submission order. */
     void submit(const OverlayQuad& overlay);
-    /** The skydome material (a cube map under the alias `sky`), drawn behind everything; "" for none. */
+    /** The skydome material (a cube map under the alias `sky`), drawn behind everything; "" for
+     * none. */
     void setSkydome(const std::string& material) { m_skyMaterial = material; }
-    /** Submits every visible Mesh (choosing its LOD for `camera`), Light, SoundHalo and SoundWave of the scene. */
-    void submitScene(scene::EntityManager& entities, const Camera& camera, double time, core::Diagnostics& diagnostics);
-    /** Draws what was submitted into the bound framebuffer. Problems (shader errors...) go to `diagnostics`, once each. */
+    /** Submits every visible Mesh (choosing its LOD for `camera`), Light, SoundHalo and SoundWave
+     * of the scene. */
+    void submitScene(scene::EntityManager& entities, const Camera& camera, double time,
+                     core::Diagnostics& diagnostics);
+    /** Draws what was submitted into the bound framebuffer. Problems (shader errors...) go to
+     * `diagnostics`, once each. */
     void render(const Camera& camera, double time, core::Diagnostics& diagnostics);
 
     void setSoundWaveMode(SoundWaveMode mode) { m_soundMode = mode; }
     void setSoundWaveform(const std::string& packagePath) { m_waveformPath = packagePath; }
+    /** Smallest side of the wavefront culling grid's cells in metres (smaller: tighter lists, more
+     * CPU work per frame). */
+    void setSoundGridCellSize(float metres) { m_soundCellSize = std::max(0.05f, metres); }
     void setSoundColour(glm::vec3 colour) { m_soundColour = colour; }
     void setAmbient(glm::vec3 ambient) { m_ambient = ambient; }
-    /** The glow post-process: lit materials' `map` textures bloom (rendered offscreen, then composited). */
+    /** The glow post-process: lit materials' `map` textures bloom (rendered offscreen, then
+     * composited). */
     void setGlow(bool enabled, float intensity = 1.5f) {
         m_glow = enabled;
         m_glowIntensity = intensity;
@@ -186,13 +201,22 @@ public:
 private:
     struct GpuMesh;
     struct Program;
-    Program* program(const MaterialPass& pass, bool lit, core::Diagnostics& diagnostics);
-    void uploadSoundWaves(const std::vector<glm::vec4>& source, const std::vector<glm::vec4>& shape);
-    void bindMaterial(Program& program, const Material& material, double time, core::Diagnostics& diagnostics);
+    /** The program of `pass` with `extra` defines (light budget, constant textures) and the sound
+     * variant when `sound`. */
+    Program* program(const MaterialPass& pass, bool sound, core::Diagnostics& diagnostics,
+                     const ShaderDefines& extra = {});
+    /** Defines that let a lit pass skip texture fetches that cannot change the picture (lit.frag).
+     */
+    ShaderDefines textureDefines(const Material& material, core::Diagnostics& diagnostics);
+    void uploadSoundWaves(const std::vector<glm::vec4>& source,
+                          const std::vector<glm::vec4>& shape);
+    void bindMaterial(Program& program, const Material& material, double time,
+                      core::Diagnostics& diagnostics);
     void applyStates(const MaterialStates& states);
     const Material* resolveMaterial(const std::string& path, core::Diagnostics& diagnostics);
     void drawScreenPasses(const std::string& materialPath, const glm::mat4& inverseViewProjection,
-                          const std::vector<OverlayQuad>* overlays, double time, core::Diagnostics& diagnostics);
+                          const std::vector<OverlayQuad>* overlays, double time,
+                          core::Diagnostics& diagnostics);
 
     const io::PackageFileSystem& m_files;
     std::unique_ptr<MaterialLibrary> m_materials;
@@ -215,18 +239,23 @@ private:
     float m_glowIntensity = 1.5f;
     void ensureGlowTargets();
     void compositeGlow(int hostFramebuffer, double time, core::Diagnostics& diagnostics);
-    void drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time, core::Diagnostics& diagnostics);
+    void drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time,
+                       core::Diagnostics& diagnostics);
     std::string m_skyMaterial;
     unsigned m_quadVao = 0, m_quadBuffer = 0;
     std::map<std::string, int> m_lodState; // entity name -> level drawn last frame
 
     SoundWaveMode m_soundMode = SoundWaveMode::Culled;
     SoundWaveGrid m_soundGrid;
+    float m_soundCellSize = 0.5f;
     std::string m_waveformPath = "Base/textures/waveform.png";
     glm::vec3 m_soundColour{0.45f, 0.75f, 1.0f};
     glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
     glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};
     unsigned m_gridTexture = 0, m_entriesTexture = 0;
+    std::vector<glm::vec4> m_soundUploadGrid, m_soundUploadEntries; // reused each frame
+    glm::ivec2 m_soundGridTextureSize{1, 1};
+    int m_soundEntryRows = 0; // the entries texture starts 1 x 1: the first upload allocates
     int m_width = 1, m_height = 1;
     bool m_initialized = false;
     FrameStatistics m_statistics;

@@ -7,8 +7,9 @@
 
 namespace kage::render {
 
-void SoundWaveGrid::build(const std::vector<SoundWaveSource>& sources, double time, glm::vec3 sceneMin,
-                          glm::vec3 sceneMax, float requestedCellSize, int maxCells) {
+void SoundWaveGrid::build(const std::vector<SoundWaveSource>& sources, double time,
+                          glm::vec3 sceneMin, glm::vec3 sceneMax, float requestedCellSize,
+                          int maxCells) {
     cells.clear();
     entries.clear();
     width = height = 0;
@@ -31,43 +32,75 @@ void SoundWaveGrid::build(const std::vector<SoundWaveSource>& sources, double ti
     origin = {lo.x, 0, lo.z};
     width = std::max(1, int(std::ceil((hi.x - lo.x) / cellSize)));
     height = std::max(1, int(std::ceil((hi.z - lo.z) / cellSize)));
-    // Per cell, the list of sources; built source by source so lists stay in source order
-    // (the shader then sums in the same order as the reference loop).
-    std::vector<std::vector<std::uint16_t>> lists(std::size_t(width) * std::size_t(height));
+    // Per source and grid row, the cells its ring can touch are one run along x minus the
+    // run of cells lying wholly inside the ring's inner edge (both found analytically from
+    // the cell's nearest and farthest distances to the source). Two passes, counting then
+    // filling, keep each cell's list in source order, so the shader sums in the same order
+    // as the reference loop.
+    struct Run {
+        std::uint16_t source;
+        int z, x0, x1, hole0, hole1; // cells x0..x1 of row z, except hole0..hole1
+    };
+    std::vector<Run> runs;
     const float margin = 1e-3f; // metres: keeps float rounding on the ring's edges inside the test
     float yLo = sceneMin.y, yHi = sceneMax.y;
+    std::vector<std::uint32_t> counts(std::size_t(width) * std::size_t(height) + 1, 0);
     for (std::size_t i = 0; i < sources.size(); ++i) {
         const SoundWaveSource& s = sources[i];
         if (!s.active(time)) continue;
         float outer = std::min(s.front(time), s.range) + margin;
         float inner = s.front(time) - s.speed * s.duration - margin;
-        int x0 = std::max(0, int(std::floor((s.position.x - outer - origin.x) / cellSize)));
-        int x1 = std::min(width - 1, int(std::floor((s.position.x + outer - origin.x) / cellSize)));
         int z0 = std::max(0, int(std::floor((s.position.z - outer - origin.z) / cellSize)));
-        int z1 = std::min(height - 1, int(std::floor((s.position.z + outer - origin.z) / cellSize)));
+        int z1 =
+            std::min(height - 1, int(std::floor((s.position.z + outer - origin.z) / cellSize)));
         float dy0 = std::max({0.0f, yLo - s.position.y, s.position.y - yHi});
         float dy1 = std::max(std::abs(yLo - s.position.y), std::abs(yHi - s.position.y));
+        float sx = (s.position.x - origin.x) / cellSize; // source x in cells
         for (int z = z0; z <= z1; ++z) {
             float cz0 = origin.z + float(z) * cellSize, cz1 = cz0 + cellSize;
             float dz0 = std::max({0.0f, cz0 - s.position.z, s.position.z - cz1});
             float dz1 = std::max(std::abs(cz0 - s.position.z), std::abs(cz1 - s.position.z));
-            for (int x = x0; x <= x1; ++x) {
-                float cx0 = origin.x + float(x) * cellSize, cx1 = cx0 + cellSize;
-                float dx0 = std::max({0.0f, cx0 - s.position.x, s.position.x - cx1});
-                float dx1 = std::max(std::abs(cx0 - s.position.x), std::abs(cx1 - s.position.x));
-                float nearest2 = dx0 * dx0 + dy0 * dy0 + dz0 * dz0;
-                float farthest2 = dx1 * dx1 + dy1 * dy1 + dz1 * dz1;
-                if (nearest2 > outer * outer) continue;
-                if (inner > 0 && farthest2 < inner * inner) continue;
-                lists[std::size_t(z) * std::size_t(width) + std::size_t(x)].push_back(std::uint16_t(i));
+            // Nearest distance within reach: |dx| <= reach, i.e. cells overlapping [sx - reach, sx
+            // + reach].
+            float reach2 = outer * outer - dy0 * dy0 - dz0 * dz0;
+            if (reach2 < 0) continue;
+            float reach = std::sqrt(reach2) / cellSize;
+            Run run{std::uint16_t(i),
+                    z,
+                    std::max(0, int(std::floor(sx - reach))),
+                    std::min(width - 1, int(std::floor(sx + reach))),
+                    0,
+                    -1};
+            if (run.x0 > run.x1) continue;
+            // Farthest distance below the inner edge: both x edges within `hole` of the source.
+            float hole2 = inner > 0 ? inner * inner - dy1 * dy1 - dz1 * dz1 : -1;
+            if (hole2 > 0) {
+                float hole = std::sqrt(hole2) / cellSize;
+                run.hole0 = int(std::ceil(sx - hole));
+                run.hole1 = int(std::floor(sx + hole)) - 1;
             }
+            for (int x = run.x0; x <= run.x1; ++x)
+                if (x < run.hole0 || x > run.hole1)
+                    ++counts[std::size_t(z) * std::size_t(width) + std::size_t(x)];
+            runs.push_back(run);
         }
     }
-    cells.resize(lists.size());
-    for (std::size_t c = 0; c < lists.size(); ++c) {
-        std::size_t count = std::min<std::size_t>(lists[c].size(), 255);
-        cells[c] = std::uint32_t(entries.size()) << 8 | std::uint32_t(count);
-        entries.insert(entries.end(), lists[c].begin(), lists[c].begin() + std::ptrdiff_t(count));
+    cells.resize(std::size_t(width) * std::size_t(height));
+    std::uint32_t total = 0;
+    for (std::size_t c = 0; c < cells.size(); ++c) {
+        std::uint32_t count =
+            std::min<std::uint32_t>(counts[c], 255); // the shader's list length limit
+        cells[c] = total << 8 | count;
+        counts[c] = total; // now: where the next entry of cell c goes
+        total += count;
+    }
+    entries.resize(total);
+    for (const Run& run : runs) {
+        for (int x = run.x0; x <= run.x1; ++x) {
+            if (x >= run.hole0 && x <= run.hole1) continue;
+            std::size_t c = std::size_t(run.z) * std::size_t(width) + std::size_t(x);
+            if (counts[c] < (cells[c] >> 8) + (cells[c] & 255u)) entries[counts[c]++] = run.source;
+        }
     }
 }
 

@@ -11,9 +11,13 @@ kage_test(render_test LABELS render
     SOURCES EglContext.cpp MaterialTest.cpp LevelOfDetailTest.cpp ShaderTest.cpp ShaderBaselineTest.cpp SoundWaveTest.cpp OverlayTest.cpp EffectsTest.cpp SceneSubmitTest.cpp
     LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR})
-kage_benchmark(render_bench SOURCES RenderBench.cpp EglContext.cpp LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
+# The renderer's wavefront benchmark (issue 6): its source is with the other benchmarks in
+# tests/bench; it is built here, where the EGL context and GL packages are. Its smoke run
+# drives the GL driver too, so it is labelled render as well (see test.sh).
+kage_benchmark(render_bench SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/RenderBench.cpp EglContext.cpp
+    LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
 target_include_directories(render_bench PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_definitions(render_bench PRIVATE KAGE_BINARY_DIR="${CMAKE_BINARY_DIR}")
+set_tests_properties(render_bench_smoke PROPERTIES LABELS "bench;render")
 
 # The game window end to end: `kage play --frames N --screenshot` under xvfb-run.
 find_program(KAGE_XVFB_RUN xvfb-run)
@@ -24,9 +28,4 @@ if(KAGE_XVFB_RUN AND TARGET kage)
     if(TARGET kage_module_ReferenceExample)
         add_dependencies(play_window_test kage_module_ReferenceExample)
     endif()
-endif()
-
-# The benchmark's smoke run drives the GL driver too: label it render as well (see test.sh).
-if(TEST render_bench_smoke)
-    set_tests_properties(render_bench_smoke PROPERTIES LABELS "bench;render")
 endif()

@@ -15,7 +15,8 @@ TEST(Particles, EveryPresetExistsAndEmits) {
         auto settings = particlePreset(name);
         ASSERT_TRUE(settings) << name;
         ParticleSystem system(*settings, {0, 1, 0});
-        for (int i = 0; i < 30; ++i) system.update(1.0f / 60);
+        for (int i = 0; i < 30; ++i)
+            system.update(1.0f / 60);
         EXPECT_GT(system.particles().size(), 0u) << name;
     }
     EXPECT_FALSE(particlePreset("fireworks"));
@@ -35,14 +36,16 @@ TEST(Particles, GravityLifetimeAndColourOverLife) {
     s.startSize = 0.1f;
     s.endSize = 0.3f;
     ParticleSystem system(s, {0, 5, 0});
-    for (int i = 0; i < 50; ++i) system.update(0.01f); // 0.5 s
+    for (int i = 0; i < 50; ++i)
+        system.update(0.01f); // 0.5 s
     ASSERT_EQ(system.particles().size(), 10u);
     const Particle& p = system.particles()[0];
     EXPECT_NEAR(p.position.y, 5 - 0.5f * 10 * 0.25f, 0.06f); // s = g t^2 / 2
     EXPECT_NEAR(p.colour.r, 0.5f, 0.02f);
     EXPECT_NEAR(p.colour.b, 0.5f, 0.02f);
     EXPECT_NEAR(p.size, 0.2f, 0.005f);
-    for (int i = 0; i < 51; ++i) system.update(0.01f);
+    for (int i = 0; i < 51; ++i)
+        system.update(0.01f);
     EXPECT_TRUE(system.particles().empty()); // all died at 1 s
 }
 
@@ -57,7 +60,8 @@ TEST(Particles, ParticlesOutliveTheirEmitter) {
     world.update(1.0f / 60);
     EXPECT_EQ(world.particleCount(), spurt); // the blood is still in the air
     EXPECT_EQ(world.size(), 1u);
-    for (int i = 0; i < 120; ++i) world.update(1.0f / 60);
+    for (int i = 0; i < 120; ++i)
+        world.update(1.0f / 60);
     EXPECT_EQ(world.particleCount(), 0u);
     EXPECT_EQ(world.size(), 0u); // dropped once the last particle died
 }
@@ -66,7 +70,8 @@ class Effects : public ::testing::Test {
 protected:
     static constexpr int kWidth = 160, kHeight = 120;
     void SetUp() override {
-        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok()) << test::sharedContext(kWidth, kHeight).error();
+        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok())
+            << test::sharedContext(kWidth, kHeight).error();
         m_renderer = std::make_unique<Renderer>(m_files);
         core::Diagnostics d;
         ASSERT_TRUE(m_renderer->initialize(d)) << d.toString();
@@ -125,13 +130,13 @@ TEST_F(Effects, WaterReflectsTheSkyAtGrazingAnglesAndShowsItsBedFromAbove) {
     const std::uint8_t* far = image.at(80, 56);
     const std::uint8_t* near = image.at(80, 115);
     EXPECT_GT(int(far[2]) - int(far[0]), int(near[2]) - int(near[0]))
-        << "far " << int(far[0]) << " " << int(far[1]) << " " << int(far[2]) << ", near " << int(near[0]) << " "
-        << int(near[1]) << " " << int(near[2]);
+        << "far " << int(far[0]) << " " << int(far[1]) << " " << int(far[2]) << ", near "
+        << int(near[0]) << " " << int(near[1]) << " " << int(near[2]);
 }
 
 TEST_F(Effects, LodCountersAndTrianglesFollowTheCameraDistance) {
-    // Entities are not needed for this: the scene path is exercised through submitScene in PlayWindowTest;
-    // here the renderer's counters must reflect what was drawn.
+    // Entities are not needed for this: the scene path is exercised through submitScene in
+    // PlayWindowTest; here the renderer's counters must reflect what was drawn.
     m_renderer->beginFrame();
     m_renderer->submit(DrawItem{m_scene.torus, "", glm::mat4(1)});
     draw(test::LitScene::camera());
@@ -168,7 +173,64 @@ TEST_F(Effects, GlowMapsBloomAroundTheLantern) {
     const std::uint8_t* outsidePlain = plain.at(edge + 3, row);
     const std::uint8_t* outsideGlow = glowing.at(edge + 3, row);
     EXPECT_GT(int(outsideGlow[0]), int(outsidePlain[0]) + 15);
-    EXPECT_LT(compareImages(plain, glowing, 3).fractionOverThreshold, 0.5); // the rest of the picture is unchanged
+    EXPECT_LT(compareImages(plain, glowing, 3).fractionOverThreshold,
+              0.5); // the rest of the picture is unchanged
+}
+
+} // namespace
+
+namespace {
+
+// lighting.glsl is compiled per light budget (a few sizes, padded with black lights): the
+// padding, the variant chosen and the order of light types must never change the picture.
+TEST_F(Effects, LightBudgetsAndPaddingNeverChangeThePicture) {
+    MeshId floor = m_renderer->uploadMesh(geometry::makeBox({12, 0.1f, 12}));
+    Camera camera = Camera::lookAt({0, 9, 6}, {0, 0, 0});
+    auto frame = [&](int extraBlackPoints, bool boxFirst) {
+        m_renderer->beginFrame();
+        m_renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial"});
+        Light box;
+        box.type = LightType::Box;
+        box.position = {2, 0.5f, 0};
+        box.extents = {2, 1, 2};
+        box.colour = {0.3f, 0.6f, 1};
+        Light moon;
+        moon.type = LightType::Directional;
+        moon.direction = {0.3f, -1, 0.2f};
+        moon.colour = {0.15f, 0.15f, 0.2f};
+        if (boxFirst) m_renderer->submit(box);
+        for (int i = 0; i < 5; ++i) {
+            Light p;
+            p.position = {-4 + 2.0f * float(i), 1.5f, float(i % 2) * 2 - 1};
+            p.colour = {1, 0.8f - 0.1f * float(i), 0.5f};
+            p.range = 5;
+            m_renderer->submit(p);
+        }
+        for (int i = 0; i < extraBlackPoints; ++i) {
+            Light p;
+            p.position = {0, 1, 0};
+            p.intensity = 0;
+            m_renderer->submit(p);
+        }
+        m_renderer->submit(moon);
+        if (!boxFirst) m_renderer->submit(box);
+        Image image = draw(camera);
+        EXPECT_EQ(m_renderer->statistics().lights, 7 + extraBlackPoints);
+        return image;
+    };
+    Image five = frame(0, false); // 5 points: budget 6, one padded slot
+    Image seven = frame(2, true); // 7 points: budget 8, another program variant
+    Image twelve = frame(7, false);
+    for (const Image* other : {&seven, &twelve}) {
+        ImageDifference diff = compareImages(five, *other, 1);
+        EXPECT_LE(diff.maxChannelDifference, 1);
+        EXPECT_EQ(diff.fractionOverThreshold, 0);
+    }
+    // The lights are there at all: the lit floor is far brighter than ambient only.
+    m_renderer->beginFrame();
+    m_renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial"});
+    Image dark = draw(camera);
+    EXPECT_GT(compareImages(five, dark, 10).fractionOverThreshold, 0.3);
 }
 
 } // namespace

@@ -14,11 +14,10 @@ uniform vec4 uSoundSource[kMaxSoundSources]; // xyz position, w: front radius c 
 uniform vec4 uSoundShape[kMaxSoundSources];  // x: 1 / ring width, y: audible range, z: 1 / range, w: intensity
 uniform sampler1D uSoundWaveform;
 uniform vec3 uSoundColour;
-uniform usampler2D uSoundGrid;   // per cell: first entry << 8 | entry count
-uniform sampler2D uSoundEntries; // per entry two texels: the source's uSoundSource and uSoundShape values
-uniform vec4 uSoundGridTransform; // xy: world x, z of the grid's corner; zw: cells per metre
-uniform ivec2 uSoundGridSize;
-const int kSoundEntriesWidth = 1024; // texels per row (even: an entry's two texels share a row)
+uniform sampler2D uSoundGrid;    // per cell: u, v of its first entry, entry count (0 outside the grid)
+uniform sampler2D uSoundEntries; // per entry two texels side by side: the source's uSoundSource and uSoundShape values
+uniform vec4 uSoundGridTransform; // xy: world x, z of the grid's corner; zw: grid texture coordinates per metre
+uniform float uSoundEntryStep;    // 1 / the entries texture's width
 
 float soundWave(vec3 p, vec4 s, vec4 k) {
     float d = distance(p, s.xyz);
@@ -32,16 +31,14 @@ float soundIntensity(vec3 p) {
 #ifdef KAGE_SOUND_WAVES_REFERENCE
     for (int i = 0; i < uSoundCount; ++i) sum += soundWave(p, uSoundSource[i], uSoundShape[i]);
 #else
-    // The source data is copied into each entry: one fetch per entry instead of an index
-    // fetch plus gathers from the uniform arrays (per-lane gathers are what llvmpipe pays for).
-    ivec2 cell = ivec2(floor((p.xz - uSoundGridTransform.xy) * uSoundGridTransform.zw));
-    bool inGrid = all(greaterThanEqual(cell, ivec2(0))) && all(lessThan(cell, uSoundGridSize));
-    uint cellList = texelFetch(uSoundGrid, clamp(cell, ivec2(0), uSoundGridSize - 1), 0).r;
-    int first = int(cellList >> 8u);
-    int count = inGrid ? int(cellList & 255u) : 0;
-    for (int e = first; e < first + count; ++e) {
-        ivec2 at = ivec2((2 * e) % kSoundEntriesWidth, (2 * e) / kSoundEntriesWidth);
-        sum += soundWave(p, texelFetch(uSoundEntries, at, 0), texelFetch(uSoundEntries, at + ivec2(1, 0), 0));
+    // The source data is copied into each entry (no gathers from the uniform arrays), and
+    // every address is float maths on texel centres: llvmpipe pays more for integer textures
+    // and integer address arithmetic than for the fetches.
+    vec4 cell = textureLod(uSoundGrid, (p.xz - uSoundGridTransform.xy) * uSoundGridTransform.zw, 0.0);
+    vec2 at = cell.xy;
+    for (float k = 0.0; k < cell.z; k += 1.0) {
+        sum += soundWave(p, textureLod(uSoundEntries, at, 0.0), textureLod(uSoundEntries, at + vec2(uSoundEntryStep, 0.0), 0.0));
+        at.x += 2.0 * uSoundEntryStep;
     }
 #endif
     return sum;

@@ -16,9 +16,9 @@
 #include <epoxy/gl.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <random>
 #include <string>
@@ -44,11 +44,13 @@ struct Bench {
     int width = 1280, height = 720;
     int frame = 0;
     double cpuMilliseconds = 0; // time inside render() before glFinish, summed
-    static constexpr int kPathFrames = 48; // frames per pass over the camera path and the sounds' life
+    static constexpr int kPathFrames =
+        48; // frames per pass over the camera path and the sounds' life
 
     Bench() {
         if (smoke()) width = 160, height = 90;
-        if (const char* size = std::getenv("KAGE_BENCH_SIZE")) std::sscanf(size, "%dx%d", &width, &height);
+        if (const char* size = std::getenv("KAGE_BENCH_SIZE"))
+            std::sscanf(size, "%dx%d", &width, &height);
         context = std::make_unique<test::EglContext>(width, height);
         if (!context->ok()) return;
         files.addRoot(std::string(KAGE_SOURCE_DIR) + "/packages");
@@ -91,22 +93,27 @@ struct Bench {
         return c;
     }
     double clock(int f) const {
-        if (const char* fixed = std::getenv("KAGE_BENCH_TIME")) return std::atof(fixed); // for profiling one moment
+        if (const char* fixed = std::getenv("KAGE_BENCH_TIME"))
+            return std::atof(fixed); // for profiling one moment
         return 2.75 * double(f % kPathFrames) / double(kPathFrames);
     }
 
     void draw(bool sound, SoundWaveMode mode) {
         renderer->setSoundWaveMode(mode);
         renderer->beginFrame();
-        renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial", glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
-        for (const Light& l : lights) renderer->submit(l);
+        renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial",
+                                  glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
+        for (const Light& l : lights)
+            renderer->submit(l);
         if (sound)
-            for (const SoundWaveSource& s : sources) renderer->submit(s);
+            for (const SoundWaveSource& s : sources)
+                renderer->submit(s);
         core::Diagnostics d;
         auto t0 = std::chrono::steady_clock::now();
         renderer->render(camera(frame), clock(frame), d);
         auto t1 = std::chrono::steady_clock::now();
         glFinish();
+        if (!d.empty()) std::fprintf(stderr, "%s\n", d.toString().c_str());
         cpuMilliseconds += std::chrono::duration<double, std::milli>(t1 - t0).count();
         ++frame;
     }
@@ -133,15 +140,24 @@ void run(benchmark::State& state, bool sound, SoundWaveMode mode) {
         entries += b.renderer->statistics().soundGridEntries;
         active += b.renderer->statistics().soundSources;
     }
-    state.counters["activeSources"] = benchmark::Counter(double(active), benchmark::Counter::kAvgIterations);
-    state.counters["cpuMs"] = benchmark::Counter(b.cpuMilliseconds, benchmark::Counter::kAvgIterations);
-    state.counters["gridEntries"] = benchmark::Counter(double(entries), benchmark::Counter::kAvgIterations);
+    state.counters["activeSources"] =
+        benchmark::Counter(double(active), benchmark::Counter::kAvgIterations);
+    state.counters["cpuMs"] =
+        benchmark::Counter(b.cpuMilliseconds, benchmark::Counter::kAvgIterations);
+    state.counters["gridEntries"] =
+        benchmark::Counter(double(entries), benchmark::Counter::kAvgIterations);
     state.SetLabel(std::to_string(b.width) + "x" + std::to_string(b.height));
 }
 
-void BM_LitOnly(benchmark::State& state) { run(state, false, SoundWaveMode::Culled); }
-void BM_LitPlus64Wavefronts(benchmark::State& state) { run(state, true, SoundWaveMode::Culled); }
-void BM_LitPlus64WavefrontsPlainLoop(benchmark::State& state) { run(state, true, SoundWaveMode::Reference); }
+void BM_LitOnly(benchmark::State& state) {
+    run(state, false, SoundWaveMode::Culled);
+}
+void BM_LitPlus64Wavefronts(benchmark::State& state) {
+    run(state, true, SoundWaveMode::Culled);
+}
+void BM_LitPlus64WavefrontsPlainLoop(benchmark::State& state) {
+    run(state, true, SoundWaveMode::Reference);
+}
 
 /**
  * The headline figure. The machines are shared and noisy, so (i) and (ii) are timed
@@ -153,11 +169,14 @@ void printRatio() {
     Bench& b = bench();
     if (!b.renderer) return;
     int rounds = smoke() ? 1 : 3;
+    if (const char* r = std::getenv("KAGE_BENCH_ROUNDS")) rounds = std::atoi(r);
+    if (rounds <= 0) return;
     auto timeFrame = [&](int f, bool sound, SoundWaveMode mode) {
         b.frame = f;
         auto t0 = std::chrono::steady_clock::now();
         b.draw(sound, mode);
-        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
+        return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0)
+            .count();
     };
     std::vector<double> lit, wave, plain, ratio, plainRatio;
     for (int r = 0; r < rounds; ++r) {
@@ -181,25 +200,30 @@ void printRatio() {
         std::sort(v.begin(), v.end());
         return v.empty() ? 0.0 : v[v.size() / 2];
     };
-    std::printf("\nrender_bench %dx%d, LP_NUM_THREADS=%s, %d frames along the path x %d rounds\n", b.width, b.height,
-                std::getenv("LP_NUM_THREADS"), Bench::kPathFrames, rounds);
+    std::printf("\nrender_bench %dx%d, LP_NUM_THREADS=%s, %d frames along the path x %d rounds\n",
+                b.width, b.height, std::getenv("LP_NUM_THREADS"), Bench::kPathFrames, rounds);
     std::printf("  (i)  lit only:                      median %8.2f ms/frame\n", median(lit));
     std::printf("  (ii) lit + 64 wavefronts (culled):  median %8.2f ms/frame\n", median(wave));
     std::printf("       lit + 64 wavefronts (plain):   median %8.2f ms/frame\n", median(plain));
-    std::printf("  ratio (ii)/(i): median per frame %.3f, of medians %.3f (goal <= 1.3); plain loop / (i): %.2f\n",
+    std::printf("  ratio (ii)/(i): median per frame %.3f, of medians %.3f (goal <= 1.3); plain "
+                "loop / (i): %.2f\n",
                 median(ratio), median(wave) / median(lit), median(plainRatio));
 }
 
 } // namespace
 
-
 int main(int argc, char** argv) {
     setenv("LP_NUM_THREADS", "2", 0);
     // One iteration is one frame; a run walks the whole camera path (the sounds' whole life).
     int iterations = smoke() ? 2 : Bench::kPathFrames;
-    for (auto [name, fn] : {std::pair{"BM_LitOnly", &BM_LitOnly}, std::pair{"BM_LitPlus64Wavefronts", &BM_LitPlus64Wavefronts},
-                            std::pair{"BM_LitPlus64WavefrontsPlainLoop", &BM_LitPlus64WavefrontsPlainLoop}})
-        benchmark::RegisterBenchmark(name, fn)->Unit(benchmark::kMillisecond)->UseRealTime()->Iterations(iterations);
+    for (auto [name, fn] :
+         {std::pair{"BM_LitOnly", &BM_LitOnly},
+          std::pair{"BM_LitPlus64Wavefronts", &BM_LitPlus64Wavefronts},
+          std::pair{"BM_LitPlus64WavefrontsPlainLoop", &BM_LitPlus64WavefrontsPlainLoop}})
+        benchmark::RegisterBenchmark(name, fn)
+            ->Unit(benchmark::kMillisecond)
+            ->UseRealTime()
+            ->Iterations(iterations);
     benchmark::Initialize(&argc, argv);
     if (benchmark::ReportUnrecognizedArguments(argc, argv)) return 1;
     benchmark::RunSpecifiedBenchmarks();
