@@ -7,6 +7,7 @@
 
 #include <cstdio>
 #include <filesystem>
+#include <optional>
 #include <string>
 
 namespace {
@@ -16,7 +17,10 @@ int runShell(const std::string& command) {
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-std::string kage() { return std::string(KAGE_XVFB_RUN) + " -a " + KAGE_EXE + " play " + KAGE_SOURCE_DIR + "/projects/SilenceOfNight"; }
+std::string kage() {
+    return std::string(KAGE_XVFB_RUN) + " -a " + KAGE_EXE + " play " + KAGE_SOURCE_DIR +
+           "/projects/SilenceOfNight";
+}
 
 TEST(PlayWindow, ScreenshotOfTheDemoAfterNFrames) {
     std::string out = std::string(KAGE_BINARY_DIR) + "/play-window-test.png";
@@ -32,12 +36,55 @@ TEST(PlayWindow, ScreenshotOfTheDemoAfterNFrames) {
     const std::uint8_t* sky = image->at(160, 3);
     EXPECT_GT(ground[0] + ground[1] + ground[2], sky[0] + sky[1] + sky[2] + 60);
     int distinct = 0;
-    for (int x = 0; x < 320; x += 8) distinct += image->at(x, 80)[2] != image->at(0, 80)[2];
+    for (int x = 0; x < 320; x += 8)
+        distinct += image->at(x, 80)[2] != image->at(0, 80)[2];
     EXPECT_GT(distinct, 3); // the house and guards break the row up
 }
 
+std::optional<kage::render::Image> screenshot(const std::string& scene, int frames,
+                                              const std::string& name) {
+    std::string out = std::string(KAGE_BINARY_DIR) + "/" + name;
+    std::filesystem::remove(out);
+    if (runShell(kage() + " --scene " + scene + " --size 320x180 --frames " +
+                 std::to_string(frames) + " --screenshot " + out) != 0)
+        return std::nullopt;
+    kage::core::Diagnostics d;
+    return kage::render::loadImage(out, d);
+}
+
+int brightness(const kage::render::Image& image, int x0, int y0, int x1, int y1) {
+    int sum = 0;
+    for (int y = y0; y < y1; ++y)
+        for (int x = x0; x < x1; ++x)
+            sum += image.at(x, y)[0] + image.at(x, y)[1] + image.at(x, y)[2];
+    return sum / ((x1 - x0) * (y1 - y0));
+}
+
+// The render demo scenes (packages/Reference/scenes/Render*.kscene) show their effects in `kage
+// play`.
+TEST(PlayWindow, RenderDemoScenesShowSkyWaterAndParticles) {
+    auto early = screenshot("Reference/scenes/RenderWater.kscene", 1, "render-water-1.png");
+    auto water = screenshot("Reference/scenes/RenderWater.kscene", 90, "render-water.png");
+    ASSERT_TRUE(early && water);
+    const std::uint8_t* sky = water->at(160, 10);
+    EXPECT_GT(sky[2], sky[0] + 20) << "the skydome's night blue fills the top";
+    // The mist over the lake has built up after 1.5 s: the lake's middle is brighter than at the
+    // first frame.
+    EXPECT_GT(brightness(*water, 120, 60, 200, 80), brightness(*early, 120, 60, 200, 80) + 15);
+    // Bed seen from above (near, dark stones) against the sky mirrored at grazing angles (far).
+    EXPECT_NE(brightness(*water, 100, 88, 220, 95), brightness(*water, 100, 62, 220, 66));
+
+    auto start = screenshot("Reference/scenes/RenderParticles.kscene", 1, "render-particles-1.png");
+    auto particles =
+        screenshot("Reference/scenes/RenderParticles.kscene", 120, "render-particles.png");
+    ASSERT_TRUE(start && particles);
+    // The waterfall's mist at the foot of the cliff.
+    EXPECT_GT(brightness(*particles, 60, 80, 100, 95), brightness(*start, 60, 80, 100, 95) + 30);
+}
+
 TEST(PlayWindow, WindowFlagsAreUsageErrorsWhereTheyMakeNoSense) {
-    std::string headless = std::string(KAGE_EXE) + " play " + KAGE_SOURCE_DIR + "/projects/SilenceOfNight --headless";
+    std::string headless =
+        std::string(KAGE_EXE) + " play " + KAGE_SOURCE_DIR + "/projects/SilenceOfNight --headless";
     EXPECT_EQ(runShell(headless + " --screenshot x.png"), 2);
     EXPECT_EQ(runShell(headless + " --size 10x10"), 2);
     EXPECT_EQ(runShell(kage() + " --screenshot x.png"), 2); // needs --frames
