@@ -22,7 +22,8 @@ namespace kage::render {
 enum class Blending { None, Alpha, Additive, Multiply };
 enum class DepthTest { Less, LessEqual, Equal, Always };
 enum class Culling { Back, Front, None };
-/** Draw order bucket: background (sky) first, then opaque, alpha-tested, transparent (back to front), overlay (HUD). */
+/** Draw order bucket: background (sky) first, then opaque, alpha-tested, transparent (back to
+ * front), overlay (HUD). */
 enum class SortType { Background, Opaque, AlphaTest, Transparent, Overlay };
 
 /** The render states of a material once its inheritance is resolved. */
@@ -35,11 +36,12 @@ struct MaterialStates {
     float alphaCutoff = 0.5f;
 };
 
-/** A texture bound under an alias; the shader samples it as `<alias>Map` (diffuseMap, normalMap, ...). */
+/** A texture bound under an alias; the shader samples it as `<alias>Map` (diffuseMap, normalMap,
+ * ...). */
 struct MaterialTexture {
     std::string alias;
     std::string file; // package path
-    int frames = 1;   // animated textures: frames stacked vertically, one per 1/frames of the height
+    int frames = 1; // animated textures: frames stacked vertically, one per 1/frames of the height
     glm::vec2 scroll{0, 0}; // UV units per second
 };
 
@@ -82,32 +84,47 @@ struct Material {
  * \code
  * MaterialLibrary materials(files);
  * core::Diagnostics d;
- * if (const Material* m = materials.load("Base/materials/Stone.kmaterial", d)) use(m->states.culling);
- * \endcode
+ * if (const Material* m = materials.load("Base/materials/Stone.kmaterial", d))
+ * use(m->states.culling); \endcode
  */
 class MaterialLibrary {
 public:
     explicit MaterialLibrary(const io::PackageFileSystem& files);
     ~MaterialLibrary();
 
-    /** The resolved material, or null (with located errors in `diagnostics`). Cached, errors included. */
+    /** The resolved material, or null (with located errors in `diagnostics`). Cached, errors
+     * included. */
     const Material* load(const std::string& packagePath, core::Diagnostics& diagnostics);
     /** Forgets every cached file (for reloading while playing). */
     void clear();
+    /** The parsed file (for locating its elements), or null when it was never loaded or did not
+     * parse. */
+    const io::XmlDocument* document(const std::string& packagePath) const;
 
 private:
     struct File;
     const File* file(const std::string& packagePath, core::Diagnostics& diagnostics,
                      const core::SourceLocation& referencedFrom);
     const Material* resolve(const std::string& packagePath, core::Diagnostics& diagnostics,
-                            std::vector<std::string>& chain, const core::SourceLocation& referencedFrom);
-    bool applyStates(const File& file, const io::XmlElement& states, MaterialStates& out, core::Diagnostics& diagnostics,
-                     std::vector<std::string>& chain);
+                            std::vector<std::string>& chain,
+                            const core::SourceLocation& referencedFrom);
+    bool applyStates(const File& file, const io::XmlElement& states, MaterialStates& out,
+                     core::Diagnostics& diagnostics, std::vector<std::string>& chain);
 
     const io::PackageFileSystem& m_files;
     std::map<std::string, std::unique_ptr<File>> m_parsed;
     std::map<std::string, std::unique_ptr<Material>> m_resolved;
     std::map<std::string, core::Diagnostics> m_failed;
 };
+
+/**
+ * The semantic checks of `kage validate` for one material file, beyond its schema: it
+ * resolves (parent found, no cycle, state blocks known, passes complete), every texture file
+ * it names exists (a cube map's six faces), every texture alias is sampled by one of its
+ * passes' shaders (`u<Alias>`), and those shaders exist. Findings are located in the file
+ * (file:line:col, the file named by its package path).
+ */
+void checkMaterial(const io::PackageFileSystem& files, const std::string& packagePath,
+                   core::Diagnostics& diagnostics);
 
 } // namespace kage::render

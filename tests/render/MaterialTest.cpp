@@ -1,8 +1,8 @@
 // Material files: inheritance of textures, parameters, states and passes (thesis listings
 // 13-16), shared state blocks, and located errors.
 
-#include "runtime/io/PackageFileSystem.h"
 #include "runtime/render/Material.h"
+#include "runtime/io/PackageFileSystem.h"
 
 #include <gtest/gtest.h>
 
@@ -17,15 +17,18 @@ namespace {
 class MaterialTest : public ::testing::Test {
 protected:
     void SetUp() override {
-        m_root = std::filesystem::temp_directory_path() / ("kage-material-" + std::to_string(::getpid()) + "-" +
-                                                            ::testing::UnitTest::GetInstance()->current_test_info()->name());
+        m_root = std::filesystem::temp_directory_path() /
+                 ("kage-material-" + std::to_string(::getpid()) + "-" +
+                  ::testing::UnitTest::GetInstance()->current_test_info()->name());
         std::filesystem::create_directories(m_root / "Test" / "materials");
         m_files.addRoot(std::string(KAGE_SOURCE_DIR) + "/packages");
         m_files.addRoot(m_root.string());
     }
     void TearDown() override { std::filesystem::remove_all(m_root); }
     void write(const std::string& name, const std::string& body) {
-        std::ofstream(m_root / "Test" / "materials" / name) << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n" << body;
+        std::ofstream(m_root / "Test" / "materials" / name)
+            << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+            << body;
     }
     std::filesystem::path m_root;
     io::PackageFileSystem m_files;
@@ -102,7 +105,8 @@ TEST_F(MaterialTest, SharedStateBlockIsDefinedOnceAndInheritedByTwoMaterials) {
     ASSERT_EQ(alphaTest->passes.size(), 1u);
     ASSERT_EQ(alphaTest->passes[0].defines.size(), 1u);
     EXPECT_EQ(alphaTest->passes[0].defines[0].first, "ALPHA_TEST");
-    EXPECT_EQ(alphaTest->passes[0].vertex, "Base/shaders/lit.vert"); // the pass keeps its inherited shaders
+    EXPECT_EQ(alphaTest->passes[0].vertex,
+              "Base/shaders/lit.vert"); // the pass keeps its inherited shaders
 }
 
 TEST_F(MaterialTest, PassesOverrideByNameAndAddByNewName) {
@@ -156,10 +160,12 @@ TEST_F(MaterialTest, SchemaViolationsAndMissingParentsAreLocated) {
     MaterialLibrary library(m_files);
     core::Diagnostics d;
     EXPECT_FALSE(library.load("Test/materials/Enum.kmaterial", d));
-    EXPECT_NE(d.toString().find("Test/materials/Enum.kmaterial:3"), std::string::npos) << d.toString();
+    EXPECT_NE(d.toString().find("Test/materials/Enum.kmaterial:3"), std::string::npos)
+        << d.toString();
     core::Diagnostics d2;
     EXPECT_FALSE(library.load("Test/materials/Orphan.kmaterial", d2));
-    EXPECT_NE(d2.toString().find("Test/materials/Orphan.kmaterial:2:"), std::string::npos) << d2.toString();
+    EXPECT_NE(d2.toString().find("Test/materials/Orphan.kmaterial:2:"), std::string::npos)
+        << d2.toString();
     EXPECT_NE(d2.toString().find("Missing.kmaterial"), std::string::npos);
 }
 
@@ -169,6 +175,63 @@ TEST_F(MaterialTest, MaterialWithoutAnyPassIsAnError) {
     core::Diagnostics d;
     EXPECT_FALSE(library.load("Test/materials/Empty.kmaterial", d));
     EXPECT_NE(d.toString().find("has no pass"), std::string::npos) << d.toString();
+}
+
+} // namespace
+
+namespace {
+
+// `kage validate`'s material checks (render::checkMaterial): beyond the schema.
+TEST_F(MaterialTest, EveryShippedMaterialPassesTheSemanticChecks) {
+    int checked = 0;
+    for (const auto& entry : std::filesystem::directory_iterator(std::string(KAGE_SOURCE_DIR) +
+                                                                 "/packages/Base/materials")) {
+        core::Diagnostics d;
+        checkMaterial(m_files, "Base/materials/" + entry.path().filename().string(), d);
+        EXPECT_TRUE(d.empty()) << d.toString();
+        ++checked;
+    }
+    EXPECT_GT(checked, 10);
+}
+
+TEST_F(MaterialTest, SemanticChecksLocateMissingFilesUnknownAliasesAndShaders) {
+    write("Bad.kmaterial", "<material parent=\"Base/materials/Lit.kmaterial\">\n"
+                           "    <texture alias=\"diffuse\" file=\"Base/textures/nope.png\"/>\n"
+                           "    <texture alias=\"glitter\" file=\"Base/textures/stone.png\"/>\n"
+                           "    <pass name=\"extra\" vertex=\"Base/shaders/lit.vert\" "
+                           "fragment=\"Test/shaders/missing.frag\"/>\n"
+                           "</material>\n");
+    core::Diagnostics d;
+    checkMaterial(m_files, "Test/materials/Bad.kmaterial", d);
+    ASSERT_EQ(d.errorCount(), 3) << d.toString();
+    std::string text = d.toString();
+    EXPECT_NE(text.find("Test/materials/Bad.kmaterial:3:"), std::string::npos)
+        << text; // (line 1: the XML declaration)
+    EXPECT_NE(text.find("`Base/textures/nope.png` not found"), std::string::npos) << text;
+    EXPECT_NE(text.find("Test/materials/Bad.kmaterial:4:"), std::string::npos) << text;
+    EXPECT_NE(text.find("alias `glitter` is not sampled"), std::string::npos) << text;
+    EXPECT_NE(text.find("Test/materials/Bad.kmaterial:5:"), std::string::npos) << text;
+    EXPECT_NE(text.find("Test/shaders/missing.frag"), std::string::npos) << text;
+    EXPECT_EQ(text.find("boxAttenuation"), std::string::npos)
+        << "the renderer's own samplers are not aliases";
+}
+
+TEST_F(MaterialTest, SemanticChecksCoverCubeMapsParentsAndStateBlocks) {
+    write("Sky.kmaterial", "<material parent=\"Base/materials/Sky.kmaterial\">\n"
+                           "    <texture alias=\"sky\" file=\"Base/textures/stone.png\"/>\n"
+                           "</material>\n");
+    write("Orphan.kmaterial", "<material parent=\"Test/materials/Nobody.kmaterial\"/>\n");
+    write("Block.kmaterial", "<material parent=\"Base/materials/Lit.kmaterial\">\n"
+                             "    <states parent=\"Base/materials/States.kmaterial#Nope\"/>\n"
+                             "</material>\n");
+    for (const auto& [file, expected] :
+         {std::pair{"Sky", "Sky.kmaterial:3:"}, std::pair{"Orphan", "Orphan.kmaterial:2:"},
+          std::pair{"Block", "Block.kmaterial:3:"}}) {
+        core::Diagnostics d;
+        checkMaterial(m_files, std::string("Test/materials/") + file + ".kmaterial", d);
+        EXPECT_TRUE(d.hasErrors()) << file;
+        EXPECT_NE(d.toString().find(expected), std::string::npos) << d.toString();
+    }
 }
 
 } // namespace

@@ -11,6 +11,10 @@
 #    include "runtime/ai/Validation.h"
 #endif
 
+#if KAGE_HAS_WINDOW // defined exactly when kage_render is built (runtime/app/CMakeLists.txt)
+#include "runtime/render/Material.h"
+#endif
+
 #include <filesystem>
 #include <iostream>
 #include <set>
@@ -114,6 +118,19 @@ int run(app::Arguments& args) {
                     sceneStore.push_back(std::make_unique<scene::SceneDescription>(std::move(*s)));
                     scenes.push_back(sceneStore.back().get());
                 }
+            } else if (root == "material") {
+#if KAGE_HAS_WINDOW
+                // Resolution, texture files, aliases the shaders sample; located by package path,
+                // reported under the file's name as given (schema findings repeat: shown once).
+                if (auto packagePath = context.files.packagePathOf(canonical)) {
+                    core::Diagnostics material;
+                    render::checkMaterial(context.files, *packagePath, material);
+                    for (core::Diagnostic d : material.items()) {
+                        if (d.location.file == *packagePath) d.location.file = canonical;
+                        local.add(d);
+                    }
+                }
+#endif
             } else if (root == "SSMap") {
 #if KAGE_HAS_AI
                 local = {};
