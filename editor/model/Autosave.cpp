@@ -56,6 +56,11 @@ QString Autosave::recoveryFileFor(const QString& sceneFile) {
            QLatin1Char('-') + hash + QStringLiteral(".kscene.recovery");
 }
 
+QString Autosave::templatesFolder() const {
+    QString file = recoveryFile();
+    return file.isEmpty() ? QString() : file + QStringLiteral(".templates");
+}
+
 QString Autosave::recoveryFile() const {
     return m_document.isOpen() ? recoveryFileFor(m_document.sceneFile()) : QString();
 }
@@ -72,7 +77,23 @@ bool Autosave::autosaveNow(QString* error) {
     if (!m_changedSinceAutosave && QFileInfo::exists(file)) return false;
     QDir().mkpath(stateDirectory());
     std::string message;
-    if (!io::writeFileAtomically(file.toStdString(), m_document.serialize(), &message)) {
+    // Edited templates first (`Package__Name.ktemplate`), then the scene, which marks a recovery.
+    QDir templates(templatesFolder());
+    templates.removeRecursively();
+    for (const QString& name : m_document.editedTemplates()) {
+        std::string text = m_document.serializeTemplate(name);
+        if (text.empty()) continue; // created and undone
+        const scene::EntityTemplate* t = m_document.templates().find(name.toStdString());
+        auto onDisk = t ? io::readTextFile(t->file, 16u * 1024u * 1024u) : std::nullopt;
+        if (onDisk && *onDisk == text) continue;
+        QDir().mkpath(templates.path());
+        QString target =
+            templates.filePath(QString(name).replace(QLatin1Char('/'), QStringLiteral("__")) +
+                               QStringLiteral(".ktemplate"));
+        if (!io::writeFileAtomically(target.toStdString(), text, &message)) break;
+    }
+    if (!message.empty() ||
+        !io::writeFileAtomically(file.toStdString(), m_document.serialize(), &message)) {
         if (error) *error = QString::fromStdString(message);
         core::log(core::LogLevel::Warning, "studio",
                   "autosave to " + file.toStdString() + " failed: " + message);
@@ -97,9 +118,25 @@ QDateTime Autosave::recoveryTime() const {
     return QFileInfo(recoveryFile()).lastModified();
 }
 
+std::vector<std::pair<QString, std::string>> Autosave::recoveredTemplates() const {
+    std::vector<std::pair<QString, std::string>> result;
+    if (!hasRecovery()) return result;
+    QDir folder(templatesFolder());
+    for (const QString& entry :
+         folder.entryList({QStringLiteral("*.ktemplate")}, QDir::Files, QDir::Name)) {
+        QString name = entry.chopped(int(sizeof(".ktemplate") - 1))
+                           .replace(QStringLiteral("__"), QStringLiteral("/"));
+        if (auto text = io::readTextFile(folder.filePath(entry).toStdString(), 16u * 1024u * 1024u))
+            result.emplace_back(name, std::move(*text));
+    }
+    return result;
+}
+
 void Autosave::discardRecovery() {
     QString file = recoveryFile();
-    if (!file.isEmpty() && QFileInfo::exists(file)) QFile::remove(file);
+    if (file.isEmpty()) return;
+    if (QFileInfo::exists(file)) QFile::remove(file);
+    QDir(templatesFolder()).removeRecursively();
 }
 
 } // namespace kage::studio::model

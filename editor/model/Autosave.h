@@ -7,6 +7,8 @@
 
 #include <optional>
 #include <string>
+#include <utility>
+#include <vector>
 
 namespace kage::studio::model {
 
@@ -18,7 +20,8 @@ class Document;
  * written atomically to a recovery file in the user's state folder (`$XDG_STATE_HOME/kage/`,
  * default `~/.local/state/kage/`), named after the document. The file is never written over the
  * document itself, survives the studio quitting or crashing, and is removed once the document is
- * saved (or undone back to what is on disk) or the user declines to recover it. At the next start
+ * saved (or undone back to what is on disk) or the user declines to recover it. Templates edited
+ * in the session are autosaved beside it (templatesFolder()). At the next start
  * the studio finds it (hasRecovery) and offers it (Document::applyRecovery).
  * \code
  * Autosave autosave(document);
@@ -36,6 +39,8 @@ public:
      * path>.kscene.recovery`. */
     static QString recoveryFileFor(const QString& sceneFile);
     QString recoveryFile() const;
+    /** Edited templates are autosaved beside it, one file each: `<recovery file>.templates/`. */
+    QString templatesFolder() const;
 
     int intervalMs() const { return m_timer.interval(); }
     void setIntervalMs(int milliseconds);
@@ -44,6 +49,8 @@ public:
     bool autosaveNow(QString* error = nullptr);
     bool hasRecovery() const;
     std::optional<std::string> recoveryText() const;
+    /** The autosaved templates: qualified name and canonical text. */
+    std::vector<std::pair<QString, std::string>> recoveredTemplates() const;
     QDateTime recoveryTime() const;
     /** Removes the recovery file (the document was saved, or the user declined it). */
     void discardRecovery();

@@ -88,6 +88,7 @@ bool Document::openProject(const QString& project, const QString& scenePath, QSt
     m_registries = std::move(registries);
     m_sceneFile = qs(*file);
     m_open = true;
+    invalidateIndex();
     core::log(core::LogLevel::Info, "studio",
               "opened " + m_project.name + ", scene " + m_scene.path + " (" +
                   std::to_string(m_scene.size()) + " entities)");
@@ -106,18 +107,32 @@ bool Document::openScene(const QString& scenePath, QString* error) {
     return openProject(projectFile(), scenePath, error);
 }
 
+const EntityLocation* Document::indexed(const std::string& name) const {
+    if (!m_indexValid) {
+        m_index.clear();
+        m_index.reserve(m_scene.size());
+        for (bool primary : {true, false}) {
+            const auto& entities = primary ? m_scene.primary : m_scene.entities;
+            for (std::size_t i = 0; i < entities.size(); ++i)
+                m_index.emplace(entities[i].name,
+                                EntityLocation{primary, int(i)}); // the first of a duplicate
+        }
+        m_indexValid = true;
+    }
+    auto it = m_index.find(name);
+    return it == m_index.end() ? nullptr : &it->second;
+}
+
 const scene::SceneEntity* Document::entity(const QString& name) const {
-    return m_scene.find(ss(name));
+    const EntityLocation* where = indexed(ss(name));
+    if (!where) return nullptr;
+    const auto& entities = where->primary ? m_scene.primary : m_scene.entities;
+    return &entities[std::size_t(where->index)];
 }
 
 EntityLocation Document::locate(const QString& name) const {
-    std::string n = ss(name);
-    for (bool primary : {true, false}) {
-        const auto& entities = primary ? m_scene.primary : m_scene.entities;
-        for (std::size_t i = 0; i < entities.size(); ++i)
-            if (entities[i].name == n) return {primary, int(i)};
-    }
-    return {};
+    const EntityLocation* where = indexed(ss(name));
+    return where ? *where : EntityLocation{};
 }
 
 std::vector<ComponentInfo> Document::components(const QString& entityName) const {
@@ -203,6 +218,7 @@ QString Document::checkEntityName(const QString& name) {
 void Document::replaceEntity(EntityLocation where, const scene::SceneEntity& entity) {
     scene::SceneEntity& slot = list(where.primary).at(std::size_t(where.index));
     QString oldName = qs(slot.name);
+    if (slot.name != entity.name) invalidateIndex();
     slot = entity;
     QString newName = qs(entity.name);
     if (oldName != newName) {
@@ -217,6 +233,7 @@ void Document::replaceEntity(EntityLocation where, const scene::SceneEntity& ent
 
 void Document::insertEntity(EntityLocation where, const scene::SceneEntity& entity) {
     auto& entities = list(where.primary);
+    invalidateIndex();
     entities.insert(entities.begin() +
                         std::min<std::ptrdiff_t>(where.index, std::ptrdiff_t(entities.size())),
                     entity);
@@ -227,6 +244,7 @@ void Document::eraseEntity(EntityLocation where) {
     auto& entities = list(where.primary);
     QString name = qs(entities.at(std::size_t(where.index)).name);
     entities.erase(entities.begin() + where.index);
+    invalidateIndex();
     bool wasSelected = m_selection.removeAll(name) > 0;
     Q_EMIT entitiesChanged();
     if (wasSelected) Q_EMIT selectionChanged();
@@ -937,7 +955,8 @@ bool Document::saveTemplates(QString* error) {
 
 // --- recovery ---------------------------------------------------------------------------
 
-bool Document::applyRecovery(const std::string& text, QString* error) {
+bool Document::applyRecovery(const std::string& text, QString* error,
+                             const std::vector<std::pair<QString, std::string>>& templates) {
     auto fail = [&](const QString& message) {
         if (error) *error = message;
         return false;
@@ -953,15 +972,52 @@ bool Document::applyRecovery(const std::string& text, QString* error) {
         return fail(
             QStringLiteral("the recovery file does not read: %1").arg(qs(diagnostics.toString())));
     recovered->path = m_scene.path;
-    if (io::writeXml(scene::sceneToXml(*recovered)) == serialize())
-        return true; // nothing to recover
-    m_undo.push(std::make_unique<ReplaceSceneCommand>(*this, m_scene, std::move(*recovered),
-                                                      QStringLiteral("Recover autosaved changes")));
+    // The recovered templates, read as the library reads their files.
+    std::vector<scene::EntityTemplate> recoveredTemplates;
+    for (const auto& [name, templateText] : templates) {
+        std::string qualified = ss(name);
+        std::string package = qualified.substr(0, qualified.find('/'));
+        const scene::EntityTemplate* existing = m_templates->find(qualified);
+        std::string file = existing ? existing->file : std::string();
+        if (file.empty()) {
+            auto folder = m_files.packageFolder(package);
+            if (!folder) continue; // a package the project no longer has
+            file =
+                *folder + "/templates/" + qualified.substr(qualified.find('/') + 1) + ".ktemplate";
+        }
+        core::Diagnostics templateDiagnostics;
+        auto parsed = io::parseXml(templateText, file, templateDiagnostics);
+        auto t =
+            parsed ? scene::templateFromXml(*parsed, package, templateDiagnostics) : std::nullopt;
+        if (!t || t->name != qualified)
+            return fail(QStringLiteral("the recovered template %1 does not read: %2")
+                            .arg(name, qs(templateDiagnostics.toString())));
+        t->file = file;
+        if (existing && io::writeXml(scene::templateToXml(*existing)) == templateText) continue;
+        recoveredTemplates.push_back(std::move(*t));
+    }
+    bool sceneChanged = io::writeXml(scene::sceneToXml(*recovered)) != serialize();
+    if (!sceneChanged && recoveredTemplates.empty()) return true; // nothing to recover
+    m_undo.beginMacro(QStringLiteral("Recover autosaved changes"));
+    // Templates first, so the recovered scene's instances resolve against them.
+    for (scene::EntityTemplate& t : recoveredTemplates) {
+        std::optional<scene::EntityTemplate> before;
+        if (const scene::EntityTemplate* existing = m_templates->find(t.name)) before = *existing;
+        std::string name = t.name;
+        m_undo.push(std::make_unique<ReplaceTemplateCommand>(
+            *this, name, std::move(before), std::move(t),
+            QStringLiteral("Recover template %1").arg(qs(name))));
+    }
+    if (sceneChanged)
+        m_undo.push(std::make_unique<ReplaceSceneCommand>(*this, m_scene, std::move(*recovered),
+                                                          QStringLiteral("Recover the scene")));
+    m_undo.endMacro();
     return true;
 }
 
 void Document::replaceScene(const scene::SceneDescription& scene) {
     m_scene = scene;
+    invalidateIndex();
     QStringList kept;
     for (const QString& name : m_selection)
         if (contains(name)) kept << name;

@@ -16,6 +16,7 @@
 #include <memory>
 #include <optional>
 #include <set>
+#include <unordered_map>
 #include <vector>
 
 namespace kage::studio::model {
@@ -198,10 +199,12 @@ public:
 
     // --- recovery ---------------------------------------------------------------------------
     /**
-     * Replaces the scene by the one in `text` (an autosaved recovery file) as one undo step, so
-     * the document is modified and undo goes back to the file on disk.
+     * Replaces the scene by the one in `text` (an autosaved recovery file), and each of
+     * `templates` (qualified name, canonical text) by the recovered one, as one undo step, so
+     * the document is modified and undo goes back to the files on disk.
      */
-    bool applyRecovery(const std::string& text, QString* error = nullptr);
+    bool applyRecovery(const std::string& text, QString* error = nullptr,
+                       const std::vector<std::pair<QString, std::string>>& templates = {});
 
     // --- selection ------------------------------------------------------------------------
     const QStringList& selection() const { return m_selection; }
@@ -252,6 +255,9 @@ private:
                                                   const QString& component, const QString& property,
                                                   const QString& text, QString* error) const;
     bool saveTemplates(QString* error);
+    /** Name → place, rebuilt on the first lookup after entities were added, removed or renamed. */
+    const EntityLocation* indexed(const std::string& name) const;
+    void invalidateIndex() { m_indexValid = false; }
     bool pushEntityEdit(const QString& entityName, const scene::SceneEntity& after,
                         const QString& text, const QString& mergeKey = {});
 
@@ -266,6 +272,8 @@ private:
     std::set<std::string> m_editedTemplates;
     std::map<std::string, std::string>
         m_createdTemplateFiles; // template → file this session created
+    mutable std::unordered_map<std::string, EntityLocation> m_index;
+    mutable bool m_indexValid = false;
     UndoStack m_undo;
 };
 

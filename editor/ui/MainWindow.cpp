@@ -459,7 +459,7 @@ void MainWindow::offerRecovery() {
         return;
     }
     QString error;
-    if (!m_document.applyRecovery(*text, &error)) {
+    if (!m_document.applyRecovery(*text, &error, m_autosave->recoveredTemplates())) {
         QMessageBox::warning(this, tr("Recover unsaved changes"), error);
         return;
     }

@@ -117,7 +117,7 @@ int main(int argc, char** argv) {
     project.write(manifest);
     project.close();
 
-    std::vector<double> interactive, opened, selectMs;
+    std::vector<double> interactive, opened, selectMs, frameMs;
     double worstSelect = 0;
     for (int rep = 0; rep < repetitions; ++rep) {
         QElapsedTimer clock;
@@ -148,7 +148,9 @@ int main(int argc, char** argv) {
         }
         interactive.push_back(double(clock.nsecsElapsed()) / 1e6);
 
-        // Selecting: the inspector (and every panel following the selection) rebuilt, laid out.
+        // Selecting: every panel following the selection updated and the rebuilt inspector laid
+        // out (its posted layout requests); the viewport's next frame is timed apart, since it
+        // is drawn from the event loop.
         std::mt19937 random(42 + unsigned(rep));
         std::vector<std::string> names = window->document().scene().entityNames();
         for (int i = 0; i < selections; ++i) {
@@ -156,7 +158,7 @@ int main(int argc, char** argv) {
             QElapsedTimer select;
             select.start();
             window->document().setSelection({name});
-            QCoreApplication::sendPostedEvents(); // layout requests of the rebuilt panels
+            QCoreApplication::sendPostedEvents(nullptr, QEvent::LayoutRequest);
             double ms = double(select.nsecsElapsed()) / 1e6;
             if (window->inspector()->shownEntity() != name) {
                 std::fprintf(stderr, "studio_bench: the inspector does not show %s\n",
@@ -165,6 +167,8 @@ int main(int argc, char** argv) {
             }
             selectMs.push_back(ms);
             worstSelect = std::max(worstSelect, ms);
+            app.processEvents(); // the viewport's frame of the new selection
+            frameMs.push_back(double(select.nsecsElapsed()) / 1e6);
         }
         window->document().undoStack().setClean();
         window->close();
@@ -180,5 +184,6 @@ int main(int argc, char** argv) {
     std::printf("  select -> inspector refreshed:          median %8.2f ms   goal <= 50 ms    %s "
                 "(worst %.2f ms)\n",
                 sel, sel <= 50 ? "ok" : "MISSED", worstSelect);
+    std::printf("  select -> events processed (viewport):  median %8.2f ms\n", median(frameMs));
     return 0;
 }

@@ -525,6 +525,49 @@ private Q_SLOTS:
         QCOMPARE(readAll(m_sceneFile), m_original);
     }
 
+    void editedTemplatesAreRecoveredToo() {
+        QString templateFile =
+            m_tree.path() + "/packages/SilenceOfNight/templates/Samurai.ktemplate";
+        QByteArray templateBefore = readAll(templateFile);
+        auto crashing = std::make_unique<MainWindow>();
+        QString error;
+        QVERIFY(crashing->openProject(m_project, &error));
+        QVERIFY(crashing->document().setTemplateValue("SilenceOfNight/Samurai", "Health",
+                                                      "maxHealth", "150"));
+        QVERIFY(crashing->document().createTemplate("SilenceOfNight", "Scout",
+                                                    {"SilenceOfNight/Samurai"},
+                                                    true) == "SilenceOfNight/Scout");
+        QVERIFY(!crashing->document().createEntity("SilenceOfNight/Scout").isEmpty());
+        QVERIFY(crashing->autosave().autosaveNow());
+        QString folder = crashing->autosave().templatesFolder();
+        QVERIFY(QFileInfo::exists(folder + "/SilenceOfNight__Samurai.ktemplate"));
+        QVERIFY(QFileInfo::exists(folder + "/SilenceOfNight__Scout.ktemplate"));
+        QCOMPARE(readAll(templateFile), templateBefore); // the template's own file is untouched
+        crashing.reset();                                // the crash
+
+        qputenv("KAGE_STUDIO_RECOVERY", "accept");
+        MainWindow recovered;
+        bool opened = recovered.openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY(opened);
+        kage::studio::model::Document& doc = recovered.document();
+        QCOMPARE(doc.templateValueText("SilenceOfNight/Samurai", "Health", "maxHealth"),
+                 QString("150"));
+        QCOMPARE(doc.valueText("Guard1", "Health", "maxHealth"), QString("150"));
+        QVERIFY(doc.contains("Scout"));
+        QCOMPARE(doc.valueText("Scout", "Health", "maxHealth"), QString("150"));
+        QCOMPARE(doc.undoStack().index(), 1); // one step
+        doc.undoStack().undo();
+        QCOMPARE(doc.valueText("Guard1", "Health", "maxHealth"), QString("80"));
+        QVERIFY(!doc.contains("Scout"));
+        QVERIFY(recovered.save());
+        QVERIFY(!QFileInfo::exists(folder));
+        QCOMPARE(readAll(templateFile), templateBefore);
+        QCOMPARE(readAll(m_sceneFile), m_original);
+        QVERIFY(!QFileInfo::exists(m_tree.path() +
+                                   "/packages/SilenceOfNight/templates/Scout.ktemplate"));
+    }
+
     void aCleanQuitKeepsTheRecoveryFile() {
         qputenv("KAGE_AUTOSAVE_INTERVAL_MS", "100");
         auto window = std::make_unique<MainWindow>();
