@@ -221,6 +221,8 @@ const Material* MaterialLibrary::resolve(const std::string& packagePath,
         t.alias = texture->get("alias", "");
         t.file = texture->get("file", "");
         t.frames = std::max(1, std::atoi(texture->get("frames", "1").c_str()));
+        t.fps = std::max(0.0f, std::strtof(texture->get("fps", "10").c_str(), nullptr));
+        t.loop = texture->get("loop", "true") == "true" || texture->get("loop", "true") == "1";
         if (auto scroll = texture->get("scroll")) {
             std::istringstream in(*scroll);
             in >> t.scroll.x >> t.scroll.y;

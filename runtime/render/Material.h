@@ -40,8 +40,11 @@ struct MaterialStates {
  * ...). */
 struct MaterialTexture {
     std::string alias;
-    std::string file; // package path
-    int frames = 1; // animated textures: frames stacked vertically, one per 1/frames of the height
+    std::string file;       // package path
+    int frames = 1;         // animated textures (flip-books): frames stacked top to bottom, one per
+                            // 1/frames of the height
+    float fps = 10;         // flip-book frames per second
+    bool loop = true;       // false: the flip-book holds its last frame
     glm::vec2 scroll{0, 0}; // UV units per second
 };
 

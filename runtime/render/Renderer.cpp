@@ -16,6 +16,7 @@
 #include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <sstream>
 
@@ -85,6 +86,14 @@ glm::mat4 Camera::view() const {
 
 glm::mat4 Camera::projection(float aspect) const {
     return glm::perspective(glm::radians(fieldOfView), aspect, nearPlane, farPlane);
+}
+
+int flipbookFrame(const MaterialTexture& texture, double start, double time) {
+    if (texture.frames <= 1 || time <= start) return 0;
+    double elapsed = (time - start) * double(texture.fps);
+    long long frame = (long long)(std::floor(elapsed + 1e-9));
+    return texture.loop ? int(frame % texture.frames)
+                        : int(std::min<long long>(frame, texture.frames - 1));
 }
 
 bool SoundHalo::at(double time, Light& light) const {
@@ -557,8 +566,12 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
             if (!files[std::size_t(state)].empty()) {
                 MeshId id = meshFile(files[std::size_t(state)], diagnostics);
                 if (id >= 0) {
+                    double start = m_firstSeen.emplace(entity->name(), time).first->second;
+                    if (time < start)
+                        start = m_firstSeen[entity->name()] =
+                            time; // the clock went back (a replay)
                     m_items.push_back(
-                        {id, propertyOr<core::AssetPath>(*m, "material", {}).path, model});
+                        {id, propertyOr<core::AssetPath>(*m, "material", {}).path, model, start});
                     ++m_statistics.meshesPerLod[std::size_t(state)];
                 }
             }
@@ -715,9 +728,16 @@ ShaderDefines Renderer::textureDefines(const Material& material, core::Diagnosti
             defines.emplace_back("KAGE_CONSTANT_" + name, "1");
         }
     }
+    for (const char* alias : {"diffuse", "map"}) {
+        auto it = material.textures.find(alias);
+        if (it != material.textures.end() && it->second.frames > 1)
+            defines.emplace_back(
+                std::string("KAGE_FLIPBOOK_") + (alias[0] == 'd' ? "DIFFUSE" : "MAP"), "1");
+    }
     auto diffuse = material.textures.find("diffuse"), specular = material.textures.find("specular");
     if (diffuse != material.textures.end() && specular != material.textures.end() &&
-        diffuse->second.file == specular->second.file && diffuse->second.scroll == glm::vec2(0))
+        diffuse->second.file == specular->second.file && diffuse->second.scroll == glm::vec2(0) &&
+        diffuse->second.frames == 1)
         defines.emplace_back("KAGE_SPECULAR_FROM_DIFFUSE", "1");
     return defines;
 }
@@ -976,6 +996,15 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
             if (boundMaterial != &material) {
                 bindMaterial(*p, material, time, diagnostics);
                 boundMaterial = &material;
+            }
+            for (const char* alias : {"diffuse", "map"}) {
+                const MaterialTexture* t = material.texture(alias);
+                if (!t || t->frames <= 1) continue;
+                // Frames stacked top to bottom; v runs bottom to top: frame k is row frames - 1 -
+                // k.
+                int frame = flipbookFrame(*t, draw.item->animationStart, time);
+                glUniform2f(s.uniform(alias[0] == 'd' ? "uDiffuseFlipbook" : "uMapFlipbook"),
+                            float(t->frames), float(t->frames - 1 - frame));
             }
             glUniformMatrix4fv(s.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(draw.item->model));
             glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(draw.item->model));

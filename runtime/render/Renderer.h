@@ -86,7 +86,14 @@ struct DrawItem {
     MeshId mesh = -1;
     std::string material;
     glm::mat4 model{1.0f};
+    /** Clock time its flip-book textures start from: frame 0 is shown then (submitScene: when the
+     * entity first appeared). */
+    double animationStart = 0;
 };
+
+/** The frame of a flip-book texture at `time` for an animation started at `start`: 0 until then,
+ * then `fps` a second. */
+int flipbookFrame(const MaterialTexture& texture, double start, double time);
 
 /**
  * A 2D quad drawn over the scene: HUD bars, notifications, loading and end screens (thesis 6.4).
@@ -244,6 +251,8 @@ private:
     std::string m_skyMaterial;
     unsigned m_quadVao = 0, m_quadBuffer = 0;
     std::map<std::string, int> m_lodState; // entity name -> level drawn last frame
+    std::map<std::string, double>
+        m_firstSeen; // entity name -> clock time its mesh was first submitted
 
     SoundWaveMode m_soundMode = SoundWaveMode::Culled;
     SoundWaveGrid m_soundGrid;

@@ -5,6 +5,10 @@
 
 #include <glm/gtc/matrix_transform.hpp>
 
+#include <filesystem>
+#include <fstream>
+#include <unistd.h>
+
 using namespace kage;
 using namespace kage::render;
 
@@ -231,6 +235,64 @@ TEST_F(Effects, LightBudgetsAndPaddingNeverChangeThePicture) {
     m_renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial"});
     Image dark = draw(camera);
     EXPECT_GT(compareImages(five, dark, 10).fractionOverThreshold, 0.3);
+}
+
+} // namespace
+
+namespace {
+
+// Flip-book textures on lit materials (frames stacked vertically) start on their first frame
+// when the item appears, whatever the clock says (the thesis's animated-texture problem).
+TEST_F(Effects, LitFlipbookStartsOnItsFirstFrameAndAdvancesAtItsRate) {
+    std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("kage-flipbook-" + std::to_string(::getpid()));
+    std::filesystem::create_directories(root / "Flip" / "materials");
+    std::filesystem::create_directories(root / "Flip" / "textures");
+    Image book;
+    book.width = 8;
+    book.height = 16;
+    book.pixels.resize(8 * 16 * 4);
+    for (int y = 0; y < 16; ++y)
+        for (int x = 0; x < 8; ++x) {
+            std::uint8_t* p = book.at(x, y);
+            p[0] = y < 8 ? 230 : 20; // frame 0 (top): red; frame 1 (bottom): blue
+            p[1] = 20;
+            p[2] = y < 8 ? 20 : 230;
+            p[3] = 255;
+        }
+    ASSERT_TRUE(savePng(book, (root / "Flip" / "textures" / "book.png").string()));
+    std::ofstream(root / "Flip" / "materials" / "Book.kmaterial")
+        << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           "<material parent=\"Base/materials/Lit.kmaterial\">\n"
+           "    <texture alias=\"diffuse\" file=\"Flip/textures/book.png\" frames=\"2\" "
+           "fps=\"2\"/>\n"
+           "</material>\n";
+    m_files.addRoot(root.string());
+    m_renderer->setAmbient({1, 1, 1});
+    MeshId plane = m_renderer->planeMesh(3.5f, 3.5f);
+    Camera camera = Camera::lookAt({0, 3, 0.01f}, {0, 0, 0});
+    auto centre = [&](double start, double time) {
+        m_renderer->beginFrame();
+        m_renderer->submit(DrawItem{plane, "Flip/materials/Book.kmaterial", glm::mat4(1), start});
+        Image image = draw(camera, time);
+        const std::uint8_t* p = image.at(kWidth / 2, kHeight / 2);
+        return glm::ivec3(p[0], p[1], p[2]);
+    };
+    auto red = [](glm::ivec3 c) { return c.r > 150 && c.b < 60; };
+    auto blue = [](glm::ivec3 c) { return c.b > 150 && c.r < 60; };
+    EXPECT_TRUE(red(centre(10.0, 10.0))) << "frame 0 when it appears, at any clock time";
+    EXPECT_TRUE(red(centre(10.0, 10.4)));
+    EXPECT_TRUE(blue(centre(10.0, 10.6))) << "frame 1 after 1 / fps";
+    EXPECT_TRUE(red(centre(10.0, 11.1))) << "loops";
+    EXPECT_TRUE(red(centre(10.6, 10.6))) << "a later item starts on its own first frame";
+    MaterialTexture once;
+    once.frames = 4;
+    once.fps = 10;
+    once.loop = false;
+    EXPECT_EQ(flipbookFrame(once, 1.0, 0.5), 0);
+    EXPECT_EQ(flipbookFrame(once, 1.0, 1.25), 2);
+    EXPECT_EQ(flipbookFrame(once, 1.0, 9.0), 3); // holds its last frame
+    std::filesystem::remove_all(root);
 }
 
 } // namespace

@@ -52,11 +52,20 @@ uniform float uAlphaCutoff;
 #define MAP(uv) texture(uMap, uv)
 #endif
 
+// Flip-books (animated textures, frames stacked vertically): x = frame count, y = the
+// frame's row counted from the bottom. Only compiled in for materials that have them.
+uniform vec2 uDiffuseFlipbook;
+uniform vec2 uMapFlipbook;
+vec2 flipbook(vec2 uv, vec2 book) { return vec2(uv.x, (fract(uv.y) + book.y) / book.x); }
+
 layout(location = 0) out vec4 fragColour;
 layout(location = 1) out vec4 fragGlow; // what the glow post-process blooms (ignored when it is off)
 
 void main() {
     vec2 uv = vUv + uDiffuseScroll * uTime;
+#ifdef KAGE_FLIPBOOK_DIFFUSE
+    uv = flipbook(uv, uDiffuseFlipbook);
+#endif
     vec4 diffuseTexel = DIFFUSE(uv);
     vec4 albedo = diffuseTexel * uTint * vColour;
 #ifdef ALPHA_TEST
@@ -75,7 +84,11 @@ void main() {
 #endif
     vec3 colour = shadeLights(vWorld, n, v, albedo.rgb, specular, uSpecularPower);
     colour += soundLight(vWorld, albedo.rgb);
+#ifdef KAGE_FLIPBOOK_MAP
+    vec3 glow = MAP(flipbook(vUv, uMapFlipbook)).rgb * uGlowStrength;
+#else
     vec3 glow = MAP(vUv).rgb * uGlowStrength;
+#endif
     colour += glow;
     fragColour = vec4(colour, albedo.a);
     fragGlow = vec4(glow, 1.0);
