@@ -145,7 +145,27 @@ LodPanel::LodPanel(model::Document& document, QWidget* parent)
     connect(&m_document, &model::Document::selectionChanged, this, &LodPanel::showEntity);
     connect(&m_document, &model::Document::opened, this, &LodPanel::showEntity);
     connect(&m_document, &model::Document::entityChanged, this, [this](const QString& name) {
-        if (name == m_entity && !isRunning()) fillTable();
+        if (name != m_entity) return;
+        QString component = meshComponent();
+        if (!component.isEmpty() &&
+            m_document.valueText(m_entity, component, "mesh") != m_basePath) {
+            m_base.reset(); // another mesh: read it again
+            showEntity();
+            return;
+        }
+        analyse(); // an authored level may have changed
+        if (!isRunning()) fillTable();
+    });
+    connect(&m_analysis, &QFutureWatcher<Analysis>::finished, this, [this] {
+        Analysis analysis = m_analysis.result();
+        if (m_reanalyse || analysis.entity != m_entity || analysis.basePath != m_basePath) {
+            analyse(); // the selection moved on while it ran
+            return;
+        }
+        if (!m_base && analysis.base) m_base = analysis.base;
+        m_authored = std::move(analysis.authored);
+        if (!analysis.error.isEmpty()) Q_EMIT statusMessage(analysis.error);
+        if (!isRunning()) fillTable();
     });
     showEntity();
 }
@@ -154,6 +174,55 @@ LodPanel::~LodPanel() {
     // The job must not outlive the panel: stop it at its next level and wait.
     if (m_cancelFlag) m_cancelFlag->store(true);
     m_watcher.waitForFinished();
+    m_analysis.waitForFinished();
+}
+
+void LodPanel::showEvent(QShowEvent* event) {
+    QWidget::showEvent(event);
+    analyse();
+}
+
+void LodPanel::analyse() {
+    QString component = meshComponent();
+    if (m_analysis.isRunning()) {
+        m_reanalyse = true;
+        return;
+    }
+    m_reanalyse = false;
+    if (component.isEmpty() || m_basePath.isEmpty() || !isVisible()) return;
+    auto file = m_document.files().tryResolve(m_basePath.toStdString());
+    if (!file) return;
+    std::vector<std::pair<QString, std::string>> levels; // package path, file
+    for (int level = 1; level <= 3; ++level) {
+        QString path =
+            m_document.valueText(m_entity, component, QStringLiteral("lod%1Mesh").arg(level));
+        if (path.isEmpty()) continue;
+        if (auto levelFile = m_document.files().tryResolve(path.toStdString()))
+            levels.push_back({path, *levelFile});
+    }
+    std::shared_ptr<geometry::Mesh> known = m_base;
+    QString entity = m_entity, basePath = m_basePath;
+    std::string baseFile = *file;
+    m_analysis.setFuture(QtConcurrent::run([entity, basePath, baseFile, levels, known] {
+        Analysis analysis{entity, basePath, known, {}, {}};
+        core::Diagnostics diagnostics;
+        if (!analysis.base) {
+            if (auto mesh = geometry::importMesh(baseFile, diagnostics, basePath.toStdString()))
+                analysis.base = std::make_shared<geometry::Mesh>(std::move(*mesh));
+            else
+                analysis.error = QObject::tr("Cannot load %1: %2")
+                                     .arg(basePath, qs(diagnostics.toString()).trimmed());
+        }
+        for (const auto& [path, levelFile] : levels) {
+            core::Diagnostics levelDiagnostics;
+            auto mesh = geometry::importMesh(levelFile, levelDiagnostics, path.toStdString());
+            if (!mesh) continue;
+            float error =
+                analysis.base ? geometry::hausdorffDistance(*analysis.base, *mesh, 20000) : -1.0f;
+            analysis.authored[path] = {mesh->triangleCount(), error};
+        }
+        return analysis;
+    }));
 }
 
 QString LodPanel::meshComponent() const {
@@ -179,7 +248,9 @@ void LodPanel::showEntity() {
     }
     m_generate->setEnabled(!component.isEmpty() && !m_basePath.isEmpty() && !isRunning());
     m_apply->setEnabled(!m_generated.empty() && m_generatedFor == m_entity && !isRunning());
+    m_authored.clear();
     fillTable();
+    analyse();
 }
 
 void LodPanel::fillTable() {
@@ -195,8 +266,7 @@ void LodPanel::fillTable() {
         for (int c = 0; c < 5; ++c)
             m_table->setItem(row, c, new QTableWidgetItem(cells[c]));
     };
-    QString baseTriangles =
-        m_base ? QString::number(m_base->triangleCount()) : tr("(counted on Generate)");
+    QString baseTriangles = m_base ? QString::number(m_base->triangleCount()) : tr("(reading…)");
     addRow(tr("0 (full)"), m_basePath, baseTriangles, QStringLiteral("0"), QStringLiteral("0"));
     for (int level = 1; level <= 3; ++level) {
         QString n = QString::number(level);
@@ -217,8 +287,12 @@ void LodPanel::fillTable() {
         QString distance = m_document.valueText(m_entity, component, "lod" + n + "Distance");
         if (mesh.isEmpty())
             addRow(tr("%1").arg(level), tr("(none)"), QString(), QString(), distance);
+        else if (auto it = m_authored.find(mesh); it != m_authored.end())
+            addRow(tr("%1 (authored)").arg(level), mesh, QString::number(it->second.first),
+                   it->second.second >= 0 ? QString::number(it->second.second, 'g', 3) : QString(),
+                   distance);
         else
-            addRow(tr("%1 (authored)").arg(level), mesh, QString(), QString(), distance);
+            addRow(tr("%1 (authored)").arg(level), mesh, tr("(reading…)"), QString(), distance);
     }
 }
 
@@ -316,6 +390,9 @@ bool LodPanel::apply(QString* error) {
         ok = m_document.setProperty(m_entity, component, property, value, &message) && ok;
     undo.endMacro();
     if (!ok) return fail(message);
+    m_generatedFor.clear(); // applied: the levels are the entity's authored ones now
+    m_apply->setEnabled(false);
+    fillTable();
     core::log(core::LogLevel::Info, "studio",
               "wrote " + std::to_string(m_generated.size()) + " LOD levels of " +
                   m_basePath.toStdString());

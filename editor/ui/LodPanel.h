@@ -8,6 +8,7 @@
 
 #include <atomic>
 #include <functional>
+#include <map>
 #include <memory>
 #include <optional>
 #include <vector>
@@ -27,11 +28,12 @@ namespace kage::studio::ui {
 
 /**
  * The LOD panel: for the selected entity's Mesh component, its levels (the full mesh, then the
- * authored or generated lod1..lod3 meshes) with triangle counts, the error estimate of generated
- * levels and the switch distances. "Generate" builds the levels in the background with
- * runtime/geometry's decimation by ratio (geometry::generateLod), with a progress bar and Cancel.
- * generateLod has no progress or cancel hook of its own, so the job runs level by level and
- * checks the cancel flag between levels (a level already being decimated finishes first).
+ * authored or generated lod1..lod3 meshes) with triangle counts, error estimates (the
+ * decimation's for generated levels, a Hausdorff estimate against the full mesh for authored
+ * ones, both read in the background) and the switch distances. "Generate" builds the levels in the
+ * background with runtime/geometry's decimation by ratio (geometry::generateLod), with a progress
+ * bar and Cancel. generateLod has no progress or cancel hook of its own, so the job runs level by
+ * level and checks the cancel flag between levels (a level already being decimated finishes first).
  * "Apply" writes the levels as OBJ files beside the mesh (atomically) and sets the lodNMesh /
  * lodNDistance properties in one undo step; the distance suggested for a level is where its
  * error projects to under one pixel. A preview distance colours the viewport by the level each
@@ -70,7 +72,20 @@ Q_SIGNALS:
     void statusMessage(const QString& message);
     void generationFinished(bool cancelled);
 
+protected:
+    /** Meshes are read only while the panel is seen (a tab behind others reads nothing). */
+    void showEvent(QShowEvent* event) override;
+
 private:
+    /** The shown entity's meshes read in the background: the full one and the authored levels. */
+    struct Analysis {
+        QString entity;
+        QString basePath;
+        std::shared_ptr<geometry::Mesh> base;
+        std::map<QString, std::pair<std::size_t, float>> authored; // path → triangles, error
+        QString error;
+    };
+    void analyse();
     struct Result {
         std::vector<geometry::LodLevel> levels;
         bool cancelled = false;
@@ -100,6 +115,9 @@ private:
     bool m_cancelled = false;
     std::shared_ptr<std::atomic<bool>> m_cancelFlag;
     QFutureWatcher<Result> m_watcher;
+    QFutureWatcher<Analysis> m_analysis;
+    std::map<QString, std::pair<std::size_t, float>> m_authored;
+    bool m_reanalyse = false; // asked again while one ran
 };
 
 } // namespace kage::studio::ui

@@ -22,6 +22,7 @@
 #include <QApplication>
 #include <QDir>
 #include <QDirIterator>
+#include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
 #include <QLineEdit>
@@ -428,7 +429,9 @@ private Q_SLOTS:
         QVERIFY(writeAll(meshFile, QByteArray::fromStdString(kage::geometry::writeObj(sphere))));
         QVERIFY(document().setProperty("House", "Mesh", "mesh", "SilenceOfNight/meshes/dense.obj"));
         document().setSelection({"House"});
+        m_window->findChild<QDockWidget*>("lodDock")->raise(); // a hidden panel reads no meshes
         auto* lod = m_window->lodPanel();
+        QTRY_VERIFY(lod->isVisible());
         QCOMPARE(lod->shownEntity(), QString("House"));
         QSignalSpy finished(lod, &kage::studio::ui::LodPanel::generationFinished);
         QVERIFY(lod->generate());
@@ -465,6 +468,16 @@ private Q_SLOTS:
                  QString("SilenceOfNight/meshes/dense_lod1.obj"));
         QVERIFY(
             QFileInfo::exists(m_tree.path() + "/packages/SilenceOfNight/meshes/dense_lod3.obj"));
+        // The applied levels are now authored ones, read in the background with their counts.
+        QTRY_VERIFY_WITH_TIMEOUT(
+            lod->table()->item(1, 0)->text().contains("authored") &&
+                lod->table()->item(1, 2)->text() ==
+                    QString::number(lod->generated()[0].mesh.triangleCount()) &&
+                lod->table()->item(3, 2)->text() ==
+                    QString::number(lod->generated()[2].mesh.triangleCount()),
+            60000);
+        QCOMPARE(lod->table()->item(0, 2)->text(), QString::number(sphere.triangleCount()));
+        QVERIFY(!lod->table()->item(3, 3)->text().isEmpty()); // its error against the full mesh
         double d1 = document().valueText("House", "Mesh", "lod1Distance").toDouble();
         double d3 = document().valueText("House", "Mesh", "lod3Distance").toDouble();
         QVERIFY(d1 > 0 && d3 > d1);
