@@ -289,7 +289,7 @@ std::set<std::string> sampledAliases(const ShaderSource& source) {
     static const std::regex kSampler(R"(uniform\s+\w*sampler\w*\s+u(\w+))");
     // Bound by the renderer itself, never by a material's alias.
     static const std::set<std::string> kRenderer{
-        "boxAttenuation", "haloAttenuation", "boxFalloff", "soundWaveform",
+        "boxAttenuation", "haloAttenuation", "boxFalloff", "soundWaveforms",
         "soundGrid",      "soundEntries",    "source",     "glow"};
     std::set<std::string> aliases;
     for (auto it = std::sregex_iterator(source.text.begin(), source.text.end(), kSampler);

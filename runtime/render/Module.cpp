@@ -7,72 +7,114 @@ namespace kage::render {
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Render", [](scene::Registries& r) {
-        auto mesh = r.component("Mesh", "A visible mesh with up to three lower levels of detail switched by camera "
-                                        "distance. Drawn by the renderer (renderer work); LOD levels are generated "
-                                        "in the studio by runtime/geometry's decimation.");
+        auto mesh = r.component(
+            "Mesh", "A visible mesh with up to three lower levels of detail switched by camera "
+                    "distance. Drawn by the renderer (renderer work); LOD levels are generated "
+                    "in the studio by runtime/geometry's decimation.");
         mesh.property("mesh", "asset", "", "The full-detail mesh (OBJ, PLY, OFF, glTF).")
-            .property("material", "asset", "", "Material file; empty uses the mesh's own materials.")
+            .property("material", "asset", "",
+                      "Material file; empty uses the mesh's own materials.")
             .property("castShadows", "bool", "true", "Whether the mesh casts shadows.")
             .property("visible", "bool", "true", "Whether the mesh is drawn.");
         for (int level = 1; level <= 3; ++level) {
             std::string n = std::to_string(level);
-            mesh.property("lod" + n + "Mesh", "asset", "", "Mesh used for LOD level " + n + "; empty: no such level.")
+            mesh.property("lod" + n + "Mesh", "asset", "",
+                          "Mesh used for LOD level " + n + "; empty: no such level.")
                 .property("lod" + n + "Distance", "float", std::to_string(20 * level),
                           "Camera distance in metres from which LOD level " + n + " is drawn.")
                 .range(0, 100000);
         }
         mesh.property("lodHysteresis", "float", "0.1",
-                      "Fraction of a switch distance the camera must move back before the finer level returns.")
+                      "Fraction of a switch distance the camera must move back before the finer "
+                      "level returns.")
             .range(0, 1)
             .done();
-        r.component("Light", "A light source. Lighting arrives with the renderer work; the sound-visualisation "
-                             "halo light uses the box type.")
-            .property("type", "enum", "point", "point, box (an axis-aligned volume) or directional (moonlight).")
+        r.component(
+             "Light",
+             "A light source. Lighting arrives with the renderer work; the sound-visualisation "
+             "halo light uses the box type.")
+            .property("type", "enum", "point",
+                      "point, box (an axis-aligned volume) or directional (moonlight).")
             .values({"point", "box", "directional"})
             .property("colour", "colour", "1 1 1 1", "Light colour.")
-            .property("intensity", "float", "1", "Brightness multiplier.").range(0, 1000)
-            .property("range", "float", "10", "Point light: distance at which the light fades to zero.").range(0, 10000)
-            .property("extents", "vec3", "1 1 1", "Box light: half-size of the lit box in metres.").range(0, 10000)
-            .property("direction", "vec3", "0 -1 0", "Directional light: direction the light travels.")
+            .property("intensity", "float", "1", "Brightness multiplier.")
+            .range(0, 1000)
+            .property("range", "float", "10",
+                      "Point light: distance at which the light fades to zero.")
+            .range(0, 10000)
+            .property("extents", "vec3", "1 1 1", "Box light: half-size of the lit box in metres.")
+            .range(0, 10000)
+            .property("direction", "vec3", "0 -1 0",
+                      "Directional light: direction the light travels.")
             .property("castShadows", "bool", "false", "Whether the light casts shadows.")
             .done();
-        r.component("Camera", "A viewpoint. The game camera and cut-scene cameras; used by the renderer work.")
-            .property("fieldOfView", "float", "60", "Vertical field of view in degrees.").range(1, 179)
-            .property("near", "float", "0.1", "Near clip distance in metres.").range(0.001, 1000)
-            .property("far", "float", "1000", "Far clip distance in metres.").range(0.01, 100000)
+        r.component(
+             "Camera",
+             "A viewpoint. The game camera and cut-scene cameras; used by the renderer work.")
+            .property("fieldOfView", "float", "60", "Vertical field of view in degrees.")
+            .range(1, 179)
+            .property("near", "float", "0.1", "Near clip distance in metres.")
+            .range(0.001, 1000)
+            .property("far", "float", "1000", "Far clip distance in metres.")
+            .range(0.01, 100000)
             .property("active", "bool", "false", "Whether this camera is the one rendering.")
-            .property("follow", "reference", "", "The component the camera follows, e.g. @Player.Transform; empty: fixed.")
+            .property("follow", "reference", "",
+                      "The component the camera follows, e.g. @Player.Transform; empty: fixed.")
             .done();
-        r.component("SoundHalo", "The sound made visible as a halo (thesis 6.3.3.2): drives the entity's box Light, "
-                                 "interpolating its extents and intensity between start and end; off outside them.")
-            .property("start", "float", "0", "Seconds (game clock) when the sound starts.").range(0, 1e9)
-            .property("end", "float", "1", "Seconds (game clock) when the sound has faded.").range(0, 1e9)
-            .property("startExtents", "vec3", "0.5 1 0.5", "Half size of the lit box at the start, in metres.")
-            .property("endExtents", "vec3", "6 2 6", "Half size of the lit box at the end, in metres.")
-            .property("startIntensity", "float", "2", "Brightness at the start.").range(0, 1000)
-            .property("endIntensity", "float", "0", "Brightness at the end.").range(0, 1000)
+        r.component(
+             "SoundHalo",
+             "The sound made visible as a halo (thesis 6.3.3.2): drives the entity's box Light, "
+             "interpolating its extents and intensity between start and end; off outside them.")
+            .property("start", "float", "0", "Seconds (game clock) when the sound starts.")
+            .range(0, 1e9)
+            .property("end", "float", "1", "Seconds (game clock) when the sound has faded.")
+            .range(0, 1e9)
+            .property("startExtents", "vec3", "0.5 1 0.5",
+                      "Half size of the lit box at the start, in metres.")
+            .property("endExtents", "vec3", "6 2 6",
+                      "Half size of the lit box at the end, in metres.")
+            .property("startIntensity", "float", "2", "Brightness at the start.")
+            .range(0, 1000)
+            .property("endIntensity", "float", "0", "Brightness at the end.")
+            .range(0, 1000)
             .done();
-        r.component("SoundWave", "The sound made visible as a travelling wavefront (thesis 6.3.3.1): surfaces at "
-                                 "distance d light up with the waveform f(t - d/speed), summed over every sound.")
-            .property("startTime", "float", "0", "Seconds (game clock) when the sound starts.").range(0, 1e9)
-            .property("speed", "float", "8", "Metres per second the wave travels.").range(0.01, 1000)
-            .property("duration", "float", "0.25", "Seconds the waveform lasts (the ring is speed x duration wide).")
+        r.component(
+             "SoundWave",
+             "The sound made visible as a travelling wavefront (thesis 6.3.3.1): surfaces at "
+             "distance d light up with the waveform f(t - d/speed), summed over every sound.")
+            .property("startTime", "float", "0", "Seconds (game clock) when the sound starts.")
+            .range(0, 1e9)
+            .property("speed", "float", "8", "Metres per second the wave travels.")
+            .range(0.01, 1000)
+            .property("duration", "float", "0.25",
+                      "Seconds the waveform lasts (the ring is speed x duration wide).")
             .range(0.001, 60)
-            .property("range", "float", "10", "Metres at which the sound has faded to nothing.").range(0, 1000)
-            .property("intensity", "float", "1", "Brightness multiplier.").range(0, 1000)
+            .property("range", "float", "10", "Metres at which the sound has faded to nothing.")
+            .range(0, 1000)
+            .property("intensity", "float", "1", "Brightness multiplier.")
+            .range(0, 1000)
+            .property("waveform", "asset", "",
+                      "Image whose first row is this sound's waveform f over its duration; empty: "
+                      "Base/textures/waveform.png.")
             .done();
-        r.component("Water", "A lake or river surface at the entity's position: reflects the sky, shows its bed.")
+        r.component(
+             "Water",
+             "A lake or river surface at the entity's position: reflects the sky, shows its bed.")
             .property("size", "vec2", "10 10", "Width (x) and depth (z) of the surface in metres.")
-            .property("material", "asset", "", "Water material; empty: Base/materials/Water.kmaterial.")
+            .property("material", "asset", "",
+                      "Water material; empty: Base/materials/Water.kmaterial.")
             .done();
         r.component("Skydome", "The sky drawn behind the level from a cube map (one per scene).")
             .property("material", "asset", "", "Sky material; empty: Base/materials/Sky.kmaterial.")
             .done();
-        r.component("ParticleSystem", "A particle effect at the entity: waterfall, mist, clouds, torch, blood, "
-                                      "wood chips. Its particles outlive the entity.")
+        r.component("ParticleSystem",
+                    "A particle effect at the entity: waterfall, mist, clouds, torch, blood, "
+                    "wood chips. Its particles outlive the entity.")
             .property("preset", "enum", "torch", "Which effect.")
-            .values({"waterfall", "waterfallMist", "clouds", "lakeMist", "torch", "blood", "woodChips", "sawdust"})
-            .property("rate", "float", "-1", "Particles per second; negative: the preset's.").range(-1, 100000)
+            .values({"waterfall", "waterfallMist", "clouds", "lakeMist", "torch", "blood",
+                     "woodChips", "sawdust"})
+            .property("rate", "float", "-1", "Particles per second; negative: the preset's.")
+            .range(-1, 100000)
             .done();
     });
 }

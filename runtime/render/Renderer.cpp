@@ -148,6 +148,7 @@ Renderer::~Renderer() {
         m_textures->clear();
         glDeleteTextures(1, &m_gridTexture);
         glDeleteTextures(1, &m_entriesTexture);
+        if (m_waveformTexture) glDeleteTextures(1, &m_waveformTexture);
         m_glowTargets.reset();
         glDeleteBuffers(1, &m_quadBuffer);
         if (m_particleVao) {
@@ -623,6 +624,7 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
             s.duration = float(propertyOr<double>(*w, "duration", 0.25));
             s.range = float(propertyOr<double>(*w, "range", 10));
             s.intensity = float(propertyOr<double>(*w, "intensity", 1));
+            s.waveform = propertyOr<core::AssetPath>(*w, "waveform", {}).path;
             m_sources.push_back(s);
         }
     }
@@ -803,6 +805,58 @@ void Renderer::bindMaterial(Program& p, const Material& material, double time,
     }
 }
 
+void Renderer::updateWaveforms(const std::vector<SoundWaveSource>& active,
+                               core::Diagnostics& diagnostics) {
+    // One layer per distinct waveform of the active sources (the default first), all resampled
+    // to the widest; rebuilt only when that set changes.
+    std::vector<std::string> paths{m_waveformPath};
+    for (const SoundWaveSource& s : active)
+        if (!s.waveform.empty() && std::find(paths.begin(), paths.end(), s.waveform) == paths.end())
+            paths.push_back(s.waveform);
+    std::string key;
+    for (const std::string& p : paths)
+        key += p + "\n";
+    if (key == m_waveformKey && m_waveformTexture) return;
+    m_waveformKey = key;
+    m_waveformLayers.clear();
+    std::vector<std::vector<float>> rows;
+    std::size_t width = 1;
+    for (const std::string& path : paths) {
+        std::vector<float> row;
+        std::string error;
+        if (auto file = m_files.tryResolve(path, &error)) {
+            if (auto image = loadImage(*file, diagnostics, path))
+                for (int x = 0; x < image->width; ++x)
+                    row.push_back(float(image->at(x, 0)[0]) / 255.0f);
+        } else {
+            diagnostics.error({path}, "unknown waveform `" + path + "`: " + error);
+        }
+        if (row.empty()) continue; // its sources use the default (layer 0)
+        m_waveformLayers[path] = int(rows.size());
+        width = std::max(width, row.size());
+        rows.push_back(std::move(row));
+    }
+    if (rows.empty()) rows.push_back({0.0f});
+    std::vector<float> texels;
+    for (const std::vector<float>& row : rows)
+        for (std::size_t x = 0; x < width; ++x) {
+            // Linear resampling onto the common width, texel centres to texel centres.
+            float at = width == 1 ? 0.0f : float(x) * float(row.size() - 1) / float(width - 1);
+            std::size_t i = std::min(row.size() - 1, std::size_t(at));
+            std::size_t j = std::min(row.size() - 1, i + 1);
+            texels.push_back(row[i] + (row[j] - row[i]) * (at - float(i)));
+        }
+    if (!m_waveformTexture) glGenTextures(1, &m_waveformTexture);
+    glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
+    glBindTexture(GL_TEXTURE_1D_ARRAY, m_waveformTexture);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_1D_ARRAY, 0, GL_R32F, GLsizei(width), GLsizei(rows.size()), 0, GL_RED,
+                 GL_FLOAT, texels.data());
+    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+}
+
 void Renderer::render(const Camera& camera, double time, core::Diagnostics& diagnostics) {
     FrameStatistics stats;
     stats.meshesPerLod = m_statistics.meshesPerLod;
@@ -905,11 +959,13 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
                                      {"KAGE_DIRECTIONAL_LIGHTS", std::to_string(lightBudget.z)}};
     stats.lights = realLights;
     std::vector<glm::vec4> soundSource, soundShape;
+    if (sound) updateWaveforms(active, diagnostics);
     for (const SoundWaveSource& s : active) {
         soundSource.emplace_back(s.position, s.front(time));
         float width = std::max(1e-4f, s.speed * s.duration);
-        soundShape.emplace_back(1.0f / width, s.range, 1.0f / std::max(1e-4f, s.range),
-                                s.intensity);
+        auto layer = m_waveformLayers.find(s.waveform.empty() ? m_waveformPath : s.waveform);
+        float row = layer == m_waveformLayers.end() ? 0.0f : float(layer->second);
+        soundShape.emplace_back(1.0f / width, std::max(1e-4f, s.range), row, s.intensity);
     }
 
     if (sound && m_soundMode == SoundWaveMode::Culled) uploadSoundWaves(soundSource, soundShape);
@@ -920,9 +976,8 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
     m_textures->get("Base/textures/halo.png", diagnostics)->bind(kUnitHalo);
     m_textures->get("Base/textures/box_falloff.png", diagnostics)->bind(kUnitFalloff);
     if (sound) {
-        if (Texture* waveform =
-                m_textures->get(m_waveformPath, diagnostics, Texture::Kind::Texture1D))
-            waveform->bind(kUnitWaveform);
+        glActiveTexture(GL_TEXTURE0 + kUnitWaveform);
+        glBindTexture(GL_TEXTURE_1D_ARRAY, m_waveformTexture);
         glActiveTexture(GL_TEXTURE0 + kUnitGrid);
         glBindTexture(GL_TEXTURE_2D, m_gridTexture);
         glActiveTexture(GL_TEXTURE0 + kUnitEntries);
@@ -982,7 +1037,7 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
                     glUniform4fv(s.uniform("uSoundShape[0]"), GLsizei(soundShape.size()),
                                  glm::value_ptr(soundShape[0]));
                     glUniform3fv(s.uniform("uSoundColour"), 1, glm::value_ptr(m_soundColour));
-                    glUniform1i(s.uniform("uSoundWaveform"), kUnitWaveform);
+                    glUniform1i(s.uniform("uSoundWaveforms"), kUnitWaveform);
                     glUniform1i(s.uniform("uSoundGrid"), kUnitGrid);
                     glUniform1i(s.uniform("uSoundEntries"), kUnitEntries);
                     glUniform4f(

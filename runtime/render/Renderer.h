@@ -186,6 +186,8 @@ public:
     void render(const Camera& camera, double time, core::Diagnostics& diagnostics);
 
     void setSoundWaveMode(SoundWaveMode mode) { m_soundMode = mode; }
+    /** The waveform of sources that name none (an image whose first row is f over the sound's
+     * duration). */
     void setSoundWaveform(const std::string& packagePath) { m_waveformPath = packagePath; }
     /** Smallest side of the wavefront culling grid's cells in metres (smaller: tighter lists, more
      * CPU work per frame). */
@@ -258,6 +260,11 @@ private:
     SoundWaveGrid m_soundGrid;
     float m_soundCellSize = 0.5f;
     std::string m_waveformPath = "Base/textures/waveform.png";
+    void updateWaveforms(const std::vector<SoundWaveSource>& active,
+                         core::Diagnostics& diagnostics);
+    unsigned m_waveformTexture = 0; // GL_TEXTURE_1D_ARRAY: one waveform per layer
+    std::string m_waveformKey;      // the paths it holds, in layer order
+    std::map<std::string, int> m_waveformLayers;
     glm::vec3 m_soundColour{0.45f, 0.75f, 1.0f};
     glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
     glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};

@@ -3,6 +3,7 @@
 #include <glm/vec3.hpp>
 
 #include <cstdint>
+#include <string>
 #include <vector>
 
 namespace kage::render {
@@ -10,11 +11,13 @@ namespace kage::render {
 /** One sound made visible as a travelling wavefront (the thesis's per-fragment approach). */
 struct SoundWaveSource {
     glm::vec3 position{0, 0, 0};
-    double startTime = 0;  // seconds, on the clock the renderer is given
-    float speed = 8;       // metres per second the wave travels
+    double startTime = 0;   // seconds, on the clock the renderer is given
+    float speed = 8;        // metres per second the wave travels
     float duration = 0.25f; // seconds the waveform lasts: the ring is speed * duration wide
-    float range = 10;      // metres at which it has faded to nothing
+    float range = 10;       // metres at which it has faded to nothing
     float intensity = 1;
+    std::string
+        waveform; // package path of its waveform image (first row); empty: the renderer's default
 
     /** Radius of the wavefront at `time` (negative before the sound starts). */
     float front(double time) const { return float(time - startTime) * speed; }
@@ -46,8 +49,8 @@ struct SoundWaveGrid {
      * the scene's bounds [sceneMin, sceneMax]. Cells are at least `cellSize` wide; the grid is
      * kept within `maxCells` per side.
      */
-    void build(const std::vector<SoundWaveSource>& sources, double time, glm::vec3 sceneMin, glm::vec3 sceneMax,
-               float cellSize = 0.5f, int maxCells = 256);
+    void build(const std::vector<SoundWaveSource>& sources, double time, glm::vec3 sceneMin,
+               glm::vec3 sceneMax, float cellSize = 0.5f, int maxCells = 256);
 };
 
 } // namespace kage::render

@@ -28,7 +28,8 @@ TEST(SoundWaveGrid, EverySourceThatReachesAPointIsInItsCell) {
         grid.build(sources, time, lo, hi);
         ASSERT_GT(grid.width, 0);
         std::size_t totalActive = 0;
-        for (const auto& s : sources) totalActive += s.active(time);
+        for (const auto& s : sources)
+            totalActive += s.active(time);
         // Culling must actually cull: far fewer entries than active sources in every cell.
         if (time > 0.5) {
             EXPECT_LT(grid.entries.size(), totalActive * grid.cells.size() / 4);
@@ -39,13 +40,16 @@ TEST(SoundWaveGrid, EverySourceThatReachesAPointIsInItsCell) {
             int cz = int(std::floor((p.z - grid.origin.z) / grid.cellSize));
             std::vector<int> listed;
             if (cx >= 0 && cz >= 0 && cx < grid.width && cz < grid.height) {
-                std::uint32_t packed = grid.cells[std::size_t(cz) * std::size_t(grid.width) + std::size_t(cx)];
-                for (std::uint32_t e = packed >> 8; e < (packed >> 8) + (packed & 255); ++e) listed.push_back(int(grid.entries[e]));
+                std::uint32_t packed =
+                    grid.cells[std::size_t(cz) * std::size_t(grid.width) + std::size_t(cx)];
+                for (std::uint32_t e = packed >> 8; e < (packed >> 8) + (packed & 255); ++e)
+                    listed.push_back(int(grid.entries[e]));
             }
             for (std::size_t s = 0; s < sources.size(); ++s) {
                 if (sources[s].active(time) && wave(sources[s], p, time) > 0) {
                     ASSERT_NE(std::find(listed.begin(), listed.end(), int(s)), listed.end())
-                        << "source " << s << " reaches (" << p.x << ", " << p.z << ") at t=" << time;
+                        << "source " << s << " reaches (" << p.x << ", " << p.z
+                        << ") at t=" << time;
                 }
             }
         }
@@ -64,7 +68,8 @@ class SoundWaveImage : public ::testing::Test {
 protected:
     static constexpr int kWidth = 192, kHeight = 108;
     void SetUp() override {
-        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok()) << test::sharedContext(kWidth, kHeight).error();
+        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok())
+            << test::sharedContext(kWidth, kHeight).error();
         m_renderer = std::make_unique<Renderer>(m_files);
         core::Diagnostics d;
         ASSERT_TRUE(m_renderer->initialize(d)) << d.toString();
@@ -75,12 +80,14 @@ protected:
     Image draw(SoundWaveMode mode, double time) {
         m_renderer->setSoundWaveMode(mode);
         m_renderer->beginFrame();
-        m_renderer->submit(DrawItem{m_floor, "Base/materials/Stone.kmaterial", glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
+        m_renderer->submit(DrawItem{m_floor, "Base/materials/Stone.kmaterial",
+                                    glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
         Light moon;
         moon.type = LightType::Directional;
         moon.colour = {0.1f, 0.1f, 0.15f};
         m_renderer->submit(moon);
-        for (const auto& s : m_sources) m_renderer->submit(s);
+        for (const auto& s : m_sources)
+            m_renderer->submit(s);
         core::Diagnostics d;
         m_renderer->render(Camera::lookAt({0, 30, 0.01f}, {0, 0, 0}), time, d);
         EXPECT_FALSE(d.hasErrors()) << d.toString();
@@ -110,8 +117,33 @@ TEST_F(SoundWaveImage, RingsAreVisibleOnlyWhileSoundsPlay) {
     Image after = draw(SoundWaveMode::Culled, 10.0);
     EXPECT_EQ(m_renderer->statistics().soundSources, 0);
     int brighter = 0;
-    for (std::size_t i = 0; i < during.pixels.size(); i += 4) brighter += during.pixels[i + 2] > after.pixels[i + 2] + 20;
+    for (std::size_t i = 0; i < during.pixels.size(); i += 4)
+        brighter += during.pixels[i + 2] > after.pixels[i + 2] + 20;
     EXPECT_GT(brighter, kWidth * kHeight / 20);
+}
+
+} // namespace
+
+namespace {
+
+// Each source may have its own waveform (a layer of a 1D texture array): a silent (black)
+// waveform draws no ring, and mixed waveforms still give the plain loop's picture.
+TEST_F(SoundWaveImage, EachSourceUsesItsOwnWaveform) {
+    Image quiet = draw(SoundWaveMode::Culled, 10.0); // no sound active
+    Image rings = draw(SoundWaveMode::Culled, 1.0);
+    for (auto& s : m_sources)
+        s.waveform = "Base/textures/black.png";
+    Image silent = draw(SoundWaveMode::Culled, 1.0);
+    EXPECT_GT(m_renderer->statistics().soundSources, 10);
+    EXPECT_LE(compareImages(silent, quiet, 1).maxChannelDifference, 1)
+        << "black waveforms light nothing";
+    for (std::size_t i = 0; i < m_sources.size(); i += 2)
+        m_sources[i].waveform.clear(); // half the default again
+    Image half = draw(SoundWaveMode::Culled, 1.0);
+    Image reference = draw(SoundWaveMode::Reference, 1.0);
+    EXPECT_LE(compareImages(half, reference, 1).maxChannelDifference, 1);
+    EXPECT_GT(compareImages(half, silent, 10).fractionOverThreshold, 0.01);
+    EXPECT_GT(compareImages(rings, half, 10).fractionOverThreshold, 0.01);
 }
 
 } // namespace

@@ -11,8 +11,8 @@
 const int kMaxSoundSources = 128;
 uniform int uSoundCount;
 uniform vec4 uSoundSource[kMaxSoundSources]; // xyz position, w: front radius c * t
-uniform vec4 uSoundShape[kMaxSoundSources];  // x: 1 / ring width, y: audible range, z: 1 / range, w: intensity
-uniform sampler1D uSoundWaveform;
+uniform vec4 uSoundShape[kMaxSoundSources];  // x: 1 / ring width, y: audible range, z: waveform layer, w: intensity
+uniform sampler1DArray uSoundWaveforms; // one waveform per layer
 uniform vec3 uSoundColour;
 uniform sampler2D uSoundGrid;    // per cell: u, v of its first entry, entry count (0 outside the grid)
 uniform sampler2D uSoundEntries; // per entry two texels side by side: the source's uSoundSource and uSoundShape values
@@ -23,7 +23,7 @@ float soundWave(vec3 p, vec4 s, vec4 k) {
     float d = distance(p, s.xyz);
     float u = (s.w - d) * k.x;
     float inside = step(0.0, u) * step(u, 1.0) * step(d, k.y);
-    return inside * textureLod(uSoundWaveform, u, 0.0).r * (1.0 - d * k.z) * k.w;
+    return inside * textureLod(uSoundWaveforms, vec2(u, k.z), 0.0).r * (1.0 - d / k.y) * k.w;
 }
 
 float soundIntensity(vec3 p) {
