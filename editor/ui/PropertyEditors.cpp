@@ -74,13 +74,27 @@ public:
     BoolEditor(QWidget* parent) : RowEditor(parent), m_box(new QCheckBox(this)) {
         m_layout->addWidget(m_box);
         m_layout->addStretch();
-        connect(m_box, &QCheckBox::toggled, this,
-                [this](bool on) { Q_EMIT edited(on ? "true" : "false", false); });
+        connect(m_box, &QCheckBox::stateChanged, this, [this](int state) {
+            if (state == Qt::PartiallyChecked) return;
+            if (m_box->isTristate()) { // a click on "mixed" sets every selected entity
+                QSignalBlocker block(m_box);
+                m_box->setTristate(false);
+            }
+            Q_EMIT edited(state == Qt::Checked ? "true" : "false", false);
+        });
     }
     void setValueText(const QString& text) override {
         clearMixed();
         QSignalBlocker block(m_box);
+        m_box->setTristate(false);
         m_box->setChecked(text == "true");
+    }
+    /** Mixed: the box is partially checked. */
+    void setMixedValues(const QStringList& values) override {
+        PropertyEditor::setMixedValues(values);
+        QSignalBlocker block(m_box);
+        m_box->setTristate(true);
+        m_box->setCheckState(Qt::PartiallyChecked);
     }
 
 private:

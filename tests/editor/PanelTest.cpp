@@ -20,6 +20,7 @@
 
 #include <QAction>
 #include <QApplication>
+#include <QCheckBox>
 #include <QDir>
 #include <QDirIterator>
 #include <QDockWidget>
@@ -272,6 +273,19 @@ private Q_SLOTS:
         QVERIFY(inspector->editor("Health", "maxHealth")->isMixed());
         QCOMPARE(inspector->originText("Health", "maxHealth"), QString("<i>mixed</i>"));
         QVERIFY(!inspector->editor("Transform", "scale")->isMixed()); // both 1 1 1
+        // A mixed flag is a partially checked box; a click sets it on both, one step.
+        QVERIFY(document().setProperty("Guard1", "Mesh", "castShadows", "false"));
+        auto* shadows = inspector->editor("Mesh", "castShadows")->findChild<QCheckBox*>();
+        QVERIFY(shadows);
+        QCOMPARE(shadows->checkState(), Qt::PartiallyChecked);
+        int before = document().undoStack().index();
+        QTest::mouseClick(shadows, Qt::LeftButton, {}, QPoint(8, shadows->height() / 2));
+        QCOMPARE(document().undoStack().index(), before + 1);
+        QCOMPARE(document().valueText("Guard1", "Mesh", "castShadows"),
+                 document().valueText("Guard2", "Mesh", "castShadows"));
+        QVERIFY(shadows->checkState() != Qt::PartiallyChecked);
+        document().undoStack().undo();
+        document().undoStack().undo();
         // With the House too, only the shared components are shown.
         document().setSelection({"Guard1", "Guard2", "House"});
         QVERIFY(!inspector->editor("Health", "maxHealth"));
