@@ -31,6 +31,7 @@
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
 #include <QSettings>
@@ -40,6 +41,8 @@
 #include <QTimer>
 #include <QTreeWidget>
 #include <QtTest>
+
+#include <csignal>
 
 using kage::studio::ui::MainWindow;
 
@@ -552,6 +555,33 @@ private Q_SLOTS:
         QCOMPARE(readAll(m_sceneFile), m_original);
     }
 
+    void aProcessKilledWithSigkillLeavesARecoveryFile() {
+        QString recovery = kage::studio::model::Autosave::recoveryFileFor(m_sceneFile);
+        QFile::remove(recovery);
+        QProcess child;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert("KAGE_AUTOSAVE_INTERVAL_MS", "100");
+        environment.insert("KAGE_STUDIO_RECOVERY", "ignore");
+        child.setProcessEnvironment(environment);
+        child.start(QCoreApplication::applicationFilePath(), {"--crash-session", m_project});
+        QVERIFY(child.waitForFinished(60000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QVERIFY(QFileInfo::exists(recovery));
+        QCOMPARE(readAll(m_sceneFile), m_original); // the document itself untouched
+        qputenv("KAGE_STUDIO_RECOVERY", "accept");
+        MainWindow next;
+        QString error;
+        bool opened = next.openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY2(opened, qPrintable(error));
+        QCOMPARE(next.document().valueText("Guard2", "Transform", "position"), QString("3 0 -4"));
+        QVERIFY(next.document().isModified());
+        next.document().undoStack().undo();
+        QVERIFY(next.save()); // saved: the recovery file goes
+        QVERIFY(!QFileInfo::exists(recovery));
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
     void editedTemplatesAreRecoveredToo() {
         QString templateFile =
             m_tree.path() + "/packages/SilenceOfNight/templates/Samurai.ktemplate";
@@ -623,11 +653,35 @@ private:
     }
 };
 
+/**
+ * The session that crashes (run as a child process by the test): opens PROJECT, edits, waits
+ * for the autosave timer to write the recovery file, then kills itself with SIGKILL — no
+ * destructor, no close event, nothing flushed.
+ */
+int crashSession(const QString& project) {
+    QCoreApplication::setOrganizationName("KageStudioPanelTest");
+    MainWindow window;
+    QString error;
+    if (!window.openProject(project, &error)) return 3;
+    window.show();
+    if (!window.document().setProperty("Guard2", "Transform", "position", "3 0 -4")) return 4;
+    QElapsedTimer clock;
+    clock.start();
+    while (!QFileInfo::exists(window.autosave().recoveryFile())) {
+        if (clock.elapsed() > 30000) return 5;
+        QCoreApplication::processEvents(QEventLoop::AllEvents, 20);
+    }
+    std::raise(SIGKILL);
+    return 6;
+}
+
 int main(int argc, char** argv) {
 #if KAGE_STUDIO_HAS_VIEWPORT
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
 #endif
     QApplication app(argc, argv);
+    if (argc == 3 && QByteArray(argv[1]) == "--crash-session")
+        return crashSession(QString::fromLocal8Bit(argv[2]));
     PanelTest test;
     return QTest::qExec(&test, argc, argv);
 }
