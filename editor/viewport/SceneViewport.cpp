@@ -33,12 +33,14 @@
 #include <vtkCamera.h>
 #include <vtkCellArray.h>
 #include <vtkCellData.h>
-#include <vtkCellPicker.h>
+#include <vtkCellLocator.h>
 #include <vtkConeSource.h>
 #include <vtkCubeSource.h>
+#include <vtkDoubleArray.h>
 #include <vtkFloatArray.h>
 #include <vtkGenericOpenGLRenderWindow.h>
 #include <vtkGlyph3D.h>
+#include <vtkGlyph3DMapper.h>
 #include <vtkInteractorStyleTrackballCamera.h>
 #include <vtkMatrix4x4.h>
 #include <vtkNew.h>
@@ -68,6 +70,7 @@
 #include <functional>
 #include <map>
 #include <set>
+#include <utility>
 
 namespace kage::studio::viewport {
 
@@ -170,14 +173,6 @@ vtkSmartPointer<vtkPolyData> toPolyData(const geometry::Mesh& mesh) {
         data->GetPointData()->SetNormals(normals);
     }
     return data;
-}
-
-vtkSmartPointer<vtkMatrix4x4> toVtk(const glm::mat4& m) {
-    auto matrix = vtkSmartPointer<vtkMatrix4x4>::New();
-    for (int r = 0; r < 4; ++r)
-        for (int c = 0; c < 4; ++c)
-            matrix->SetElement(r, c, m[c][r]); // glm is column-major
-    return matrix;
 }
 
 glm::mat4 poseMatrix(const model::Pose& p) {
@@ -292,20 +287,29 @@ double segmentDistance(QPointF p, QPointF a, QPointF b) {
 struct SceneViewport::Impl {
     Impl(SceneViewport& self, model::Document& document) : self(self), document(document) {}
 
-    /** One shared mapper (and vtkPolyData) per mesh file; null when the file could not be read. */
+    /**
+     * One mesh file: its vtkPolyData, drawn once per entity using it by ONE instanced actor
+     * (vtkGlyph3DMapper: a position, quaternion, scale and colour per entity), and a cell
+     * locator for exact picking in the mesh's own coordinates. No data when the file could not be
+     * read.
+     */
     struct LoadedMesh {
-        vtkSmartPointer<vtkPolyDataMapper> mapper;
+        vtkSmartPointer<vtkPolyData> data;
+        vtkSmartPointer<vtkActor> actor;
+        vtkSmartPointer<vtkCellLocator> locator; // built at the first pick
+        std::array<double, 6> bounds{};
         int colour = 0;
     };
     /** What the view knows of one placed entity (one with a Transform). */
     struct Entry {
         Kind kind = Kind::Marker;
         model::Pose pose;
-        vtkSmartPointer<vtkActor> actor; // meshes only; the rest is batched
-        const double* colour = nullptr;
+        LoadedMesh* mesh = nullptr; // drawn by the mesh's instanced actor; the rest is batched too
+        std::array<double, 3> lodFrom{-1, -1,
+                                      -1}; // switch distances of levels 1..3 (-1: no such level)
         bool visible = true;
         bool selected = false;
-        int lod = -1;
+        bool hasMesh = false; // a Mesh component (LOD levels), drawn or not
         // a guard (Agent): its perception, in the ground plane
         bool guard = false;
         float sightRadius = 0, halfAngle = 0, hearing = 0;
@@ -325,13 +329,12 @@ struct SceneViewport::Impl {
     QVTKOpenGLNativeWidget* widget = nullptr;
     vtkSmartPointer<vtkGenericOpenGLRenderWindow> window;
     vtkSmartPointer<vtkRenderer> renderer, gizmoRenderer;
-    vtkSmartPointer<vtkCellPicker> picker; // ray casts on the geometry (no depth buffer read-back)
     vtkSmartPointer<vtkActor> grid;
     std::map<std::string, LoadedMesh> meshes; // by resolved file
     std::map<QString, Entry> entries;         // by entity name
-    std::map<vtkProp*, QString> names;        // mesh actors
     bool rendered = false;
-    bool batchesDirty = true;
+    bool batchesDirty = true, meshesDirty = true;
+    bool openedRebuilt = false;
     bool renderPending = false;
 
     // batches: icons (one glyph actor per kind), triggers, routes, perception overlays
@@ -426,7 +429,7 @@ struct SceneViewport::Impl {
         return parsed ? float(*parsed) : fallback;
     }
 
-    const LoadedMesh* mesh(const std::string& assetPath) {
+    LoadedMesh* mesh(const std::string& assetPath) {
         std::string error;
         auto file = document.files().tryResolve(assetPath, &error);
         if (!file) {
@@ -438,20 +441,34 @@ struct SceneViewport::Impl {
             core::Diagnostics diagnostics;
             LoadedMesh loaded;
             if (auto imported = geometry::importMesh(*file, diagnostics, assetPath)) {
-                loaded.mapper = vtkSmartPointer<vtkPolyDataMapper>::New();
-                loaded.mapper->SetInputData(toPolyData(*imported));
+                loaded.data = toPolyData(*imported);
+                loaded.data->GetBounds(loaded.bounds.data());
                 loaded.colour = int(meshes.size() % std::size(kPalette));
+                vtkNew<vtkGlyph3DMapper> mapper;
+                mapper->SetSourceData(loaded.data);
+                mapper->SetOrientationArray("orientation");
+                mapper->SetOrientationModeToQuaternion();
+                mapper->SetScaleArray("scale");
+                mapper->SetScaleModeToScaleByVectorComponents();
+                mapper->SetScaling(true);
+                mapper->SetColorModeToDirectScalars();
+                mapper->SetScalarModeToUsePointData();
+                mapper->ScalarVisibilityOn();
+                loaded.actor = vtkSmartPointer<vtkActor>::New();
+                loaded.actor->SetMapper(mapper);
+                loaded.actor->PickableOff(); // picked by our own ray cast (pickMesh)
+                renderer->AddActor(loaded.actor);
             } else {
                 core::log(core::LogLevel::Warning, "studio", diagnostics.toString());
             }
             it = meshes.emplace(*file, loaded).first;
         }
-        return it->second.mapper ? &it->second : nullptr;
+        return it->second.data ? &it->second : nullptr;
     }
 
     /** Creates, updates or removes what the view shows of one entity, from the document. */
-    void update(const QString& name) {
-        const scene::SceneEntity* e = document.entity(name);
+    void update(const QString& name, const scene::SceneEntity* known = nullptr) {
+        const scene::SceneEntity* e = known ? known : document.entity(name);
         auto existing = entries.find(name);
         auto components = e ? componentsOf(*e) : decltype(componentsOf(*e)){};
         auto find = [&](const char* type) -> std::string {
@@ -474,24 +491,23 @@ struct SceneViewport::Impl {
             value<glm::vec3>(*e, transform, "scale", glm::vec3(1), core::PropertyKind::Vec3);
         entry.selected = document.selection().contains(name);
 
-        const LoadedMesh* loaded = nullptr;
+        LoadedMesh* loaded = nullptr;
         entry.visible = true;
+        entry.lodFrom = {-1, -1, -1};
+        entry.hasMesh = false;
         std::string meshComponent = find("Mesh");
         if (!meshComponent.empty()) {
+            entry.hasMesh = true;
             std::string asset = text(*e, meshComponent, "mesh");
             if (!asset.empty()) loaded = mesh(asset);
             entry.visible = text(*e, meshComponent, "visible") != "false";
-            int level = 0;
             for (int n = 1; n <= 3; ++n) {
                 std::string levelMesh =
                     text(*e, meshComponent, ("lod" + std::to_string(n) + "Mesh").c_str());
                 auto from = core::parseDouble(
                     text(*e, meshComponent, ("lod" + std::to_string(n) + "Distance").c_str()));
-                if (!levelMesh.empty() && from && lodDistance && *lodDistance >= *from) level = n;
+                if (!levelMesh.empty() && from) entry.lodFrom[std::size_t(n - 1)] = *from;
             }
-            entry.lod = level;
-        } else {
-            entry.lod = -1;
         }
         if (loaded)
             entry.kind = Kind::Mesh;
@@ -506,22 +522,8 @@ struct SceneViewport::Impl {
         else
             entry.kind = Kind::Marker;
 
-        if (entry.kind == Kind::Mesh) {
-            if (!entry.actor) {
-                entry.actor = vtkSmartPointer<vtkActor>::New();
-                renderer->AddActor(entry.actor);
-                names[entry.actor] = name;
-            }
-            entry.actor->SetMapper(loaded->mapper);
-            entry.colour = kPalette[loaded->colour];
-            entry.actor->SetVisibility(entry.visible);
-            entry.actor->SetUserMatrix(toVtk(poseMatrix(entry.pose)));
-            paint(entry);
-        } else if (entry.actor) {
-            renderer->RemoveActor(entry.actor);
-            names.erase(entry.actor.Get());
-            entry.actor = nullptr;
-        }
+        if (entry.mesh || loaded) meshesDirty = true;
+        entry.mesh = entry.kind == Kind::Mesh ? loaded : nullptr;
 
         std::string agent = find("Agent");
         entry.guard = !agent.empty();
@@ -529,7 +531,18 @@ struct SceneViewport::Impl {
             entry.sightRadius = number(*e, agent, "sightRadius", 0);
             entry.halfAngle = number(*e, agent, "peripheralHalfAngle", 0);
             entry.hearing = model::hearingRadius(number(*e, agent, "hearingThreshold", 1));
-            entry.routes = model::routesOfGuard(document, name);
+            // What model::routesOfGuard finds, resolved when drawing: its own PatrolRoute, and the
+            // entities its Agent's values name (`Route1`, `@Route1`, `@Route1.Route`).
+            entry.routes.clear();
+            if (!find("PatrolRoute").empty()) entry.routes << name;
+            if (const scene::ComponentType* type =
+                    document.registries().componentTypes.find("Agent"))
+                for (const scene::PropertyDesc& property : type->properties) {
+                    QString value = qs(text(*e, agent, property.name.c_str())).trimmed();
+                    if (value.startsWith('@')) value = value.mid(1).section('.', 0, 0);
+                    if (!value.isEmpty() && value != name && !entry.routes.contains(value))
+                        entry.routes << value;
+                }
         }
         std::string trigger = find("TriggerVolume");
         entry.trigger = !trigger.empty();
@@ -549,36 +562,145 @@ struct SceneViewport::Impl {
     }
 
     void remove(std::map<QString, Entry>::iterator it) {
-        if (it->second.actor) {
-            renderer->RemoveActor(it->second.actor);
-            names.erase(it->second.actor.Get());
-        }
+        if (it->second.mesh) meshesDirty = true;
         entries.erase(it);
         batchesDirty = true;
     }
 
     void rebuild() {
-        for (auto& [name, entry] : entries)
-            if (entry.actor) renderer->RemoveActor(entry.actor);
         entries.clear();
-        names.clear();
-        for (const std::string& name : document.scene().entityNames())
-            update(qs(name));
+        meshesDirty = true;
+        for (const auto* list : {&document.scene().primary, &document.scene().entities})
+            for (const scene::SceneEntity& e : *list)
+                update(qs(e.name), &e);
         batchesDirty = true;
     }
 
-    void paint(Entry& entry) {
-        if (!entry.actor) return;
-        vtkProperty* p = entry.actor->GetProperty();
-        const double* colour = entry.colour;
-        if (lodDistance && entry.lod >= 0)
-            colour = kLodColours[std::clamp(entry.lod, 0, 3)];
-        else if (entry.selected)
-            colour = kHighlight;
-        p->SetColor(const_cast<double*>(colour));
-        p->SetAmbient(entry.selected ? 0.35 : 0.1);
-        p->SetEdgeVisibility(entry.selected);
-        p->SetEdgeColor(1.0, 0.85, 0.5);
+    /** The LOD level the preview colours an entity by: the highest level whose distance is reached.
+     */
+    int lodLevel(const Entry& entry) const {
+        if (!entry.hasMesh) return -1;
+        int level = 0;
+        for (int n = 0; n < 3; ++n)
+            if (entry.lodFrom[std::size_t(n)] >= 0 && lodDistance &&
+                *lodDistance >= entry.lodFrom[std::size_t(n)])
+                level = n + 1;
+        return level;
+    }
+
+    /** Mesh instances: per mesh file a position, quaternion (w x y z), scale and colour per entity.
+     */
+    void syncMeshes() {
+        if (!meshesDirty) return;
+        meshesDirty = false;
+        struct Instances {
+            vtkSmartPointer<vtkPoints> points = vtkSmartPointer<vtkPoints>::New();
+            vtkSmartPointer<vtkDoubleArray> orientation = vtkSmartPointer<vtkDoubleArray>::New();
+            vtkSmartPointer<vtkDoubleArray> scale = vtkSmartPointer<vtkDoubleArray>::New();
+            vtkSmartPointer<vtkUnsignedCharArray> colours =
+                vtkSmartPointer<vtkUnsignedCharArray>::New();
+            Instances() {
+                orientation->SetNumberOfComponents(4);
+                orientation->SetName("orientation");
+                scale->SetNumberOfComponents(3);
+                scale->SetName("scale");
+                colours->SetNumberOfComponents(3);
+                colours->SetName("colours");
+            }
+        };
+        std::map<LoadedMesh*, Instances> groups;
+        for (auto& [file, loaded] : meshes)
+            if (loaded.data) groups[&loaded];
+        for (const auto& [name, entry] : entries) {
+            if (!entry.mesh || !entry.visible) continue;
+            Instances& group = groups[entry.mesh];
+            group.points->InsertNextPoint(entry.pose.position.x, entry.pose.position.y,
+                                          entry.pose.position.z);
+            glm::quat q = glm::normalize(entry.pose.rotation);
+            group.orientation->InsertNextTuple4(q.w, q.x, q.y, q.z);
+            group.scale->InsertNextTuple3(entry.pose.scale.x, entry.pose.scale.y,
+                                          entry.pose.scale.z);
+            const double* colour = kPalette[entry.mesh->colour];
+            if (lodDistance)
+                colour = kLodColours[std::clamp(lodLevel(entry), 0, 3)];
+            else if (entry.selected)
+                colour = kHighlight;
+            unsigned char rgb[3] = {(unsigned char)(colour[0] * 255),
+                                    (unsigned char)(colour[1] * 255),
+                                    (unsigned char)(colour[2] * 255)};
+            group.colours->InsertNextTypedTuple(rgb);
+        }
+        for (auto& [loaded, group] : groups) {
+            vtkNew<vtkPolyData> input;
+            input->SetPoints(group.points);
+            input->GetPointData()->AddArray(group.orientation);
+            input->GetPointData()->AddArray(group.scale);
+            input->GetPointData()->SetScalars(group.colours);
+            static_cast<vtkGlyph3DMapper*>(loaded->actor->GetMapper())->SetInputData(input);
+            loaded->actor->SetVisibility(group.points->GetNumberOfPoints() > 0);
+        }
+    }
+
+    /** An entity's mesh in the world: the bounds of its transformed box. */
+    std::array<double, 6> worldBounds(const Entry& entry) const {
+        std::array<double, 6> b{1e300, -1e300, 1e300, -1e300, 1e300, -1e300};
+        const auto& l = entry.mesh->bounds;
+        glm::mat4 m = poseMatrix(entry.pose);
+        for (int i = 0; i < 8; ++i) {
+            glm::vec3 p =
+                glm::vec3(m * glm::vec4(l[i & 1 ? 1 : 0], l[i & 2 ? 3 : 2], l[i & 4 ? 5 : 4], 1));
+            for (int k = 0; k < 3; ++k) {
+                b[std::size_t(2 * k)] = std::min(b[std::size_t(2 * k)], double(p[k]));
+                b[std::size_t(2 * k + 1)] = std::max(b[std::size_t(2 * k + 1)], double(p[k]));
+            }
+        }
+        return b;
+    }
+
+    /** The nearest mesh an eye ray hits: the entity and the ray parameter (world units), exact per
+     * triangle. */
+    std::optional<std::pair<QString, double>> pickMesh(glm::dvec3 o, glm::dvec3 d,
+                                                       const QString& ignore = {}) const {
+        std::optional<std::pair<QString, double>> best;
+        for (const auto& [name, entry] : entries) {
+            if (!entry.mesh || !entry.visible || name == ignore) continue;
+            glm::dmat4 inverse = glm::inverse(glm::dmat4(poseMatrix(entry.pose)));
+            glm::dvec3 lo = glm::dvec3(inverse * glm::dvec4(o, 1)),
+                       ld = glm::dvec3(inverse * glm::dvec4(d, 0));
+            // The mesh's box first (slabs), then its triangles.
+            const auto& b = entry.mesh->bounds;
+            double t0 = 0, t1 = 1e300;
+            bool miss = false;
+            for (int k = 0; k < 3 && !miss; ++k) {
+                if (std::abs(ld[k]) < 1e-15) {
+                    miss = lo[k] < b[std::size_t(2 * k)] || lo[k] > b[std::size_t(2 * k + 1)];
+                    continue;
+                }
+                double a = (b[std::size_t(2 * k)] - lo[k]) / ld[k],
+                       c = (b[std::size_t(2 * k + 1)] - lo[k]) / ld[k];
+                if (a > c) std::swap(a, c);
+                t0 = std::max(t0, a);
+                t1 = std::min(t1, c);
+                miss = t0 > t1;
+            }
+            if (miss || (best && t0 > best->second)) continue;
+            LoadedMesh& loaded = *entry.mesh;
+            if (!loaded.locator) {
+                loaded.locator = vtkSmartPointer<vtkCellLocator>::New();
+                loaded.locator->SetDataSet(loaded.data);
+                loaded.locator->BuildLocator();
+            }
+            double p1[3] = {lo.x + ld.x * t0, lo.y + ld.y * t0, lo.z + ld.z * t0};
+            double p2[3] = {lo.x + ld.x * t1, lo.y + ld.y * t1, lo.z + ld.z * t1};
+            double t = 0, x[3], pcoords[3];
+            int subId = 0;
+            if (!loaded.locator->IntersectWithLine(p1, p2, 1e-9, t, x, pcoords, subId)) continue;
+            glm::dvec3 world =
+                glm::dvec3(glm::dmat4(poseMatrix(entry.pose)) * glm::dvec4(x[0], x[1], x[2], 1));
+            double along = glm::dot(world - o, d);
+            if (!best || along < best->second) best = std::make_pair(name, along);
+        }
+        return best;
     }
 
     void selectionChanged() {
@@ -587,8 +709,8 @@ struct SceneViewport::Impl {
             bool selected = selection.contains(name);
             if (selected != entry.selected) {
                 entry.selected = selected;
-                paint(entry);
-                batchesDirty = true;
+                if (entry.mesh) meshesDirty = true;                  // its instance's colour
+                if (!entry.mesh || entry.guard) batchesDirty = true; // icons, boxes, routes, cones
             }
         }
         if (selection.size() != 1 || selection.front() != waypointRoute) {
@@ -606,8 +728,8 @@ struct SceneViewport::Impl {
     std::optional<glm::vec3> centre(const QString& name) const {
         auto it = entries.find(name);
         if (it == entries.end()) return std::nullopt;
-        if (it->second.actor) {
-            double* b = it->second.actor->GetBounds();
+        if (it->second.mesh) {
+            auto b = worldBounds(it->second);
             return glm::vec3(float((b[0] + b[1]) / 2), float((b[2] + b[3]) / 2),
                              float((b[4] + b[5]) / 2));
         }
@@ -644,6 +766,13 @@ struct SceneViewport::Impl {
             directions[k]->SetName("directions");
         }
         Batch triggers, routes, fill, rings;
+        // Translucent cone fills overlap heavily in crowded levels (the software rasteriser pays
+        // for every layer): past kFilledCones guards only the selected ones are filled, all are
+        // outlined.
+        constexpr int kFilledCones = 64;
+        int guards = 0;
+        for (const auto& [name, entry] : entries)
+            guards += entry.guard ? 1 : 0;
         static const unsigned char link[3] = {230, 90, 230}, sight[3] = {250, 230, 120},
                                    hearing[3] = {110, 170, 255}, routeColour[3] = {80, 200, 255},
                                    selectedRoute[3] = {255, 170, 60};
@@ -718,7 +847,9 @@ struct SceneViewport::Impl {
                 glm::vec3 at = entry.pose.position + glm::vec3(0, 0.14f, 0); // over the grid
                 for (const QString& route : entry.routes) {
                     auto r = entries.find(route);
-                    if (r == entries.end() || r->second.waypoints.empty()) continue;
+                    if (r == entries.end() || r->second.routeComponent.isEmpty() ||
+                        r->second.waypoints.empty())
+                        continue;
                     routes.line(entry.pose.position + glm::vec3(0, 1.0f, 0),
                                 r->second.waypoints.front().position + glm::vec3(0, 0.15f, 0),
                                 link);
@@ -740,8 +871,9 @@ struct SceneViewport::Impl {
                         arc.push_back(p);
                     }
                     if (entry.sightRadius > 0 && half > 0) {
-                        for (int i = 0; i < steps; ++i)
-                            fill.polygon({at, fan[i + 2], fan[i + 1]}, sight);
+                        if (guards <= kFilledCones || entry.selected)
+                            for (int i = 0; i < steps; ++i)
+                                fill.polygon({at, fan[i + 2], fan[i + 1]}, sight);
                         std::vector<glm::vec3> outline{at};
                         outline.insert(outline.end(), arc.begin(), arc.end());
                         outline.push_back(at);
@@ -856,13 +988,8 @@ struct SceneViewport::Impl {
 
     /** The surface point under the cursor: a mesh, else the ground plane y = 0, else 10 m ahead. */
     glm::dvec3 surfaceAt(QPointF at, const QString& ignore = {}) const {
-        renderer->ResetCameraClippingRange(); // the ray cast stays within it
         auto [o, d] = ray(at);
-        int* size = window->GetSize();
-        if (picker->Pick(at.x() * ratio(), size[1] - 1 - at.y() * ratio(), 0, renderer)) {
-            auto it = names.find(picker->GetActor());
-            if (it != names.end() && it->second != ignore) return toD(picker->GetPickPosition());
-        }
+        if (auto hit = pickMesh(o, d, ignore)) return o + d * hit->second;
         if (auto ground = rayPlane(o, d, glm::dvec3(0), glm::dvec3(0, 1, 0))) return *ground;
         return o + d * 10.0;
     }
@@ -890,15 +1017,9 @@ struct SceneViewport::Impl {
                     }
         }
         if (!best.isEmpty()) return best;
-        renderer->ResetCameraClippingRange(); // the ray cast stays within it
         auto [o, d] = ray(at);
         double nearest = 1e300;
-        int* size = window->GetSize();
-        if (picker->Pick(at.x() * ratio(), size[1] - 1 - at.y() * ratio(), 0, renderer))
-            if (auto it = names.find(picker->GetActor()); it != names.end()) {
-                best = it->second;
-                nearest = glm::dot(toD(picker->GetPickPosition()) - o, d);
-            }
+        if (auto hit = pickMesh(o, d)) std::tie(best, nearest) = *hit;
         for (const auto& [name, entry] : entries)
             if (entry.trigger)
                 if (auto t = rayBox(entry, o, d); t && *t < nearest) {
@@ -1114,7 +1235,7 @@ struct SceneViewport::Impl {
                     glm::vec3(drag.origin) + turn * (start.position - glm::vec3(drag.origin));
             }
             it->second.pose = p;
-            if (it->second.actor) it->second.actor->SetUserMatrix(toVtk(poseMatrix(p)));
+            if (it->second.mesh) meshesDirty = true;
         }
         batchesDirty = true;
         if (tool == Tool::Translate && !drag.start.empty())
@@ -1384,6 +1505,7 @@ struct SceneViewport::Impl {
 
     void renderNow() {
         renderPending = false;
+        syncMeshes();
         syncBatches();
         renderer->ResetCameraClippingRange();
         if (widget->isVisible())
@@ -1446,8 +1568,6 @@ SceneViewport::SceneViewport(model::Document& document, QWidget* parent)
     d.window->AddRenderer(d.gizmoRenderer);
     d.makeGizmo();
 
-    d.picker = vtkSmartPointer<vtkCellPicker>::New();
-    d.picker->SetTolerance(0.0005);
     vtkNew<CameraStyle> style;
     style->SetDefaultRenderer(d.renderer);
     d.window->GetInteractor()->SetInteractorStyle(style);
@@ -1589,6 +1709,7 @@ SceneViewport::SceneViewport(model::Document& document, QWidget* parent)
     starting->SetClientData(&d);
     starting->SetCallback([](vtkObject*, unsigned long, void* impl, void*) {
         auto* self = static_cast<Impl*>(impl);
+        self->syncMeshes();
         self->syncBatches();
         self->sizeGizmo();
     });
@@ -1651,22 +1772,19 @@ SceneViewport::SceneViewport(model::Document& document, QWidget* parent)
 
     connect(&document, &model::Document::opened, this, [this] {
         m_impl->rebuild();
+        m_impl->openedRebuilt = true; // the entitiesChanged that follows needs no second rebuild
         m_impl->placeCamera();
         m_impl->syncTools();
         m_impl->requestRender();
     });
     connect(&document, &model::Document::entitiesChanged, this, [this] {
-        m_impl->rebuild();
+        if (!std::exchange(m_impl->openedRebuilt, false)) m_impl->rebuild();
         m_impl->selectionChanged();
         m_impl->requestRender();
     });
     connect(&document, &model::Document::entityChanged, this, [this](const QString& name) {
         Impl& d = *m_impl;
         d.update(name);
-        // A guard's route line depends on the route; re-read the guards (cheap, few of them).
-        for (auto& [other, entry] : d.entries)
-            if (entry.guard && other != name)
-                entry.routes = model::routesOfGuard(d.document, other);
         if (!d.gizmoDrag) d.syncTools();
         d.requestRender();
     });
@@ -1773,8 +1891,7 @@ void SceneViewport::setLodPreview(std::optional<double> distance) {
         QSignalBlocker block(d.lodAction);
         d.lodAction->setChecked(bool(distance));
     }
-    for (auto& [name, entry] : d.entries)
-        if (entry.actor) d.update(name);
+    d.meshesDirty = true;
     d.setLegend();
     d.requestRender();
 }
@@ -1785,7 +1902,7 @@ std::optional<double> SceneViewport::lodPreview() const {
 
 int SceneViewport::previewLodLevel(const QString& entity) const {
     auto it = m_impl->entries.find(entity);
-    return it == m_impl->entries.end() || !m_impl->lodDistance ? -1 : it->second.lod;
+    return it == m_impl->entries.end() || !m_impl->lodDistance ? -1 : m_impl->lodLevel(it->second);
 }
 
 std::optional<QVector3D> SceneViewport::entityCentre(const QString& entity) const {
@@ -1815,14 +1932,14 @@ QString SceneViewport::entityAt(QPoint position) const {
 int SceneViewport::meshActorCount() const {
     int count = 0;
     for (const auto& [name, entry] : m_impl->entries)
-        count += entry.actor ? 1 : 0;
+        count += entry.mesh ? 1 : 0;
     return count;
 }
 
 int SceneViewport::loadedMeshCount() const {
     int count = 0;
     for (const auto& [file, mesh] : m_impl->meshes)
-        count += mesh.mapper ? 1 : 0;
+        count += mesh.data ? 1 : 0;
     return count;
 }
 
@@ -1919,8 +2036,9 @@ void SceneViewport::focusSelection() {
         auto it = d.entries.find(name);
         if (it == d.entries.end()) continue;
         double b[6];
-        if (it->second.actor) {
-            it->second.actor->GetBounds(b);
+        if (it->second.mesh) {
+            auto w = d.worldBounds(it->second);
+            std::copy(w.begin(), w.end(), b);
         } else {
             glm::vec3 c = *d.centre(name);
             glm::vec3 r = it->second.trigger ? it->second.extents : glm::vec3(0.5f);
@@ -1940,6 +2058,10 @@ void SceneViewport::focusSelection() {
     d.renderer->ResetCamera(bounds); // keeps the view direction
     d.renderer->ResetCameraClippingRange();
     d.requestRender();
+}
+
+void SceneViewport::renderNow() {
+    m_impl->renderNow();
 }
 
 void SceneViewport::resetCamera() {

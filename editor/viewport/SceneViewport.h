@@ -37,7 +37,11 @@ inline constexpr const char* kTemplateMimeType = "application/x-kage-template";
  * (player green, guards red, any yellow, tag violet); patrol routes as polylines with a handle
  * per waypoint, a closed loop with one-way arrows (circular), arrows both ways (oscillating), or a
  * post with a facing arrow (static); a magenta line from each guard to the routes it walks
- * (model::routesOfGuard); guards' sight cones and hearing radii (toggle). A ground grid.
+ * (model::routesOfGuard); guards' sight cones and hearing radii (toggle; with more than 64 guards
+ * only the selected ones' cones are filled, the others outlined). A ground grid.
+ *
+ * Cost: meshes are instanced, one actor per mesh file (vtkGlyph3DMapper), and picked by an exact
+ * ray cast per instance; with 10,000 entities the scene has about 20 VTK props.
  *
  * Mouse and keys (in the view):
  * - left click selects (Shift or Ctrl adds/removes), a left drag draws a selection box;
@@ -144,6 +148,9 @@ public:
                    const QVector3D& viewUp = {0, 1, 0});
 
 public Q_SLOTS:
+    /** Draws the current document and camera at once (edits otherwise draw at the next event loop
+     * turn). */
+    void renderNow();
     void focusSelection();
     void resetCamera();
 

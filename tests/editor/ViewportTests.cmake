@@ -6,3 +6,18 @@ if(TARGET kage_studio_viewport)
     target_compile_definitions(studio_viewport_test PRIVATE
                                KAGE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 endif()
+
+# The viewport's share of a 10,000-entity scene (bin/bench/studio_viewport_bench); CTest runs it
+# small as a smoke test, numbers come from a manual pinned run.
+if(TARGET kage_studio_viewport)
+    add_executable(studio_viewport_bench ViewportTestBench.cpp)
+    target_compile_options(studio_viewport_bench PRIVATE -Wall -Wextra)
+    target_link_libraries(studio_viewport_bench PRIVATE kage_studio_viewport Qt5::Test)
+    set_target_properties(studio_viewport_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
+    if(TARGET kage_module_ReferenceExample)
+        add_dependencies(studio_viewport_bench kage_module_ReferenceExample)
+    endif()
+    add_test(NAME studio_viewport_bench_smoke COMMAND studio_viewport_bench WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
+    set_tests_properties(studio_viewport_bench_smoke PROPERTIES LABELS "editor;bench" TIMEOUT 300
+                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;KAGE_BENCH_SMOKE=1")
+endif()
