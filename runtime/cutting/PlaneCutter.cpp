@@ -496,6 +496,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     {
         const std::int8_t* side = s.side.data();
         std::uint8_t* code = s.triangleCode.data();
+        std::uint32_t* parent = s.sets.parent.data();
         for (std::size_t t = 0; t < triangleCount; ++t) {
             const std::uint32_t px = trianglePoints[3 * t], py = trianglePoints[3 * t + 1],
                                 pz = trianglePoints[3 * t + 2];
@@ -507,6 +508,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             if (c0 != 0 && c0 == c1 && c0 == c2) {
                 code[t] = c0 > 0 ? kAbove : kBelow;
                 ++fastTriangles[c0 > 0];
+                // Usually all three corners already hang off one root.
+                const std::uint32_t q = parent[px];
+                if (q == parent[py] && q == parent[pz] && parent[q] == q) continue;
                 std::uint32_t rx = s.sets.find(px), ry = s.sets.find(py), rz = s.sets.find(pz);
                 if (rx != ry || rx != rz) {
                     std::uint32_t r =

@@ -31,7 +31,8 @@ struct CutPlane {
 
     /** The plane given in world space, expressed in the coordinates of an object placed with
      *  `objectToWorld` (any invertible affine transform, non-uniform scale included). */
-    static CutPlane fromWorld(const glm::dvec3& worldPoint, const glm::dvec3& worldNormal, const glm::dmat4& objectToWorld);
+    static CutPlane fromWorld(const glm::dvec3& worldPoint, const glm::dvec3& worldNormal,
+                              const glm::dmat4& objectToWorld);
 };
 
 /** The rectangle of the texture reserved for cut surfaces (per cuttable object); the thesis
@@ -63,12 +64,12 @@ struct CutPiece {
     /** Closed (watertight) mesh. True for every piece of a closed input, false where an open
      *  input's boundary or an uncapped cut chain reaches the piece. */
     bool closed = false;
-    double volume = 0;                 // object units^3 (meaningless when !closed)
-    double mass = 0;                   // CutOptions::mass * volume / sum of piece volumes
-    glm::dvec3 centerOfMass{0.0};      // of the enclosed volume, uniform density
-    bool holdsFixedPoint = false;      // this piece holds CutOptions::fixedPoint and stays static
-    bool hasCap = false;               // the piece got cut surface
-    glm::dvec3 capCenter{0.0};         // area centroid of its cut surface (where particles start)
+    double volume = 0;            // object units^3 (meaningless when !closed)
+    double mass = 0;              // CutOptions::mass * volume / sum of piece volumes
+    glm::dvec3 centerOfMass{0.0}; // of the enclosed volume, uniform density
+    bool holdsFixedPoint = false; // this piece holds CutOptions::fixedPoint and stays static
+    bool hasCap = false;          // the piece got cut surface
+    glm::dvec3 capCenter{0.0};    // area centroid of its cut surface (where particles start)
     double capArea = 0;
     std::uint32_t capTriangleCount = 0; // the cap is the last capTriangleCount triangles of mesh
     geometry::Aabb bounds;
@@ -115,6 +116,13 @@ struct CutResult {
  *    they close (the inner and outer shell of a hollow box become one piece);
  * 5. per piece: volume, mass share, centre of mass, fixed point, cap centre, bounds.
  *
+ * The per-triangle work is two passes over the triangles: one classifies them and joins the
+ * points of the uncut ones (union-find); after the cap, one writes every piece's triangles,
+ * numbers its vertices and sums its volume and moment. A piece's vertices are the input
+ * vertices in the order its triangles first use them, then the vertices the cut made (copies
+ * of on-plane vertices and edge crossings as its triangles need them, then the cap's); its
+ * triangles keep the input order (split triangles where they were), then the cap.
+ *
  * Input requirements: a valid Mesh layout, finite positions, no non-manifold edges (edges with
  * three or more triangles are rejected with their location). Open meshes are cut; only loops
  * that close are capped and `notes` says so. Degenerate triangles (corners welding to fewer than
@@ -142,15 +150,17 @@ public:
     PlaneCutter(PlaneCutter&&) noexcept;
     PlaneCutter& operator=(PlaneCutter&&) noexcept;
 
-    /** Cuts with the mesh's cached topology (Mesh::topology(), which rehashes the arrays to check its cache). */
-    CutResult cut(const geometry::Mesh& mesh, const CutPlane& plane, const CutOptions& options = {});
-    /** Cuts with a topology the caller keeps for this mesh (built by Topology::build(mesh)). */
-    CutResult cut(const geometry::Mesh& mesh, const geometry::Topology& topology, const CutPlane& plane,
+    /** Cuts with the mesh's cached topology (Mesh::topology(), which rehashes the arrays to check
+     * its cache). */
+    CutResult cut(const geometry::Mesh& mesh, const CutPlane& plane,
                   const CutOptions& options = {});
+    /** Cuts with a topology the caller keeps for this mesh (built by Topology::build(mesh)). */
+    CutResult cut(const geometry::Mesh& mesh, const geometry::Topology& topology,
+                  const CutPlane& plane, const CutOptions& options = {});
 
 private:
-    CutResult cutAttempt(const geometry::Mesh& mesh, const geometry::Topology& topology, const CutPlane& plane,
-                         const CutOptions& options, int attempt);
+    CutResult cutAttempt(const geometry::Mesh& mesh, const geometry::Topology& topology,
+                         const CutPlane& plane, const CutOptions& options, int attempt);
 
     struct Scratch;
     std::unique_ptr<Scratch> m_scratch;
@@ -162,7 +172,8 @@ struct MassProperties {
     double volume = 0;
     glm::dvec3 centerOfMass{0.0};
 };
-MassProperties computeMassProperties(const geometry::Mesh& mesh, const glm::dvec3& reference = glm::dvec3(0.0));
+MassProperties computeMassProperties(const geometry::Mesh& mesh,
+                                     const glm::dvec3& reference = glm::dvec3(0.0));
 
 /** Generalised winding number of `point` with respect to the mesh: ~1 inside a closed
  *  outward-oriented mesh, ~0 outside, between on the surface. */
