@@ -267,6 +267,18 @@ void TemplateEditor::rebuild() {
     m_layout->addWidget(general);
 
     const scene::Registries& registries = m_document.registries();
+    // A template's reference names the instance's own components (@this) or a scene entity's.
+    model::Document* document = &m_document;
+    QString shown = m_template;
+    ReferenceSource references = [document, shown] {
+        QStringList choices{QString()};
+        for (const model::ComponentInfo& c : document->templateComponents(shown))
+            choices << QStringLiteral("@this.") + c.name;
+        for (const std::string& name : document->scene().entityNames())
+            for (const model::ComponentInfo& c : document->components(qs(name)))
+                choices << QStringLiteral("@%1.%2").arg(qs(name), c.name);
+        return choices;
+    };
     for (const model::ComponentInfo& component : m_document.templateComponents(m_template)) {
         m_signature << component.name + component.typeName;
         auto* box = new QGroupBox(QStringLiteral("%1 (%2)%3")
@@ -285,7 +297,7 @@ void TemplateEditor::rebuild() {
         for (const scene::PropertyDesc& desc : component.type->properties) {
             Row row{component.name, qs(desc.name)};
             row.editor = createPropertyEditor(desc, registries.propertyTypes, m_document.files(),
-                                              m_document.project().packages, box);
+                                              m_document.project().packages, box, references);
             row.editor->setObjectName(
                 QStringLiteral("templateEditor:%1.%2").arg(row.component, row.property));
             row.origin = new QLabel(box);

@@ -198,6 +198,11 @@ private Q_SLOTS:
         QVERIFY(!hits.isEmpty());
         QVERIFY(hits.front()->parent());
         QCOMPARE(hits.front()->parent()->data(0, Qt::UserRole).toString(), QString("Base/Guard"));
+        // A reference value of a template has the reference picker too.
+        m_window->templateEditor()->showTemplate("Base/Camera");
+        QVERIFY(m_window->templateEditor()->editor("Camera", "follow"));
+        QVERIFY(
+            m_window->templateEditor()->editor("Camera", "follow")->findChild<QObject*>("picker"));
     }
 
     void templateEditReachesInstancesAndIsUndoable() {
