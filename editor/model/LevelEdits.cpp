@@ -72,18 +72,22 @@ std::optional<Pose> pose(const Document& document, const QString& entity) {
     return p;
 }
 
+/** True when an edit would store exactly the overrides the entity has (a click, not a drag). */
+static bool sameOverrides(const scene::SceneEntity& before, const scene::SceneEntity& after) {
+    return after.overrides.size() == before.overrides.size() &&
+           std::equal(after.overrides.begin(), after.overrides.end(), before.overrides.begin(),
+                      [](const scene::ValueDecl& a, const scene::ValueDecl& b) {
+                          return a.key() == b.key() && a.text == b.text;
+                      });
+}
+
 bool setPose(Document& document, const QString& entity, const Pose& p, const QString& text,
              const QString& mergeKey) {
     const scene::SceneEntity* e = document.entity(entity);
     if (!e) return false;
     scene::SceneEntity after = *e;
     if (!posesInto(document, entity, p, after)) return false;
-    if (after.overrides.size() == e->overrides.size() &&
-        std::equal(after.overrides.begin(), after.overrides.end(), e->overrides.begin(),
-                   [](const scene::ValueDecl& a, const scene::ValueDecl& b) {
-                       return a.key() == b.key() && a.text == b.text;
-                   }))
-        return true; // nothing moved
+    if (sameOverrides(*e, after)) return true; // nothing moved
     return document.editEntity(entity, after, text, mergeKey);
 }
 
@@ -125,6 +129,7 @@ bool setTriggerBox(Document& document, const QString& entity, const TriggerBox& 
     posesInto(document, entity, p, after);
     glm::vec3 extents = glm::max(box.extents, glm::vec3(0.0f));
     setIfChanged(document, entity, after, trigger, "extents", core::formatValue(extents));
+    if (sameOverrides(*e, after)) return true; // the widget was clicked, nothing changed
     return document.editEntity(entity, after, QStringLiteral("Edit trigger volume %1").arg(entity),
                                mergeKey);
 }

@@ -256,6 +256,13 @@ private Q_SLOTS:
         // A face moves alone: the opposite face stays at x = -1.
         QVERIFY2(std::abs(position.x - extents.x - -1.0f) < 0.05f,
                  qPrintable(m_document.valueText(name, "Transform", "position")));
+        // Pressing and releasing the widget without moving it is no edit: no undo step, and
+        // the document does not become modified.
+        auto unchanged = model::triggerBox(m_document, name);
+        QVERIFY(unchanged);
+        int before = m_document.undoStack().count();
+        QVERIFY(model::setTriggerBox(m_document, name, *unchanged, {}));
+        QCOMPARE(m_document.undoStack().count(), before);
         // Its properties: who sets it off, commands, footstep surface, all editable in the
         // document.
         QVERIFY(m_document.setProperty(name, "Trigger", "filter", "guards"));
