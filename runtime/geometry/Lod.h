@@ -3,6 +3,7 @@
 #include "runtime/geometry/Mesh.h"
 
 #include <cstddef>
+#include <functional>
 #include <vector>
 
 namespace kage::geometry {
@@ -16,8 +17,16 @@ struct LodOptions {
     bool keepSeams = true;
     /** Never collapse a boundary vertex, so open edges (and holes) keep their outline. */
     bool keepBoundaries = true;
-    /** Points sampled on each surface for the error estimate (0 = vertices plus one per triangle, capped at 200k). */
+    /** Points sampled on each surface for the error estimate (0 = vertices plus one per triangle,
+     * capped at 200k). */
     std::size_t errorSamples = 0;
+    /**
+     * Called from the calling thread now and then while the level is built (every few hundred
+     * edge collapses, then while the error is estimated) with the fraction done, 0..1. Returning
+     * false cancels: generateLod stops at a consistent state and returns a level with
+     * `cancelled` set (and an empty mesh). Empty: never called.
+     */
+    std::function<bool(float fraction)> progress;
 };
 
 /** One level of detail and how far it strays from the full mesh. */
@@ -28,6 +37,8 @@ struct LodLevel {
     float geometricError = 0.0f;
     /** geometricError divided by the input's bounding-sphere radius. */
     float relativeError = 0.0f;
+    /** LodOptions::progress returned false: `mesh` is empty and the errors are 0. */
+    bool cancelled = false;
 };
 
 /**
@@ -36,6 +47,7 @@ struct LodLevel {
  * With keepSeams, a vertex on one UV/normal seam may only slide along that seam, and a vertex
  * where seams meet stays; corners keep their chart's attributes, so textures do not smear.
  * Stops at the target, or earlier when no legal collapse is left (see `mesh.triangleCount()`).
+ * With `options.progress` the work reports how far it got and can be cancelled part-way.
  *
  * \code
  * LodLevel far = generateLod(mesh, {.ratio = 0.1f});
@@ -49,6 +61,7 @@ LodLevel generateLod(const Mesh& mesh, const LodOptions& options = {});
 float hausdorffDistance(const Mesh& a, const Mesh& b, std::size_t samples = 0);
 
 /** Camera distance beyond which an error of `geometricError` projects to under `pixels` pixels. */
-float lodSwitchDistance(float geometricError, float pixels, float verticalFovRadians, float viewportHeightPixels);
+float lodSwitchDistance(float geometricError, float pixels, float verticalFovRadians,
+                        float viewportHeightPixels);
 
 } // namespace kage::geometry
