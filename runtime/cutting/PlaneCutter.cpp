@@ -211,8 +211,11 @@ struct MassSums {
     glm::dvec3 moment{0.0};
     void add(const glm::vec3& pa, const glm::vec3& pb, const glm::vec3& pc,
              const glm::dvec3& reference) {
-        const glm::dvec3 a = glm::dvec3(pa) - reference, b = glm::dvec3(pb) - reference,
-                         c = glm::dvec3(pc) - reference;
+        addRelative(glm::dvec3(pa) - reference, glm::dvec3(pb) - reference,
+                    glm::dvec3(pc) - reference);
+    }
+    /** Corners relative to the reference. */
+    void addRelative(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
         const double v6 = glm::dot(a, glm::cross(b, c));
         volume6 += v6;
         moment += v6 * (a + b + c);
@@ -237,6 +240,7 @@ struct PlaneCutter::Scratch {
     std::vector<std::uint32_t> rootPiece;
     std::vector<std::uint32_t> pieceTriangles; // triangles of each piece (counted before writing)
     std::vector<MassSums> pieceMass;
+    std::vector<glm::dvec3> relative; // per input vertex, set at its first use in a cut
     std::vector<std::uint32_t> vertexRemap;
     std::vector<std::uint32_t> degree;
     std::vector<std::uint32_t> stack;
@@ -955,6 +959,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         if (inserted) b.extraVertices.push_back(recipe);
         return value;
     };
+    // Each input vertex's position relative to the mass reference (the plane's point), in
+    // double, converted once when a piece first uses the vertex rather than once per corner.
+    if (s.relative.size() < vertexCount) s.relative.resize(vertexCount);
+    glm::dvec3* relative = s.relative.data();
     auto cornerIndex = [&](std::uint32_t piece, const Corner& corner) -> std::uint32_t {
         if (corner.cutPoint == kNone) {
             std::uint32_t& r = remap[corner.a];
@@ -964,6 +972,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 PieceBuild& b = builds[piece];
                 r = static_cast<std::uint32_t>(b.sourceVertices.size());
                 b.sourceVertices.push_back(corner.a);
+                relative[corner.a] = glm::dvec3(mesh.positions[corner.a]) - plane.point;
                 return r;
             }
             return extraVertex(piece, {VertexRecipe::Copy, corner.a, corner.a, 0.0f, kNone},
@@ -1026,6 +1035,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             if (r == kNone) {
                 r = remap[v] = static_cast<std::uint32_t>(run->sourceVertices.size());
                 run->sourceVertices.push_back(v);
+                relative[v] = glm::dvec3(position[v]) - massReference;
             }
             return r;
         };
@@ -1051,7 +1061,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 dst[1] = vertexIndex(v1);
                 dst[2] = vertexIndex(v2);
                 runSubmesh[runWritten++] = submesh;
-                runMass.add(position[v0], position[v1], position[v2], massReference);
+                runMass.addRelative(relative[v0], relative[v1], relative[v2]);
             } else {
                 const SpecialInfo& info = s.specialInfo[next++];
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
