@@ -27,7 +27,8 @@ std::string writeMesh(const geometry::Mesh& mesh, const std::string& name) {
 std::vector<double> numbersAfter(const std::string& json, const std::string& key) {
     std::vector<double> values;
     std::regex re("\"" + key + "\":(-?[0-9.eE+-]+)");
-    for (auto it = std::sregex_iterator(json.begin(), json.end(), re); it != std::sregex_iterator(); ++it)
+    for (auto it = std::sregex_iterator(json.begin(), json.end(), re); it != std::sregex_iterator();
+         ++it)
         values.push_back(std::stod((*it)[1]));
     return values;
 }
@@ -38,18 +39,22 @@ TEST(CutCommand, HollowBoxPiecesAreClosedAndAddUp) {
     std::string mesh = writeMesh(cutting::corpus::hollowBox(), "hollow_box.obj");
     std::string out = testing::TempDir() + "cut-hollow";
     std::filesystem::remove_all(out);
-    test::RunResult r = test::runKage("cut " + mesh + " --plane 0,0.1,0,0,3,0 --out " + out +
-                                      " --fixed-point 0.5,-0.5,0.5 --uv-region 0.5,0.5,0.6,0.55 --report json");
+    test::RunResult r =
+        test::runKage("cut " + mesh + " --plane 0,0.1,0,0,3,0 --out " + out +
+                      " --fixed-point 0.5,-0.5,0.5 --uv-region 0.5,0.5,0.6,0.55 --report json");
     ASSERT_EQ(r.exitCode, 0) << r.err;
     EXPECT_NE(r.out.find("\"cap_loops\":2"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"holes\":1"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"ms\":"), std::string::npos);
+    EXPECT_NE(r.out.find("\"first_ms\":"),
+              std::string::npos); // the cold first cut, beside the steady one
     std::vector<double> volumes = numbersAfter(r.out, "volume");
     std::vector<double> input = numbersAfter(r.out, "input_volume");
     ASSERT_EQ(volumes.size(), 2u);
     ASSERT_EQ(input.size(), 1u);
     EXPECT_NEAR(volumes[0] + volumes[1], input[0], 1e-6 * input[0]);
-    EXPECT_NEAR(volumes[0], 0.4 - 0.6 * 0.6 * 0.2, 1e-5); // above y = 0.1: the slab minus its share of the cavity
+    EXPECT_NEAR(volumes[0], 0.4 - 0.6 * 0.6 * 0.2,
+                1e-5); // above y = 0.1: the slab minus its share of the cavity
     // The piece below holds the fixed (bottom corner) point.
     EXPECT_NE(r.out.find("\"side\":\"below\",\"triangles\""), std::string::npos);
     std::smatch m;
@@ -60,7 +65,8 @@ TEST(CutCommand, HollowBoxPiecesAreClosedAndAddUp) {
         std::string file = out + "/piece_" + std::to_string(i) + ".obj";
         std::string text = test::slurp(file);
         EXPECT_NE(text.find("\nf "), std::string::npos);
-        EXPECT_TRUE(std::regex_search(text, std::regex("\nf [0-9]+/[0-9]+/[0-9]+ "))) << "f v/vt/vn corners";
+        EXPECT_TRUE(std::regex_search(text, std::regex("\nf [0-9]+/[0-9]+/[0-9]+ ")))
+            << "f v/vt/vn corners";
         core::Diagnostics d;
         auto piece = geometry::importMesh(file, d);
         ASSERT_TRUE(piece) << d.toString();
@@ -76,20 +82,27 @@ TEST(CutCommand, MissNonManifoldAndUsage) {
     std::string torus = writeMesh(geometry::makeTorus(1.0f, 0.3f, 24, 12), "torus.obj");
     std::string out = testing::TempDir() + "cut-miss";
     std::filesystem::remove_all(out);
-    test::RunResult miss = test::runKage("cut " + torus + " --plane 0,5,0,0,1,0 --out " + out + " --report json");
+    test::RunResult miss =
+        test::runKage("cut " + torus + " --plane 0,5,0,0,1,0 --out " + out + " --report json");
     EXPECT_EQ(miss.exitCode, 0) << miss.err;
     EXPECT_NE(miss.out.find("\"cut\":false"), std::string::npos);
     EXPECT_TRUE(std::filesystem::exists(out + "/piece_0.obj"));
     EXPECT_FALSE(std::filesystem::exists(out + "/piece_1.obj"));
 
-    test::RunResult nonManifold = test::runKage("cut " KAGE_SOURCE_DIR "/packages/Reference/meshes/nonmanifold.obj --plane 0,0,0,0,1,0 --out " + out);
+    test::RunResult nonManifold =
+        test::runKage("cut " KAGE_SOURCE_DIR
+                      "/packages/Reference/meshes/nonmanifold.obj --plane 0,0,0,0,1,0 --out " +
+                      out);
     EXPECT_EQ(nonManifold.exitCode, 1);
-    EXPECT_NE(nonManifold.err.find("nonmanifold.obj: error: non-manifold edge"), std::string::npos) << nonManifold.err;
+    EXPECT_NE(nonManifold.err.find("nonmanifold.obj: error: non-manifold edge"), std::string::npos)
+        << nonManifold.err;
 
     EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,1 --out " + out).exitCode, 2);
     EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,0,0 --out " + out).exitCode, 2);
     EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,1,0").exitCode, 2);
-    EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,1,0 --out " + out + " --report xml").exitCode, 2);
+    EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,1,0 --out " + out + " --report xml")
+                  .exitCode,
+              2);
     EXPECT_EQ(test::runKage("cut --plane 0,0,0,0,1,0 --out " + out).exitCode, 2);
     EXPECT_EQ(test::runKage("cut /no/such/file.obj --plane 0,0,0,0,1,0 --out " + out).exitCode, 1);
     EXPECT_EQ(test::runKage("cut --help").exitCode, 0);

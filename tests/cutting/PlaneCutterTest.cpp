@@ -29,7 +29,8 @@ double capArea(const CutResult& r, CutSide side) {
 
 std::size_t countSide(const CutResult& r, CutSide side) {
     std::size_t c = 0;
-    for (const CutPiece& p : r.pieces) c += p.side == side;
+    for (const CutPiece& p : r.pieces)
+        c += p.side == side;
     return c;
 }
 
@@ -47,9 +48,10 @@ TEST(PlaneCutter, CorpusRandomAndAdversarialPlanes) {
         for (std::size_t i = 0; i < planes.size(); ++i) {
             CutResult r = cutter.cut(c.mesh, planes[i]);
             std::string problem = checks::checkCut(c.mesh, planes[i], r);
-            ASSERT_EQ(problem, "") << c.name << " plane " << i << " point " << planes[i].point.x << "," << planes[i].point.y
-                                   << "," << planes[i].point.z << " normal " << planes[i].normal.x << ","
-                                   << planes[i].normal.y << "," << planes[i].normal.z;
+            ASSERT_EQ(problem, "")
+                << c.name << " plane " << i << " point " << planes[i].point.x << ","
+                << planes[i].point.y << "," << planes[i].point.z << " normal " << planes[i].normal.x
+                << "," << planes[i].normal.y << "," << planes[i].normal.z;
             if (!r.cut) {
                 ASSERT_EQ(r.pieces.size(), 1u);
                 EXPECT_TRUE(checks::sameMesh(r.pieces[0].mesh, c.mesh));
@@ -71,6 +73,38 @@ TEST(PlaneCutter, SameInputGivesIdenticalOutput) {
         for (std::size_t i = 0; i < a.pieces.size(); ++i) {
             EXPECT_TRUE(checks::sameMesh(a.pieces[i].mesh, b.pieces[i].mesh));
             EXPECT_EQ(a.pieces[i].volume, b.pieces[i].volume);
+        }
+    }
+}
+
+TEST(PlaneCutter, OneCutterAcrossMeshesAndErrorsMatchesFreshOnes) {
+    // The cutter keeps dense lookups (per edge, point and triangle) and per-vertex scratch between
+    // cuts and resets only what a cut touched: a larger mesh and a refused input cut in between
+    // must leave nothing behind.
+    geometry::Mesh big = geometry::makeTorus(1.0f, 0.3f, 96, 48);
+    geometry::Mesh bad = geometry::makeBox();
+    bad.indices[4] = 1000;
+    PlaneCutter reused;
+    std::uint32_t seed = 500;
+    for (const corpus::Case& c : corpus::corpus()) {
+        std::vector<CutPlane> planes = corpus::randomPlanes(c.mesh, 6, seed++);
+        std::vector<CutPlane> adversarial = corpus::adversarialPlanes(c.mesh, seed++);
+        planes.insert(planes.end(), adversarial.begin(), adversarial.end());
+        for (std::size_t k = 0; k < planes.size(); ++k) {
+            ASSERT_TRUE(reused.cut(big, corpus::randomPlanes(big, 1, seed++)[0]).ok);
+            ASSERT_FALSE(reused.cut(bad, bad.topology(), {{0, 0, 0}, {0, 1, 0}}).ok);
+            CutResult a = reused.cut(c.mesh, planes[k]);
+            CutResult b = PlaneCutter().cut(c.mesh, planes[k]);
+            ASSERT_EQ(a.ok, b.ok) << c.name << " plane " << k;
+            ASSERT_EQ(a.pieces.size(), b.pieces.size()) << c.name << " plane " << k;
+            EXPECT_EQ(a.capLoops, b.capLoops) << c.name << " plane " << k;
+            for (std::size_t i = 0; i < a.pieces.size(); ++i) {
+                EXPECT_TRUE(checks::sameMesh(a.pieces[i].mesh, b.pieces[i].mesh))
+                    << c.name << " plane " << k;
+                EXPECT_EQ(a.pieces[i].volume, b.pieces[i].volume) << c.name << " plane " << k;
+                EXPECT_EQ(a.pieces[i].centerOfMass, b.pieces[i].centerOfMass)
+                    << c.name << " plane " << k;
+            }
         }
     }
 }
@@ -98,7 +132,8 @@ TEST(PlaneCutter, TorusThroughTheHoleGivesTwoDiscs) {
     EXPECT_EQ(r.pieces.size(), 2u);
     EXPECT_EQ(r.capLoops, 2u);
     EXPECT_EQ(r.holes, 0u);
-    for (const CutPiece& p : r.pieces) EXPECT_TRUE(p.hasCap);
+    for (const CutPiece& p : r.pieces)
+        EXPECT_TRUE(p.hasCap);
     // Through the hole off the axis: the ring is crossed twice and a short arc comes off.
     CutPlane side{{0.5, 0, 0}, {1, 0, 0}};
     CutResult s = PlaneCutter().cut(torus, side);
@@ -106,7 +141,7 @@ TEST(PlaneCutter, TorusThroughTheHoleGivesTwoDiscs) {
     EXPECT_EQ(s.pieces.size(), 2u);
     EXPECT_EQ(s.capLoops, 2u);
     EXPECT_EQ(s.pieces[0].capTriangleCount, s.pieces[1].capTriangleCount); // one cap, mirrored
-    EXPECT_LT(s.pieces[0].volume, s.pieces[1].volume); // above: the short arc
+    EXPECT_LT(s.pieces[0].volume, s.pieces[1].volume);                     // above: the short arc
     // Beyond the hole: one long band of cross-section.
     CutPlane band{{0.8, 0, 0}, {1, 0, 0}};
     CutResult b = PlaneCutter().cut(torus, band);
@@ -124,7 +159,9 @@ TEST(PlaneCutter, TubeAcrossAndLengthwise) {
     EXPECT_EQ(a.holes, 1u);
     double expected = regularPolygonArea(32, 0.5) - regularPolygonArea(32, 0.3);
     EXPECT_NEAR(a.pieces[0].capArea, expected, 1e-5 * expected);
-    EXPECT_NEAR(a.pieces[0].volume, 0.4 * 0.5 * (regularPolygonArea(32, 0.5) - regularPolygonArea(32, 0.3)) / 0.5, 1e-5);
+    EXPECT_NEAR(a.pieces[0].volume,
+                0.4 * 0.5 * (regularPolygonArea(32, 0.5) - regularPolygonArea(32, 0.3)) / 0.5,
+                1e-5);
 
     CutPlane lengthwise{{0, 0, 0}, {1, 0, 0}};
     CutResult l = PlaneCutter().cut(tube, lengthwise);
@@ -189,8 +226,9 @@ TEST(PlaneCutter, SphereThroughAVertexRing) {
 TEST(PlaneCutter, CubeFacePlanesTangentsAndDiagonals) {
     geometry::Mesh cube = geometry::makeBox({1, 1, 1}, 1);
     PlaneCutter cutter;
-    for (CutPlane face : {CutPlane{{0.5, 0, 0}, {1, 0, 0}}, CutPlane{{0.5, 0, 0}, {-1, 0, 0}}, CutPlane{{0, -0.5, 0}, {0, 1, 0}},
-                          CutPlane{{0.5, 0.5, 0}, {1, 1, 0}}, CutPlane{{0.5, 0.5, 0.5}, {1, 1, 1}}}) {
+    for (CutPlane face : {CutPlane{{0.5, 0, 0}, {1, 0, 0}}, CutPlane{{0.5, 0, 0}, {-1, 0, 0}},
+                          CutPlane{{0, -0.5, 0}, {0, 1, 0}}, CutPlane{{0.5, 0.5, 0}, {1, 1, 0}},
+                          CutPlane{{0.5, 0.5, 0.5}, {1, 1, 1}}}) {
         CutResult r = cutter.cut(cube, face);
         ASSERT_EQ(checks::checkCut(cube, face, r), "");
         EXPECT_FALSE(r.cut); // along a face, or touching an edge or a corner: nothing to cut
@@ -284,7 +322,8 @@ TEST(PlaneCutter, MassFixedPointAndCapCentre) {
     EXPECT_FALSE(r.pieces[0].holdsFixedPoint);
     EXPECT_TRUE(r.pieces[1].holdsFixedPoint);
     EXPECT_NEAR(r.pieces[0].capCenter.y, 0.25, 1e-6);
-    EXPECT_NEAR(glm::length(glm::dvec2(r.pieces[0].capCenter.x, r.pieces[0].capCenter.z)), 0.0, 1e-6);
+    EXPECT_NEAR(glm::length(glm::dvec2(r.pieces[0].capCenter.x, r.pieces[0].capCenter.z)), 0.0,
+                1e-6);
     EXPECT_NEAR(r.pieces[0].bounds.min.y, 0.25f, 1e-6f);
 
     // Two pieces on the fixed point's side whose boxes overlap: the winding number decides.
@@ -311,7 +350,8 @@ TEST(PlaneCutter, WorldPlaneThroughTheObjectTransform) {
     objectToWorld = glm::scale(objectToWorld, glm::dvec3(2, 1, 1));
     // The world plane through the object's point (0.25, 0, 0) with the object's x axis as normal.
     glm::dvec3 worldPoint = glm::dvec3(objectToWorld * glm::dvec4(0.25, 0, 0, 1));
-    glm::dvec3 worldNormal = glm::normalize(glm::transpose(glm::inverse(glm::dmat3(objectToWorld))) * glm::dvec3(1, 0, 0));
+    glm::dvec3 worldNormal = glm::normalize(
+        glm::transpose(glm::inverse(glm::dmat3(objectToWorld))) * glm::dvec3(1, 0, 0));
     CutPlane plane = CutPlane::fromWorld(worldPoint, worldNormal, objectToWorld);
     EXPECT_NEAR(glm::dot(glm::normalize(plane.normal), glm::dvec3(1, 0, 0)), 1.0, 1e-9);
     EXPECT_NEAR(plane.point.x, 0.25, 1e-9);
@@ -341,10 +381,12 @@ TEST(PlaneCutter, UvSeamsArePreservedAndInterpolated) {
                 EXPECT_TRUE(uv.x >= 0 && uv.x <= 1 && uv.y >= 0 && uv.y <= 1);
             }
     }
-    // The cap keeps its aspect ratio: it spans the region's full height (the narrower side) or width.
+    // The cap keeps its aspect ratio: it spans the region's full height (the narrower side) or
+    // width.
     glm::vec2 lo(1e9f), hi(-1e9f);
     const CutPiece& top = r.pieces[0];
-    for (std::size_t t = top.mesh.triangleCount() - top.capTriangleCount; t < top.mesh.triangleCount(); ++t)
+    for (std::size_t t = top.mesh.triangleCount() - top.capTriangleCount;
+         t < top.mesh.triangleCount(); ++t)
         for (int k = 0; k < 3; ++k) {
             lo = glm::min(lo, top.mesh.uv0[top.mesh.indices[3 * t + k]]);
             hi = glm::max(hi, top.mesh.uv0[top.mesh.indices[3 * t + k]]);
@@ -361,7 +403,8 @@ TEST(PlaneCutter, PlaneAlongAConcaveEdgeIsMovedOffIt) {
     geometry::Mesh l;
     l.submeshes.push_back({});
     for (float z : {0.0f, 1.0f})
-        for (glm::vec2 p : outline) l.positions.push_back({p.x, p.y, z});
+        for (glm::vec2 p : outline)
+            l.positions.push_back({p.x, p.y, z});
     const std::uint32_t top = 6;
     for (std::uint32_t i = 0; i < 6; ++i) {
         std::uint32_t j = (i + 1) % 6;
