@@ -15,15 +15,16 @@ function(kage_studio_test name)
         add_dependencies(${name} kage_module_ReferenceExample) # the demo project loads it
     endif()
     add_test(NAME ${name} COMMAND ${name} WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
-    # Autosave recovery files go to a folder of the test's own, never the user's state folder.
+    # Autosave recovery files and QSettings (recent projects) go to folders of the test's own,
+    # never the user's state and config folders.
     set_tests_properties(${name} PROPERTIES LABELS editor TIMEOUT 120
-                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/${name}")
+                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/${name};XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/${name}")
 endfunction()
 
 kage_studio_test(studio_document_test SOURCES DocumentTest.cpp LIBS kage_studio_model)
 # The model needs no display: it runs headless as well.
 set_tests_properties(studio_document_test PROPERTIES ENVIRONMENT
-                     "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_document_test")
+                     "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_document_test;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/studio_document_test")
 
 if(TARGET kage_studio_ui)
     kage_studio_test(studio_window_test SOURCES MainWindowTest.cpp LIBS kage_studio_ui)

@@ -97,6 +97,9 @@ private:
 private Q_SLOTS:
     void initTestCase() {
         QCoreApplication::setOrganizationName("KageStudioTest");
+        // Never the user's own settings (CTest sets XDG_CONFIG_HOME per test).
+        QVERIFY(qEnvironmentVariableIsSet("XDG_CONFIG_HOME"));
+        QVERIFY(QSettings().fileName().startsWith(qEnvironmentVariable("XDG_CONFIG_HOME")));
         QSettings().clear();
         QVERIFY(m_tree.isValid());
         QString root = QString::fromStdString(kage::io::dataRoot());

@@ -17,5 +17,5 @@ if(TARGET kage_studio_ui)
     endif()
     add_test(NAME studio_bench_smoke COMMAND studio_bench WORKING_DIRECTORY ${CMAKE_BINARY_DIR})
     set_tests_properties(studio_bench_smoke PROPERTIES LABELS "editor;bench" TIMEOUT 300
-                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;KAGE_BENCH_SMOKE=1;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_bench")
+                         ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;KAGE_BENCH_SMOKE=1;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_bench;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/studio_bench")
 endif()
