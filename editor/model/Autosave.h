@@ -2,6 +2,7 @@
 
 #include <QDateTime>
 #include <QObject>
+#include <QSet>
 #include <QString>
 #include <QTimer>
 
@@ -20,10 +21,10 @@ class Document;
  * written atomically to a recovery file in the user's state folder (`$XDG_STATE_HOME/kage/`,
  * default `~/.local/state/kage/`), named after the document. The file is never written over the
  * document itself, survives the studio quitting or crashing, and is removed once the document is
- * saved (or undone back to what is on disk) or the user declines to recover it. Templates edited
- * in the session are autosaved beside it (templatesFolder()). At the next start
- * the studio finds it (hasRecovery) and offers it (Document::applyRecovery).
- * \code
+ * saved or the user declines to recover it; undoing back to what is on disk removes only a
+ * file this session made. Templates edited in the session are autosaved beside it
+ * (templatesFolder()), written as a whole new folder that then replaces the old one atomically. At
+ * the next start the studio finds it (hasRecovery) and offers it (Document::applyRecovery). \code
  * Autosave autosave(document);
  * if (autosave.hasRecovery()) document.applyRecovery(*autosave.recoveryText());
  * \endcode
@@ -54,14 +55,23 @@ public:
     QDateTime recoveryTime() const;
     /** Removes the recovery file (the document was saved, or the user declined it). */
     void discardRecovery();
+    /** Removes the recovery file of `sceneFile` and its templates, whoever wrote them. */
+    static void removeRecoveryOf(const QString& sceneFile) {
+        removeRecovery(recoveryFileFor(sceneFile));
+    }
 
 Q_SIGNALS:
     void autosaved(const QString& file);
 
 private:
+    /** Removes a recovery file and its templates folder. */
+    static void removeRecovery(const QString& file);
+
     Document& m_document;
     QTimer m_timer;
     bool m_changedSinceAutosave = false;
+    QString m_written;       // the recovery file this session last wrote (Save As renames)
+    QSet<QString> m_created; // recovery files this session made (none was there before)
 };
 
 } // namespace kage::studio::model

@@ -301,12 +301,29 @@ bool Document::setPropertyOf(const QStringList& entityNames, const QString& comp
                              bool merge) {
     if (entityNames.size() == 1)
         return setProperty(entityNames.front(), component, property, text, error, merge);
+    QStringList texts;
+    for (int i = 0; i < entityNames.size(); ++i)
+        texts << text;
+    return setPropertiesOf(entityNames, component, property, texts, error, merge);
+}
+
+bool Document::setPropertiesOf(const QStringList& entityNames, const QString& component,
+                               const QString& property, const QStringList& texts, QString* error,
+                               bool merge) {
+    if (texts.size() != entityNames.size()) {
+        if (error) *error = QStringLiteral("one value per entity expected");
+        return false;
+    }
+    if (entityNames.size() == 1)
+        return setProperty(entityNames.front(), component, property, texts.front(), error, merge);
     auto fail = [&](const QString& message) {
         if (error) *error = message;
         return false;
     };
     std::vector<ReplaceEntitiesCommand::Change> changes;
-    for (const QString& name : entityNames) {
+    for (int i = 0; i < entityNames.size(); ++i) {
+        const QString& name = entityNames[i];
+        const QString& text = texts[i];
         EntityLocation where = locate(name);
         if (!where.valid()) return fail(QStringLiteral("no entity named `%1`").arg(name));
         auto list = components(name);

@@ -119,6 +119,13 @@ public:
     bool setPropertyOf(const QStringList& entityNames, const QString& component,
                        const QString& property, const QString& text, QString* error = nullptr,
                        bool merge = false);
+    /**
+     * As setPropertyOf, each entity its own value (`texts[i]` for `entityNames[i]`): one
+     * component of a vector edited while the selection disagrees on the others.
+     */
+    bool setPropertiesOf(const QStringList& entityNames, const QString& component,
+                         const QString& property, const QStringList& texts,
+                         QString* error = nullptr, bool merge = false);
     /** resetProperty on several entities as one undo step; false when none had an override. */
     bool resetPropertyOf(const QStringList& entityNames, const QString& component,
                          const QString& property);

@@ -14,6 +14,7 @@
 #include <QLineEdit>
 #include <QPushButton>
 #include <QScrollArea>
+#include <QTimer>
 #include <QToolButton>
 #include <QVBoxLayout>
 
@@ -42,12 +43,12 @@ Inspector::Inspector(model::Document& document, QWidget* parent)
     connect(&m_document, &model::Document::selectionChanged, this, &Inspector::rebuild);
     connect(&m_document, &model::Document::opened, this, &Inspector::rebuild);
     connect(&m_document, &model::Document::entitiesChanged, this, [this] {
-        if (m_document.selection() != m_entities) rebuild();
+        if (m_document.selection() != m_entities) scheduleRebuild();
     });
     connect(&m_document, &model::Document::entityChanged, this, [this](const QString& name) {
-        if (!m_entities.contains(name)) return;
+        if (!m_entities.contains(name) || m_rebuildPending) return;
         if (componentSignature() != m_signature)
-            rebuild();
+            scheduleRebuild();
         else
             refresh();
     });
@@ -74,19 +75,34 @@ QStringList Inspector::componentSignature() const {
     return signature;
 }
 
+void Inspector::scheduleRebuild() {
+    if (m_rebuildPending) return;
+    m_rebuildPending = true;
+    QTimer::singleShot(0, this, [this] {
+        if (m_rebuildPending) rebuild();
+    });
+}
+
+void Inspector::flushRebuild() const {
+    if (m_rebuildPending) const_cast<Inspector*>(this)->rebuild();
+}
+
 PropertyEditor* Inspector::editor(const QString& component, const QString& property) const {
+    flushRebuild();
     for (const Row& row : m_rows)
         if (row.component == component && row.property == property) return row.editor;
     return nullptr;
 }
 
 QString Inspector::originText(const QString& component, const QString& property) const {
+    flushRebuild();
     for (const Row& row : m_rows)
         if (row.component == component && row.property == property) return row.origin->text();
     return {};
 }
 
 QPushButton* Inspector::commandButton(const QString& component, const QString& command) const {
+    flushRebuild();
     for (const CommandRow& row : m_commands)
         if (row.component == component && row.command == command) return row.button;
     return nullptr;
@@ -94,6 +110,7 @@ QPushButton* Inspector::commandButton(const QString& component, const QString& c
 
 QList<QLineEdit*> Inspector::commandArguments(const QString& component,
                                               const QString& command) const {
+    flushRebuild();
     for (const CommandRow& row : m_commands)
         if (row.component == component && row.command == command) return row.arguments;
     return {};
@@ -130,10 +147,15 @@ void Inspector::runCommand(const QString& component, const QString& command,
 }
 
 void Inspector::rebuild() {
+    m_rebuildPending = false;
     m_rows.clear();
     m_commands.clear();
     while (QLayoutItem* item = m_layout->takeAt(0)) {
-        delete item->widget();
+        if (QWidget* widget = item->widget()) {
+            // Later: this may run inside the clicked() of one of its buttons.
+            widget->hide();
+            widget->deleteLater();
+        }
         delete item;
     }
     m_entities = m_document.selection();
@@ -230,6 +252,16 @@ void Inspector::rebuild() {
                                                       &error, merge)) {
                             Q_EMIT statusMessage(error);
                             refresh(); // show the value that is really there
+                        }
+                    });
+            connect(row.editor, &PropertyEditor::editedEach, this,
+                    [this, componentName, property](const QStringList& texts, bool merge) {
+                        QString error;
+                        if (texts.size() != m_entities.size() ||
+                            !m_document.setPropertiesOf(m_entities, componentName, property, texts,
+                                                        &error, merge)) {
+                            Q_EMIT statusMessage(error);
+                            refresh();
                         }
                     });
             connect(row.reset, &QToolButton::clicked, this, [this, componentName, property] {

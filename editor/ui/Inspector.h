@@ -63,6 +63,10 @@ private:
         QList<QLineEdit*> arguments;
     };
     void rebuild();
+    /** Rebuilds once control is back in the event loop: the button or field whose signal made
+     * the change must outlive it. Accessors flush a pending rebuild. */
+    void scheduleRebuild();
+    void flushRebuild() const;
     void refresh();
     QStringList componentSignature() const;
     /** Components every shown entity has (same name and type), in the first one's order. */
@@ -76,6 +80,7 @@ private:
     QStringList m_signature;
     std::vector<Row> m_rows;
     std::vector<CommandRow> m_commands;
+    bool m_rebuildPending = false;
 };
 
 } // namespace kage::studio::ui

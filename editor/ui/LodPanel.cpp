@@ -8,6 +8,7 @@
 #include "runtime/io/Xml.h"
 
 #include <QCheckBox>
+#include <QDir>
 #include <QDoubleSpinBox>
 #include <QFileInfo>
 #include <QFormLayout>
@@ -34,6 +35,8 @@ QString qs(const std::string& text) {
  */
 constexpr float kFovDegrees = 60.0f;
 constexpr float kViewportPixels = 1080.0f;
+/** The progress bar's steps for the whole job (all levels). */
+constexpr int kProgressSteps = 1000;
 
 std::shared_ptr<geometry::Mesh> loadMesh(const model::Document& document,
                                          const QString& packagePath, QString* error) {
@@ -96,9 +99,9 @@ LodPanel::LodPanel(model::Document& document, QWidget* parent)
     buttons->addWidget(m_apply);
     form->addRow(buttons);
     m_progress = new QProgressBar(this);
-    m_progress->setRange(0, 3);
+    m_progress->setRange(0, kProgressSteps);
     m_progress->setValue(0);
-    m_progress->setFormat(tr("%v of %m levels"));
+    m_progress->setFormat(tr("%p%"));
     form->addRow(m_progress);
     auto* preview = new QHBoxLayout;
     m_previewOn = new QCheckBox(tr("Preview at"), this);
@@ -129,6 +132,8 @@ LodPanel::LodPanel(model::Document& document, QWidget* parent)
     });
     connect(&m_watcher, &QFutureWatcher<Result>::finished, this, [this] {
         Result result = m_watcher.result();
+        m_poll.stop();
+        if (!result.cancelled && result.error.isEmpty()) m_progress->setValue(kProgressSteps);
         m_cancelled = result.cancelled;
         m_generated = std::move(result.levels);
         m_cancel->setEnabled(false);
@@ -143,13 +148,26 @@ LodPanel::LodPanel(model::Document& document, QWidget* parent)
         Q_EMIT generationFinished(m_cancelled);
     });
     connect(&m_document, &model::Document::selectionChanged, this, &LodPanel::showEntity);
-    connect(&m_document, &model::Document::opened, this, &LodPanel::showEntity);
+    connect(&m_document, &model::Document::opened, this, [this] {
+        // Another project: an entity of the same name is another entity with other meshes.
+        if (m_cancelFlag) m_cancelFlag->store(true);
+        m_entity.clear();
+        m_base.reset();
+        m_generatedFor.clear();
+        showEntity();
+    });
+    // The worker only counts; the bar is moved here, in the GUI thread.
+    m_poll.setInterval(50);
+    connect(&m_poll, &QTimer::timeout, this, [this] {
+        if (m_progressValue) m_progress->setValue(m_progressValue->load());
+    });
     connect(&m_document, &model::Document::entityChanged, this, [this](const QString& name) {
         if (name != m_entity) return;
         QString component = meshComponent();
         if (!component.isEmpty() &&
             m_document.valueText(m_entity, component, "mesh") != m_basePath) {
-            m_base.reset(); // another mesh: read it again
+            m_base.reset();         // another mesh: read it again
+            m_generatedFor.clear(); // levels generated from the old mesh do not fit
             showEntity();
             return;
         }
@@ -313,30 +331,42 @@ bool LodPanel::generate() {
     std::vector<float> ratios;
     for (QDoubleSpinBox* spin : m_ratios)
         ratios.push_back(float(spin->value()));
-    m_progress->setRange(0, int(ratios.size()));
+    m_progress->setRange(0, kProgressSteps);
     m_progress->setValue(0);
+    m_progressValue = std::make_shared<std::atomic<int>>(0);
+    m_poll.start();
     m_generate->setEnabled(false);
     m_apply->setEnabled(false);
     m_cancel->setEnabled(true);
     std::shared_ptr<const geometry::Mesh> base = m_base;
     std::shared_ptr<std::atomic<bool>> cancel = m_cancelFlag;
-    QProgressBar* progress = m_progress;
+    std::shared_ptr<std::atomic<int>> progress = m_progressValue;
     m_watcher.setFuture(QtConcurrent::run([base, cancel, ratios, progress] {
         Result result;
-        // generateLod has no cancel hook: one level at a time, the flag checked between levels.
+        // generateLod reports its progress and is asked to go on every few hundred collapses:
+        // Cancel stops the level being built, not only the ones after it.
+        const double levels = double(ratios.size());
         for (std::size_t i = 0; i < ratios.size(); ++i) {
             if (cancel->load()) {
                 result.cancelled = true;
                 break;
             }
+            geometry::LodOptions options{.ratio = ratios[i]};
+            options.progress = [&](float fraction) {
+                progress->store(int((double(i) + double(fraction)) / levels * kProgressSteps));
+                return !cancel->load();
+            };
             try {
-                result.levels.push_back(geometry::generateLod(*base, {.ratio = ratios[i]}));
+                geometry::LodLevel level = geometry::generateLod(*base, options);
+                if (level.cancelled) {
+                    result.cancelled = true;
+                    break;
+                }
+                result.levels.push_back(std::move(level));
             } catch (const std::exception& e) {
                 result.error = QObject::tr("LOD generation failed: %1").arg(e.what());
                 break;
             }
-            QMetaObject::invokeMethod(progress, "setValue", Qt::QueuedConnection,
-                                      Q_ARG(int, int(i + 1)));
         }
         if (cancel->load() && result.levels.size() < ratios.size()) result.cancelled = true;
         return result;
@@ -362,16 +392,27 @@ bool LodPanel::apply(QString* error) {
     auto packagePath = m_basePath;
     if (component.isEmpty() || !file) return fail(tr("%1 has no loadable mesh").arg(m_entity));
     QFileInfo base(qs(*file));
-    QString folderPath = packagePath.section(QLatin1Char('/'), 0, -2);
+    // Written into the project's own package (never a dependency such as Base), under names no
+    // file has yet: an authored level is never overwritten.
+    const std::vector<std::string>& packages = m_document.project().packages;
+    if (packages.empty()) return fail(tr("The project has no package to write levels into"));
+    QString ownPackage = qs(packages.back());
+    auto ownFolder = m_document.files().packageFolder(packages.back());
+    if (!ownFolder) return fail(tr("No folder for package %1").arg(ownPackage));
+    QString folderPath = ownPackage + QStringLiteral("/meshes");
+    QString folder = qs(*ownFolder) + QStringLiteral("/meshes");
+    std::vector<std::pair<QString, QString>> files;      // file, text
     std::vector<std::pair<QString, QString>> properties; // name, value
     for (std::size_t i = 0; i < m_generated.size(); ++i) {
         QString n = QString::number(i + 1);
         QString name = QStringLiteral("%1_lod%2.obj").arg(base.completeBaseName(), n);
-        std::string text = geometry::writeObj(m_generated[i].mesh);
-        std::string message;
-        if (!io::writeFileAtomically((base.absolutePath() + QLatin1Char('/') + name).toStdString(),
-                                     text, &message))
-            return fail(tr("Cannot write %1: %2").arg(name, qs(message)));
+        for (int k = 2;
+             QFileInfo::exists(folder + QLatin1Char('/') + name) ||
+             m_document.files().exists((folderPath + QLatin1Char('/') + name).toStdString());
+             ++k)
+            name = QStringLiteral("%1_lod%2_%3.obj").arg(base.completeBaseName(), n).arg(k);
+        files.push_back(
+            {folder + QLatin1Char('/') + name, qs(geometry::writeObj(m_generated[i].mesh))});
         float distance = geometry::lodSwitchDistance(m_generated[i].geometricError, 1.0f,
                                                      glm::radians(kFovDegrees), kViewportPixels);
         // Distances must grow with the level; a coarse level with a tiny error still comes later.
@@ -381,6 +422,12 @@ bool LodPanel::apply(QString* error) {
             {QStringLiteral("lod%1Mesh").arg(n), folderPath + QLatin1Char('/') + name});
         properties.push_back(
             {QStringLiteral("lod%1Distance").arg(n), QString::number(std::ceil(distance), 'f', 0)});
+    }
+    QDir().mkpath(folder);
+    for (const auto& [path, text] : files) {
+        std::string message;
+        if (!io::writeFileAtomically(path.toStdString(), text.toStdString(), &message))
+            return fail(tr("Cannot write %1: %2").arg(path, qs(message)));
     }
     model::UndoStack& undo = m_document.undoStack();
     undo.beginMacro(tr("Apply %1 LOD levels to %2").arg(m_generated.size()).arg(m_entity));

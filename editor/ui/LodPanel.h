@@ -4,6 +4,7 @@
 
 #include <QFutureWatcher>
 #include <QString>
+#include <QTimer>
 #include <QWidget>
 
 #include <atomic>
@@ -32,12 +33,14 @@ namespace kage::studio::ui {
  * decimation's for generated levels, a Hausdorff estimate against the full mesh for authored
  * ones, both read in the background) and the switch distances. "Generate" builds the levels in the
  * background with runtime/geometry's decimation by ratio (geometry::generateLod), with a progress
- * bar and Cancel. generateLod has no progress or cancel hook of its own, so the job runs level by
- * level and checks the cancel flag between levels (a level already being decimated finishes first).
- * "Apply" writes the levels as OBJ files beside the mesh (atomically) and sets the lodNMesh /
- * lodNDistance properties in one undo step; the distance suggested for a level is where its
- * error projects to under one pixel. A preview distance colours the viewport by the level each
- * entity would use, where the viewport offers it (setLodPreview).
+ * bar and Cancel: generateLod's progress callback reports how far the level got and stops it
+ * part-way when Cancel is pressed; the job only stores its progress in an atomic, which a timer
+ * in the GUI thread shows. "Apply" writes the levels as OBJ files into the project's own package
+ * (`<package>/meshes/<mesh>_lodN.obj`, another name if that exists: nothing is overwritten) and
+ * sets the lodNMesh / lodNDistance properties in one undo step (the files stay when it is undone);
+ * the distance suggested for a level is where its error projects to under one pixel. A preview
+ * distance colours the viewport by the level each entity would use, where the viewport offers it
+ * (setLodPreview).
  */
 class LodPanel : public QWidget {
     Q_OBJECT
@@ -114,6 +117,8 @@ private:
     QString m_generatedFor; // entity the generated levels belong to
     bool m_cancelled = false;
     std::shared_ptr<std::atomic<bool>> m_cancelFlag;
+    std::shared_ptr<std::atomic<int>> m_progressValue; // written by the job, read by m_poll
+    QTimer m_poll;
     QFutureWatcher<Result> m_watcher;
     QFutureWatcher<Analysis> m_analysis;
     std::map<QString, std::pair<std::size_t, float>> m_authored;

@@ -40,6 +40,11 @@ protected:
         m_lastEdit.start();
         Q_EMIT edited(text, merge);
     }
+    void reportEach(const QStringList& texts) {
+        bool merge = m_lastEdit.isValid() && m_lastEdit.elapsed() < 1000;
+        m_lastEdit.start();
+        Q_EMIT editedEach(texts, merge);
+    }
     QHBoxLayout* m_layout;
 
 private:
@@ -133,19 +138,47 @@ public:
             m_spins.push_back(spin);
             m_layout->addWidget(spin, 1);
             connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
-                    [this] { report(text()); });
+                    [this, i](double value) { changed(i, value); });
         }
     }
     void setValueText(const QString& text) override {
         clearMixed();
-        QStringList parts = text.simplified().split(' ', Qt::SkipEmptyParts);
-        for (int i = 0; i < int(m_spins.size()); ++i) {
-            QSignalBlocker block(m_spins[std::size_t(i)]);
-            m_spins[std::size_t(i)]->setValue(i < parts.size() ? parts[i].toDouble() : 0.0);
-        }
+        m_values.clear();
+        show(text);
+    }
+    /** Mixed: the first value shown; an edit of one spin box changes that component only. */
+    void setMixedValues(const QStringList& values) override {
+        PropertyEditor::setMixedValues(values);
+        m_values = values;
     }
 
 private:
+    static QStringList partsOf(const QString& text, int size) {
+        QStringList parts = text.simplified().split(' ', Qt::SkipEmptyParts);
+        while (parts.size() < size)
+            parts << QStringLiteral("0");
+        return parts.mid(0, size);
+    }
+    void show(const QString& text) {
+        QStringList parts = partsOf(text, int(m_spins.size()));
+        for (int i = 0; i < int(m_spins.size()); ++i) {
+            QSignalBlocker block(m_spins[std::size_t(i)]);
+            m_spins[std::size_t(i)]->setValue(parts[i].toDouble());
+        }
+    }
+    void changed(int index, double value) {
+        if (!isMixed() || m_values.isEmpty()) {
+            report(text());
+            return;
+        }
+        QStringList texts;
+        for (const QString& each : m_values) {
+            QStringList parts = partsOf(each, int(m_spins.size()));
+            parts[index] = number(value);
+            texts << parts.join(' ');
+        }
+        reportEach(texts);
+    }
     QString text() const {
         QStringList parts;
         for (QDoubleSpinBox* spin : m_spins)
@@ -153,6 +186,7 @@ private:
         return parts.join(' ');
     }
     std::vector<QDoubleSpinBox*> m_spins;
+    QStringList m_values; // the selection's values while mixed
 };
 
 /** A quaternion (w x y z in files) shown and edited as Euler angles in degrees. */
@@ -170,28 +204,56 @@ public:
                                  .arg(QString::fromStdString(desc.doc), QString(QChar("XYZ"[i]))));
             m_spins[i] = spin;
             m_layout->addWidget(spin, 1);
-            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this, [this] {
-                glm::vec3 degrees(m_spins[0]->value(), m_spins[1]->value(), m_spins[2]->value());
-                glm::quat q(glm::radians(degrees));
-                report(QString::fromStdString(core::formatValue(q)));
-            });
+            connect(spin, qOverload<double>(&QDoubleSpinBox::valueChanged), this,
+                    [this, i](double value) {
+                        if (!isMixed() || m_values.isEmpty()) {
+                            glm::vec3 degrees(m_spins[0]->value(), m_spins[1]->value(),
+                                              m_spins[2]->value());
+                            report(format(degrees));
+                            return;
+                        }
+                        // Each entity keeps its other two angles.
+                        QStringList texts;
+                        for (const QString& each : m_values) {
+                            glm::vec3 degrees = anglesOf(each);
+                            degrees[i] = float(value);
+                            texts << format(degrees);
+                        }
+                        reportEach(texts);
+                    });
         }
     }
     void setValueText(const QString& text) override {
         clearMixed();
+        m_values.clear();
+        glm::vec3 degrees = anglesOf(text);
+        for (int i = 0; i < 3; ++i) {
+            QSignalBlocker block(m_spins[i]);
+            m_spins[i]->setValue(degrees[i]);
+        }
+    }
+    void setMixedValues(const QStringList& values) override {
+        PropertyEditor::setMixedValues(values);
+        m_values = values;
+    }
+
+private:
+    static glm::vec3 anglesOf(const QString& text) {
         auto value = parse(text, core::PropertyKind::Quat);
         glm::vec3 degrees(0);
         if (value) degrees = glm::degrees(glm::eulerAngles(std::get<glm::quat>(*value)));
         for (int i = 0; i < 3; ++i) {
-            QSignalBlocker block(m_spins[i]);
             // -0 and 1e-6 noise would look like edits that never happened.
-            double d = std::round(double(degrees[i]) * 100.0) / 100.0;
-            m_spins[i]->setValue(d == 0.0 ? 0.0 : d);
+            float d = std::round(degrees[i] * 100.0f) / 100.0f;
+            degrees[i] = d == 0.0f ? 0.0f : d;
         }
+        return degrees;
     }
-
-private:
+    static QString format(const glm::vec3& degrees) {
+        return QString::fromStdString(core::formatValue(glm::quat(glm::radians(degrees))));
+    }
     QDoubleSpinBox* m_spins[3] = {};
+    QStringList m_values; // the selection's values while mixed
 };
 
 class EnumEditor : public RowEditor {
@@ -311,7 +373,7 @@ QStringList assetFoldersFor(const scene::PropertyDesc& desc) {
         std::initializer_list<const char*> words;
     };
     static const Kind kinds[] = {
-        {"meshes", {"mesh", "obj,", "gltf"}},
+        {"meshes", {"mesh", ".obj", "gltf"}},
         {"materials", {"material", ".kmaterial"}},
         {"textures", {"texture", "image", ".png"}},
         {"sounds", {"sound", "music", ".wav", ".ogg"}},
@@ -377,11 +439,13 @@ PropertyEditor* createPropertyEditor(const scene::PropertyDesc& desc,
         return new ColourEditor(parent);
     case core::PropertyKind::AssetPath: {
         auto* editor = new TextEditor(desc, parent);
-        QStringList choices = assetChoices(desc, files, packages);
         QStringList folders = assetFoldersFor(desc);
-        editor->addPicker([choices] { return choices; }, PropertyEditor::tr("Choose asset"),
-                          folders.isEmpty()
-                              ? PropertyEditor::tr("Choose a file from the project's packages")
+        // Listed when the picker opens: files added since the editor was built are offered too.
+        const io::PackageFileSystem* fileSystem = &files;
+        editor->addPicker(
+            [desc, fileSystem, packages] { return assetChoices(desc, *fileSystem, packages); },
+            PropertyEditor::tr("Choose asset"),
+            folders.isEmpty() ? PropertyEditor::tr("Choose a file from the project's packages")
                               : PropertyEditor::tr("Choose a file from the project's packages (%1)")
                                     .arg(folders.join(QStringLiteral(", "))));
         return editor;

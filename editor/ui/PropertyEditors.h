@@ -41,6 +41,11 @@ private:
 
 Q_SIGNALS:
     void edited(const QString& text, bool merge);
+    /**
+     * An edit of mixed values that keeps what differs: one text per value given to the last
+     * setMixedValues, in its order (a vector's X edited while the Ys differ sets only X on each).
+     */
+    void editedEach(const QStringList& texts, bool merge);
 };
 
 /** What a reference property's picker offers, asked when it opens (`@Guard1.Health`,

@@ -15,6 +15,7 @@
 #include <QPushButton>
 #include <QScrollArea>
 #include <QSplitter>
+#include <QTimer>
 #include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
@@ -70,12 +71,12 @@ TemplateEditor::TemplateEditor(model::Document& document, QWidget* parent)
     connect(&m_document, &model::Document::opened, this, [this] {
         m_template.clear();
         reloadTree();
-        rebuild();
+        scheduleRebuild();
     });
     connect(&m_document, &model::Document::templatesChanged, this, [this] {
         reloadTree();
         if (!m_document.templates().find(ss(m_template))) m_template.clear();
-        rebuild();
+        scheduleRebuild();
     });
     connect(&m_document, &model::Document::templateChanged, this, [this](const QString& name) {
         // An edit of a parent changes what the shown template inherits.
@@ -83,9 +84,12 @@ TemplateEditor::TemplateEditor(model::Document& document, QWidget* parent)
         QStringList signature;
         for (const model::ComponentInfo& c : m_document.templateComponents(m_template))
             signature << c.name + c.typeName;
-        if (signature != m_signature || name == m_template)
-            rebuild();
-        else
+        // Same components: the values change in place, so the widget being typed in (whose
+        // signal made this edit) stays; new or removed components rebuild later.
+        Q_UNUSED(name);
+        if (signature != m_signature)
+            scheduleRebuild();
+        else if (!m_rebuildPending)
             refresh();
     });
     reloadTree();
@@ -150,13 +154,27 @@ void TemplateEditor::showTemplate(const QString& templateName) {
     rebuild();
 }
 
+void TemplateEditor::scheduleRebuild() {
+    if (m_rebuildPending) return;
+    m_rebuildPending = true;
+    QTimer::singleShot(0, this, [this] {
+        if (m_rebuildPending) rebuild();
+    });
+}
+
+void TemplateEditor::flushRebuild() const {
+    if (m_rebuildPending) const_cast<TemplateEditor*>(this)->rebuild();
+}
+
 PropertyEditor* TemplateEditor::editor(const QString& component, const QString& property) const {
+    flushRebuild();
     for (const Row& row : m_rows)
         if (row.component == component && row.property == property) return row.editor;
     return nullptr;
 }
 
 QString TemplateEditor::originText(const QString& component, const QString& property) const {
+    flushRebuild();
     for (const Row& row : m_rows)
         if (row.component == component && row.property == property) return row.origin->text();
     return {};
@@ -195,6 +213,7 @@ void TemplateEditor::askNew(bool derive) {
 }
 
 void TemplateEditor::rebuild() {
+    m_rebuildPending = false;
     m_rows.clear();
     m_title = nullptr;
     m_parents = nullptr;
@@ -202,7 +221,11 @@ void TemplateEditor::rebuild() {
     m_complete = nullptr;
     m_instances = nullptr;
     while (QLayoutItem* item = m_layout->takeAt(0)) {
-        delete item->widget();
+        if (QWidget* widget = item->widget()) {
+            // Later: this may run inside one of its children's signals.
+            widget->hide();
+            widget->deleteLater();
+        }
         delete item;
     }
     m_signature.clear();
@@ -357,6 +380,22 @@ void TemplateEditor::rebuild() {
 }
 
 void TemplateEditor::refresh() {
+    const scene::EntityTemplate* t = m_document.templates().find(ss(m_template));
+    if (t && m_parents && !m_parents->hasFocus()) {
+        QStringList parents;
+        for (const std::string& p : t->parents)
+            parents << qs(p);
+        QSignalBlocker block(m_parents);
+        m_parents->setText(parents.join(QStringLiteral(", ")));
+    }
+    if (t && m_description && !m_description->hasFocus()) {
+        QSignalBlocker block(m_description);
+        m_description->setText(qs(t->description));
+    }
+    if (t && m_complete) {
+        QSignalBlocker block(m_complete);
+        m_complete->setChecked(t->complete);
+    }
     if (m_instances) {
         QStringList instances = m_document.templateInstances(m_template);
         m_instances->setText(instances.isEmpty() ? tr("none in this scene")

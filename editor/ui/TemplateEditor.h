@@ -61,6 +61,10 @@ private:
     };
     void reloadTree();
     void rebuild();
+    /** Rebuilds once control is back in the event loop: a signal of a widget the rebuild deletes
+     * may be what asked for it. Accessors flush a pending rebuild. */
+    void scheduleRebuild();
+    void flushRebuild() const;
     void refresh();
     void askNew(bool derive);
 
@@ -75,6 +79,7 @@ private:
     QLabel* m_instances = nullptr;
     QString m_template;
     QStringList m_signature;
+    bool m_rebuildPending = false;
     std::vector<Row> m_rows;
 };
 

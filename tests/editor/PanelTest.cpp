@@ -21,16 +21,20 @@
 #include <QAction>
 #include <QApplication>
 #include <QCheckBox>
+#include <QComboBox>
 #include <QDir>
 #include <QDirIterator>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
 #include <QFile>
+#include <QGroupBox>
+#include <QInputDialog>
 #include <QLineEdit>
 #include <QListWidget>
 #include <QMenu>
 #include <QMessageBox>
 #include <QMimeData>
+#include <QPointer>
 #include <QProcess>
 #include <QProgressBar>
 #include <QPushButton>
@@ -39,6 +43,7 @@
 #include <QTableWidget>
 #include <QTemporaryDir>
 #include <QTimer>
+#include <QToolButton>
 #include <QTreeWidget>
 #include <QtTest>
 
@@ -93,14 +98,20 @@ private:
     std::unique_ptr<MainWindow> m_window;
 
     kage::studio::model::Document& document() { return m_window->document(); }
-    void undoAll() {
-        while (document().undoStack().canUndo())
-            document().undoStack().undo();
+    void undoAll() { undoAllOf(document()); }
+    static void undoAllOf(kage::studio::model::Document& doc) {
+        while (doc.undoStack().canUndo())
+            doc.undoStack().undo();
     }
     QDoubleSpinBox* spinOf(kage::studio::ui::PropertyEditor* editor, int index = 0) {
         if (!editor) return nullptr;
         auto spins = editor->findChildren<QDoubleSpinBox*>();
         return index < spins.size() ? spins[index] : nullptr;
+    }
+    static QCheckBox* shownCheckBox(QWidget* parent) {
+        for (QCheckBox* box : parent->findChildren<QCheckBox*>())
+            if (!box->isHidden()) return box;
+        return nullptr;
     }
     void saveAndCompareWithOriginal() {
         undoAll();
@@ -111,9 +122,12 @@ private:
 private Q_SLOTS:
     void initTestCase() {
         QCoreApplication::setOrganizationName("KageStudioPanelTest");
-        QSettings().clear();
         QVERIFY(m_tree.isValid());
         QVERIFY(qEnvironmentVariableIsSet("XDG_STATE_HOME")); // never the user's own state folder
+        // QSettings().clear() below must never clear the user's own settings.
+        QVERIFY(qEnvironmentVariableIsSet("XDG_CONFIG_HOME"));
+        QVERIFY(QSettings().fileName().startsWith(qEnvironmentVariable("XDG_CONFIG_HOME")));
+        QSettings().clear();
         QDir(kage::studio::model::Autosave::stateDirectory()).removeRecursively();
         QString root = QString::fromStdString(kage::io::dataRoot());
         QVERIFY(copyTree(root + "/projects", m_tree.path() + "/projects"));
@@ -241,6 +255,39 @@ private Q_SLOTS:
         QCOMPARE(readAll(m_sceneFile), m_original);
     }
 
+    void typingInTheTemplateEditorKeepsItsWidgets() {
+        // An edit of the shown template must not rebuild the editor inside the spin box's own
+        // signal (stepBy would go on in a deleted widget, and focus would be lost per key).
+        auto* editor = m_window->templateEditor();
+        editor->showTemplate("SilenceOfNight/Samurai");
+        QPointer<kage::studio::ui::PropertyEditor> row = editor->editor("Health", "maxHealth");
+        QPointer<QDoubleSpinBox> spin = spinOf(row);
+        QVERIFY(spin);
+        double before = spin->value();
+        spin->setFocus();
+        QTest::keyClick(spin, Qt::Key_Up);
+        QTest::keyClick(spin, Qt::Key_Up);
+        QCoreApplication::processEvents(); // a deferred deletion would happen here
+        QVERIFY(spin);
+        QCOMPARE(editor->editor("Health", "maxHealth"), row.data());
+        QCOMPARE(document().templateValueText("SilenceOfNight/Samurai", "Health", "maxHealth"),
+                 QString::number(before + 2 * spin->singleStep()));
+        QCOMPARE(spin->value(), before + 2 * spin->singleStep());
+        // The placeable box and the parents field stay too; the shown values follow undo.
+        QPointer<QCheckBox> placeable = editor->findChild<QCheckBox*>();
+        QVERIFY(placeable);
+        bool wasComplete = placeable->isChecked();
+        QTest::mouseClick(placeable, Qt::LeftButton, {}, QPoint(8, placeable->height() / 2));
+        QCoreApplication::processEvents();
+        QVERIFY(placeable);
+        QCOMPARE(shownCheckBox(editor), placeable.data());
+        QCOMPARE(placeable->isChecked(), !wasComplete);
+        document().undoStack().undo();
+        QTRY_VERIFY(shownCheckBox(editor) && shownCheckBox(editor)->isChecked() == wasComplete);
+        undoAll();
+        QCOMPARE(spinOf(editor->editor("Health", "maxHealth"))->value(), before);
+    }
+
     void deriveAndCreateTemplates() {
         auto* editor = m_window->templateEditor();
         QString name =
@@ -313,6 +360,90 @@ private Q_SLOTS:
         QCOMPARE(document().valueText("Guard1", "Health", "maxHealth"), QString("80"));
         QCOMPARE(document().valueText("Guard2", "Health", "maxHealth"), QString("60"));
         saveAndCompareWithOriginal();
+    }
+
+    void multiEditOfOneVectorComponentKeepsTheOthers() {
+        QVERIFY(document().setProperty("Guard1", "Transform", "position", "1 0 2"));
+        QVERIFY(document().setProperty("Guard2", "Transform", "position", "5 0.5 -3"));
+        document().setSelection({"Guard1", "Guard2"});
+        auto* inspector = m_window->inspector();
+        QVERIFY(inspector->editor("Transform", "position")->isMixed());
+        int steps = document().undoStack().index();
+        spinOf(inspector->editor("Transform", "position"), 0)->setValue(10);
+        QCOMPARE(document().valueText("Guard1", "Transform", "position"), QString("10 0 2"));
+        QCOMPARE(document().valueText("Guard2", "Transform", "position"), QString("10 0.5 -3"));
+        QCOMPARE(document().undoStack().index(), steps + 1); // one step for both
+        // Rotations: the edited angle is set on each, the others stay each entity's own.
+        QVERIFY(
+            document().setProperty("Guard1", "Transform", "rotation", "0.9238795 0 0.3826834 0"));
+        QVERIFY(document().setProperty("Guard2", "Transform", "rotation", "1 0 0 0"));
+        QVERIFY(inspector->editor("Transform", "rotation")->isMixed());
+        spinOf(inspector->editor("Transform", "rotation"), 2)->setValue(30);
+        document().setSelection({"Guard1"});
+        QCOMPARE(spinOf(inspector->editor("Transform", "rotation"), 1)->value(), 45.0);
+        QCOMPARE(spinOf(inspector->editor("Transform", "rotation"), 2)->value(), 30.0);
+        document().setSelection({"Guard2"});
+        QCOMPARE(spinOf(inspector->editor("Transform", "rotation"), 1)->value(), 0.0);
+        QCOMPARE(spinOf(inspector->editor("Transform", "rotation"), 2)->value(), 30.0);
+        while (document().undoStack().index() > steps)
+            document().undoStack().undo();
+        QCOMPARE(document().valueText("Guard1", "Transform", "position"), QString("1 0 2"));
+        QCOMPARE(document().valueText("Guard2", "Transform", "position"), QString("5 0.5 -3"));
+        saveAndCompareWithOriginal();
+    }
+
+    void inspectorButtonsOutliveTheirClick() {
+        // Adding or removing a component rebuilds the inspector; the button clicked must not be
+        // deleted inside its own clicked() (a later receiver of the click would never run).
+        document().setSelection({"House"});
+        auto* inspector = m_window->inspector();
+        QPushButton* add = nullptr;
+        for (QPushButton* button : inspector->findChildren<QPushButton*>())
+            if (button->text() == "Add" && !button->isHidden()) add = button;
+        QVERIFY(add);
+        auto* types = add->parentWidget()->findChild<QComboBox*>();
+        QVERIFY(types);
+        types->setCurrentText("Health");
+        bool laterReceiverRan = false;
+        connect(add, &QPushButton::clicked, this, [&] { laterReceiverRan = true; });
+        QTest::mouseClick(add, Qt::LeftButton);
+        QVERIFY(laterReceiverRan);
+        QVERIFY(inspector->editor("Health", "maxHealth")); // the rebuilt view has it
+        QPushButton* remove = nullptr;
+        for (QPushButton* button :
+             inspector->findChild<QGroupBox*>("component:Health")->findChildren<QPushButton*>())
+            if (button->text().startsWith("Remove")) remove = button;
+        QVERIFY(remove);
+        laterReceiverRan = false;
+        connect(remove, &QPushButton::clicked, this, [&] { laterReceiverRan = true; });
+        QTest::mouseClick(remove, Qt::LeftButton);
+        QVERIFY(laterReceiverRan);
+        QVERIFY(!inspector->editor("Health", "maxHealth"));
+        saveAndCompareWithOriginal();
+    }
+
+    void assetPickerListsFilesAddedLater() {
+        document().setSelection({"House"});
+        auto* editor = m_window->inspector()->editor("Mesh", "mesh");
+        QVERIFY(editor);
+        auto* picker = editor->findChild<QToolButton*>("picker");
+        QVERIFY(picker);
+        QString late = m_tree.path() + "/packages/SilenceOfNight/meshes/late.obj";
+        QVERIFY(writeAll(late, QByteArray::fromStdString(
+                                   kage::geometry::writeObj(kage::geometry::makeBox({1, 1, 1})))));
+        QStringList offered;
+        QTimer::singleShot(300, [&offered] {
+            if (auto* dialog = qobject_cast<QInputDialog*>(QApplication::activeModalWidget())) {
+                offered = dialog->comboBoxItems();
+                dialog->reject();
+            }
+        });
+        QTest::mouseClick(picker, Qt::LeftButton);
+        QFile::remove(late);
+        QVERIFY2(offered.contains("SilenceOfNight/meshes/late.obj"), qPrintable(offered.join(",")));
+        // "Wavefront .obj" in a description means a mesh.
+        kage::scene::PropertyDesc desc{.name = "shape", .doc = "a Wavefront .obj file"};
+        QCOMPARE(kage::studio::ui::assetFoldersFor(desc), QStringList{"meshes"});
     }
 
     void commandButtonsRunOnEverySelectedEntity() {
@@ -464,16 +595,29 @@ private Q_SLOTS:
         QVERIFY(lod->lastRunCancelled());
         QVERIFY(lod->generated().size() < 3);
         QVERIFY(!lod->isRunning());
+        // Cancel stops the level being decimated: once the first level has begun (the bar
+        // moved, fed from the job), nothing at all comes out.
+        lod->ratio(1)->setValue(0.01);
+        QVERIFY(lod->generate());
+        QTRY_VERIFY_WITH_TIMEOUT(lod->progress()->value() > 0, 60000);
+        QVERIFY(lod->progress()->value() < lod->progress()->maximum() / 3);
+        lod->cancel();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 60000);
+        QVERIFY(lod->lastRunCancelled());
+        QCOMPARE(lod->generated().size(), std::size_t(0));
+        // An authored file of the name Apply would use is never overwritten.
+        QString authored = m_tree.path() + "/packages/SilenceOfNight/meshes/dense_lod2.obj";
+        QVERIFY(writeAll(authored, "# authored by hand\n"));
         // A full run: three levels, fewer triangles each, an error estimate, then applied as one
         // step.
         lod->ratio(1)->setValue(0.2);
         lod->ratio(2)->setValue(0.05);
         lod->ratio(3)->setValue(0.01);
         QTest::mouseClick(lod->generateButton(), Qt::LeftButton);
-        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 2, 120000);
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 3, 120000);
         QVERIFY(!lod->lastRunCancelled());
         QCOMPARE(lod->generated().size(), std::size_t(3));
-        QCOMPARE(lod->progress()->value(), 3);
+        QCOMPARE(lod->progress()->value(), lod->progress()->maximum());
         std::size_t previous = sphere.triangleCount();
         for (const kage::geometry::LodLevel& level : lod->generated()) {
             QVERIFY(level.mesh.triangleCount() < previous);
@@ -488,6 +632,9 @@ private Q_SLOTS:
         QCOMPARE(document().undoStack().index(), steps + 1);
         QCOMPARE(document().valueText("House", "Mesh", "lod1Mesh"),
                  QString("SilenceOfNight/meshes/dense_lod1.obj"));
+        QCOMPARE(document().valueText("House", "Mesh", "lod2Mesh"),
+                 QString("SilenceOfNight/meshes/dense_lod2_2.obj"));
+        QCOMPARE(readAll(authored), QByteArray("# authored by hand\n"));
         QVERIFY(
             QFileInfo::exists(m_tree.path() + "/packages/SilenceOfNight/meshes/dense_lod3.obj"));
         // The applied levels are now authored ones, read in the background with their counts.
@@ -504,6 +651,20 @@ private Q_SLOTS:
         double d3 = document().valueText("House", "Mesh", "lod3Distance").toDouble();
         QVERIFY(d1 > 0 && d3 > d1);
         undoAll();
+        // Opening the project again: an entity of the same name is read afresh (here its mesh
+        // file changed on disk meanwhile).
+        QVERIFY(document().setProperty("House", "Mesh", "mesh", "SilenceOfNight/meshes/dense.obj"));
+        QVERIFY(m_window->save());
+        kage::geometry::Mesh smaller = kage::geometry::makeSphere(1.0f, 32, 16);
+        QVERIFY(writeAll(meshFile, QByteArray::fromStdString(kage::geometry::writeObj(smaller))));
+        QString error2;
+        QVERIFY2(m_window->openProject(m_project, &error2), qPrintable(error2));
+        document().setSelection({"House"});
+        QCOMPARE(lod->shownEntity(), QString("House"));
+        QTRY_COMPARE_WITH_TIMEOUT(lod->table()->item(0, 2)->text(),
+                                  QString::number(smaller.triangleCount()), 60000);
+        QVERIFY(!lod->applyButton()->isEnabled());
+        QVERIFY(document().resetProperty("House", "Mesh", "mesh")); // saved with the override
         QVERIFY(m_window->save());
         QCOMPARE(readAll(m_sceneFile), m_original);
     }
@@ -637,14 +798,124 @@ private Q_SLOTS:
         QString error;
         QVERIFY(window->openProject(m_project, &error));
         QVERIFY(window->document().setProperty("House", "Transform", "position", "9 9 9"));
-        QVERIFY(window->autosave().autosaveNow() ||
-                QFileInfo::exists(window->autosave().recoveryFile()));
         QString recovery = window->autosave().recoveryFile();
+        QFile::remove(recovery);
+        QVERIFY(window->autosave().autosaveNow()); // this run wrote it, not an earlier test
+        QVERIFY(readAll(recovery).contains("value=\"9 9 9\""));
         answerNextMessageBox(QMessageBox::Discard);
         QVERIFY(window->close());
         window.reset();
         QVERIFY(QFileInfo::exists(recovery)); // only saving or declining removes it
         QFile::remove(recovery);
+    }
+
+    void aKilledSessionsTemplateEditIsRecovered() {
+        // SIGKILL after an autosave that wrote a scene and an edited template.
+        QString recovery = kage::studio::model::Autosave::recoveryFileFor(m_sceneFile);
+        kage::studio::model::Autosave::removeRecoveryOf(m_sceneFile);
+        QProcess child;
+        QProcessEnvironment environment = QProcessEnvironment::systemEnvironment();
+        environment.insert("KAGE_AUTOSAVE_INTERVAL_MS", "100");
+        environment.insert("KAGE_STUDIO_RECOVERY", "ignore");
+        child.setProcessEnvironment(environment);
+        child.start(QCoreApplication::applicationFilePath(),
+                    {"--crash-session", m_project, "template"});
+        QVERIFY(child.waitForFinished(60000));
+        QCOMPARE(child.exitStatus(), QProcess::CrashExit);
+        QVERIFY(QFileInfo::exists(recovery + ".templates/SilenceOfNight__Samurai.ktemplate"));
+        QVERIFY(!QFileInfo::exists(recovery + ".templates.new")); // replaced as a whole
+        qputenv("KAGE_STUDIO_RECOVERY", "accept");
+        MainWindow next;
+        QString error;
+        bool opened = next.openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY2(opened, qPrintable(error));
+        QCOMPARE(next.document().valueText("Guard1", "Health", "maxHealth"), QString("155"));
+        QCOMPARE(next.document().valueText("Guard2", "Transform", "position"), QString("3 0 -4"));
+        undoAllOf(next.document());
+        QVERIFY(next.save());
+        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(recovery + ".templates"));
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void autosaveReplacesTheTemplatesFolderAsAWhole() {
+        auto window = std::make_unique<MainWindow>();
+        QString error;
+        QVERIFY(window->openProject(m_project, &error));
+        kage::studio::model::Autosave& autosave = window->autosave();
+        QString folder = autosave.templatesFolder();
+        // Leftovers of an autosave that crashed half-way are never taken for the new folder.
+        QVERIFY(QDir().mkpath(folder + ".new"));
+        QVERIFY(writeAll(folder + ".new/Base__Stale.ktemplate", "<stale/>"));
+        QVERIFY(window->document().setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth",
+                                                    "140"));
+        QVERIFY(autosave.autosaveNow());
+        QVERIFY(readAll(folder + "/SilenceOfNight__Samurai.ktemplate").contains("140"));
+        QVERIFY(!QFileInfo::exists(folder + "/Base__Stale.ktemplate"));
+        QVERIFY(!QFileInfo::exists(folder + ".new"));
+        // The next autosave replaces it: the new value, and no template that is no longer edited.
+        QVERIFY(window->document().setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth",
+                                                    "141"));
+        QVERIFY(autosave.autosaveNow());
+        QVERIFY(readAll(folder + "/SilenceOfNight__Samurai.ktemplate").contains("141"));
+        QCOMPARE(autosave.recoveredTemplates().size(), std::size_t(1));
+        QVERIFY(!QFileInfo::exists(folder + ".new"));
+        undoAllOf(window->document());
+        QVERIFY(window->save());
+        QVERIFY(!QFileInfo::exists(folder));
+    }
+
+    void saveAsRemovesTheAutosaveOfTheOldName() {
+        auto window = std::make_unique<MainWindow>();
+        QString error;
+        QVERIFY(window->openProject(m_project, &error));
+        QString oldRecovery = window->autosave().recoveryFile();
+        QVERIFY(window->document().setProperty("House", "Transform", "position", "1 2 3"));
+        QVERIFY(window->autosave().autosaveNow());
+        QVERIFY(QFileInfo::exists(oldRecovery));
+        QString copy = m_tree.path() + "/packages/SilenceOfNight/scenes/VillageCopy.kscene";
+        QVERIFY2(window->document().saveAs(copy, &error), qPrintable(error));
+        QVERIFY(!QFileInfo::exists(oldRecovery));
+        QVERIFY(!QFileInfo::exists(window->autosave().recoveryFile()));
+        window.reset();
+        QFile::remove(copy);
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void undoingToCleanRemovesOnlyThisSessionsAutosave() {
+        QString recovery = kage::studio::model::Autosave::recoveryFileFor(m_sceneFile);
+        kage::studio::model::Autosave::removeRecoveryOf(m_sceneFile);
+        {
+            // This session's own autosave goes when everything is undone.
+            auto window = std::make_unique<MainWindow>();
+            QString error;
+            QVERIFY(window->openProject(m_project, &error));
+            QVERIFY(window->document().setProperty("House", "Transform", "position", "4 4 4"));
+            QVERIFY(window->autosave().autosaveNow());
+            QVERIFY(QFileInfo::exists(recovery));
+            undoAllOf(window->document());
+            QVERIFY(!window->autosave().autosaveNow());
+            QVERIFY(!QFileInfo::exists(recovery));
+        }
+        // A recovery kept at the start ("ignore") stays, however the session edits and undoes.
+        QByteArray kept = readAll(m_sceneFile).replace("0 0 -6", "0 0 -7");
+        QVERIFY(kept != m_original);
+        QVERIFY(writeAll(recovery, kept));
+        qputenv("KAGE_STUDIO_RECOVERY", "ignore");
+        auto window = std::make_unique<MainWindow>();
+        QString error;
+        bool opened = window->openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY(opened);
+        QVERIFY(!window->document().isModified());
+        QVERIFY(window->document().setProperty("House", "Transform", "position", "5 5 5"));
+        undoAllOf(window->document());
+        window->autosave().autosaveNow();
+        QVERIFY(QFileInfo::exists(recovery));
+        window.reset();
+        QVERIFY(QFileInfo::exists(recovery));
+        kage::studio::model::Autosave::removeRecoveryOf(m_sceneFile);
     }
 
 private:
@@ -663,13 +934,16 @@ private:
  * for the autosave timer to write the recovery file, then kills itself with SIGKILL — no
  * destructor, no close event, nothing flushed.
  */
-int crashSession(const QString& project) {
+int crashSession(const QString& project, bool editTemplate) {
     QCoreApplication::setOrganizationName("KageStudioPanelTest");
     MainWindow window;
     QString error;
     if (!window.openProject(project, &error)) return 3;
     window.show();
     if (!window.document().setProperty("Guard2", "Transform", "position", "3 0 -4")) return 4;
+    if (editTemplate &&
+        !window.document().setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth", "155"))
+        return 7;
     QElapsedTimer clock;
     clock.start();
     while (!QFileInfo::exists(window.autosave().recoveryFile())) {
@@ -685,8 +959,8 @@ int main(int argc, char** argv) {
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
 #endif
     QApplication app(argc, argv);
-    if (argc == 3 && QByteArray(argv[1]) == "--crash-session")
-        return crashSession(QString::fromLocal8Bit(argv[2]));
+    if ((argc == 3 || argc == 4) && QByteArray(argv[1]) == "--crash-session")
+        return crashSession(QString::fromLocal8Bit(argv[2]), argc == 4);
     PanelTest test;
     return QTest::qExec(&test, argc, argv);
 }
