@@ -1,9 +1,7 @@
 #include "runtime/app/GameWindow.h"
 
 #include "runtime/engine/Engine.h"
-#include "runtime/render/Hud.h"
-#include "runtime/render/Particles.h"
-#include "runtime/render/Renderer.h"
+#include "runtime/engine/View.h"
 #include "runtime/scene/Entity.h"
 
 #include <epoxy/gl.h>
@@ -24,7 +22,7 @@ namespace {
 /** The free-fly camera: a position and yaw/pitch in radians. */
 struct FreeFly {
     glm::vec3 position{0, 12, 24};
-    float yaw = 0;   // 0 looks along -z
+    float yaw = 0; // 0 looks along -z
     float pitch = -0.45f;
 
     glm::vec3 forward() const {
@@ -42,7 +40,8 @@ template <class T> const T* property(const scene::Component& c, const char* name
     return index < 0 ? nullptr : std::get_if<T>(&c.get(index));
 }
 
-/** The first active Camera entity of the scene (with its lens), else a view from above the player start. */
+/** The first active Camera entity of the scene (with its lens), else a view from above the player
+ * start. */
 void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
     glm::vec3 centre(0), start(0, 0, 15);
     std::vector<glm::vec3> meshes;
@@ -69,7 +68,8 @@ void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
                     glm::vec3 f = *q * glm::vec3(0, 0, -1);
                     fly.lookAt(*p + f);
                 }
-                if (const double* v = property<double>(*c, "fieldOfView")) lens.fieldOfView = float(*v);
+                if (const double* v = property<double>(*c, "fieldOfView"))
+                    lens.fieldOfView = float(*v);
                 if (const double* v = property<double>(*c, "near")) lens.nearPlane = float(*v);
                 if (const double* v = property<double>(*c, "far")) lens.farPlane = float(*v);
                 return;
@@ -82,29 +82,21 @@ void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
     } else {
         // No player start: frame every mesh from the front and above.
         float extent = 0;
-        for (const glm::vec3& p : meshes) extent = std::max(extent, glm::distance(p, centre));
-        fly.position = centre + glm::normalize(glm::vec3(0, 0.55f, 1)) * std::max(4.0f, (extent + 1) * 2.2f);
+        for (const glm::vec3& p : meshes)
+            extent = std::max(extent, glm::distance(p, centre));
+        fly.position =
+            centre + glm::normalize(glm::vec3(0, 0.55f, 1)) * std::max(4.0f, (extent + 1) * 2.2f);
     }
     fly.lookAt(centre);
 }
 
-/** HUD values from the game: the player's health (the light and sound meters arrive with gameplay). */
-render::HudValues hudValues(engine::Engine& engine) {
-    render::HudValues values;
-    if (scene::Entity* player = engine.entities().find("Player"))
-        if (const scene::Component* h = player->componentOfType("Health")) {
-            const double* health = property<double>(*h, "health");
-            const double* maxHealth = property<double>(*h, "maxHealth");
-            if (health && maxHealth && *maxHealth > 0) values.health = float(*health / *maxHealth);
-        }
-    return values;
-}
-
 } // namespace
 
-bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options, core::Diagnostics& diagnostics) {
+bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options,
+                     core::Diagnostics& diagnostics) {
     if (!glfwInit()) {
-        diagnostics.error({}, "cannot open a window: GLFW could not initialise (is there a display? try xvfb-run -a)");
+        diagnostics.error({}, "cannot open a window: GLFW could not initialise (is there a "
+                              "display? try xvfb-run -a)");
         return false;
     }
     glfwWindowHint(GLFW_CONTEXT_VERSION_MAJOR, 3);
@@ -114,7 +106,8 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options, c
     glfwWindowHint(GLFW_DEPTH_BITS, 24);
     glfwWindowHint(GLFW_RESIZABLE, options.frames > 0 ? GLFW_FALSE : GLFW_TRUE);
     std::string title = "Kage — " + engine.scene().name;
-    GLFWwindow* window = glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
+    GLFWwindow* window =
+        glfwCreateWindow(options.width, options.height, title.c_str(), nullptr, nullptr);
     if (!window) {
         diagnostics.error({}, "cannot create a window with an OpenGL 3.3 core context");
         glfwTerminate();
@@ -124,9 +117,8 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options, c
     glfwSwapInterval(options.frames > 0 ? 0 : 1);
     bool ok = true;
     {
-        render::Renderer renderer(engine.files());
-        renderer.setGlow(true); // the lanterns bloom
-        if (!renderer.initialize(diagnostics)) {
+        engine::View view(engine); // what the studio's play viewport draws through too
+        if (!view.initialize(diagnostics)) {
             ok = false;
         } else {
             render::Camera lens;
@@ -136,8 +128,6 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options, c
             double lastX = 0, lastY = 0;
             glfwGetCursorPos(window, &lastX, &lastY);
             long long frame = 0;
-            render::ParticleWorld particles;
-            render::Hud hud;
             while (!glfwWindowShouldClose(window)) {
                 glfwPollEvents();
                 double now = glfwGetTime();
@@ -152,49 +142,39 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options, c
                 }
                 lastX = x;
                 lastY = y;
-                glm::vec3 f = fly.forward(), right = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
-                float speed = float(dt) * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 20.f : 6.f);
+                glm::vec3 f = fly.forward(),
+                          right = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
+                float speed = float(dt) *
+                              (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 20.f : 6.f);
                 auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.f : 0.f; };
-                fly.position += speed * (f * (key(GLFW_KEY_W) - key(GLFW_KEY_S)) + right * (key(GLFW_KEY_D) - key(GLFW_KEY_A)) +
+                fly.position += speed * (f * (key(GLFW_KEY_W) - key(GLFW_KEY_S)) +
+                                         right * (key(GLFW_KEY_D) - key(GLFW_KEY_A)) +
                                          glm::vec3(0, 1, 0) * (key(GLFW_KEY_E) - key(GLFW_KEY_Q)));
                 if (key(GLFW_KEY_ESCAPE) > 0) glfwSetWindowShouldClose(window, GLFW_TRUE);
 
-                long long before = engine.ticks();
-                if (options.frames > 0) engine.step();
-                else engine.tick(dt);
-                render::syncParticles(engine.entities(), particles);
-                for (long long t = before; t < engine.ticks(); ++t) particles.update(float(engine.fixedStep()));
-                hud.setValues(hudValues(engine));
+                if (options.frames > 0)
+                    engine.step();
+                else
+                    engine.tick(dt);
+                view.update(); // particles follow the ticks, the HUD reads the game's values
 
                 int width = 0, height = 0;
                 glfwGetFramebufferSize(window, &width, &height);
-                renderer.resize(width, height);
                 render::Camera camera = lens;
                 camera.position = fly.position;
                 camera.forward = fly.forward();
                 core::Diagnostics frameDiagnostics;
-                renderer.beginFrame();
-                renderer.submitScene(engine.entities(), camera, engine.simulatedSeconds(), frameDiagnostics);
-                particles.forEach([&](const render::ParticleSystem& s) { renderer.submit(s); });
-                if (renderer.submittedLights() == 0) {
-                    // A scene without lights is shown under a dim default moon rather than black.
-                    render::Light moon;
-                    moon.type = render::LightType::Directional;
-                    moon.direction = {-0.3f, -1, -0.4f};
-                    moon.colour = {0.55f, 0.6f, 0.8f};
-                    moon.intensity = 0.6f;
-                    renderer.submit(moon);
-                }
-                hud.submit(renderer, glfwGetTime());
-                renderer.render(camera, engine.simulatedSeconds(), frameDiagnostics);
+                view.render(camera, width, height, glfwGetTime(), frameDiagnostics);
                 diagnostics.append(frameDiagnostics); // the renderer reports each problem once
                 ++frame;
                 if (options.frames > 0 && frame >= options.frames) {
                     if (!options.screenshot.empty()) {
                         glReadBuffer(GL_BACK);
                         std::string error;
-                        if (!render::savePng(renderer.readPixels(), options.screenshot, &error)) {
-                            diagnostics.error({options.screenshot}, "cannot write the screenshot: " + error);
+                        if (!render::savePng(view.renderer().readPixels(), options.screenshot,
+                                             &error)) {
+                            diagnostics.error({options.screenshot},
+                                              "cannot write the screenshot: " + error);
                             ok = false;
                         }
                     }

@@ -1,4 +1,4 @@
-kage_library(kage_engine SOURCES Engine.cpp
+kage_library(kage_engine SOURCES Engine.cpp View.cpp
     PUBLIC kage_scene kage_render kage_audio kage_physics kage_gameplay)
 if(TARGET kage_ai)
     target_link_libraries(kage_engine PUBLIC kage_ai)

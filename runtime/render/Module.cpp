@@ -113,7 +113,9 @@ void registerModule(scene::Registries& registries) {
             .property("preset", "enum", "torch", "Which effect.")
             .values({"waterfall", "waterfallMist", "clouds", "lakeMist", "torch", "blood",
                      "woodChips", "sawdust"})
-            .property("rate", "float", "-1", "Particles per second; negative: the preset's.")
+            .property("rate", "float", "-1",
+                      "Particles per second; negative: the preset's (one-shot presets such as "
+                      "blood burst once). A rate of its own keeps the emitter running.")
             .range(-1, 100000)
             .done();
     });

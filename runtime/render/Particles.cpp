@@ -47,7 +47,8 @@ std::optional<ParticleSettings> particlePreset(std::string_view name) {
         s.lifetime = mist ? 12 : 30;
         s.velocity = {0.25f, 0, 0.05f};
         s.velocityJitter = {0.1f, 0.02f, 0.1f};
-        s.startColour = mist ? glm::vec4(0.7f, 0.75f, 0.8f, 0.25f) : glm::vec4(0.35f, 0.38f, 0.45f, 0.5f);
+        s.startColour =
+            mist ? glm::vec4(0.7f, 0.75f, 0.8f, 0.25f) : glm::vec4(0.35f, 0.38f, 0.45f, 0.5f);
         s.endColour = glm::vec4(glm::vec3(s.startColour), 0);
         s.startSize = mist ? 1.5f : 6;
         s.endSize = mist ? 2.5f : 8;
@@ -71,10 +72,10 @@ std::optional<ParticleSettings> particlePreset(std::string_view name) {
         s.velocity = {0, 2.2f, 0};
         s.velocityJitter = {1.4f, 1, 1.4f};
         s.gravity = {0, -9.81f, 0};
-        s.startColour = {0.55f, 0, 0, 1};
-        s.endColour = {0.3f, 0, 0, 0.6f};
-        s.startSize = 0.04f;
-        s.endSize = 0.03f;
+        s.startColour = {0.75f, 0.03f, 0.02f, 1};
+        s.endColour = {0.45f, 0, 0, 0.7f};
+        s.startSize = 0.07f;
+        s.endSize = 0.05f;
         s.additive = false;
     } else if (name == "woodChips" || name == "sawdust") { // a cut through wood
         bool dust = name == "sawdust";
@@ -86,7 +87,8 @@ std::optional<ParticleSettings> particlePreset(std::string_view name) {
         s.velocityJitter = dust ? glm::vec3(0.6f, 0.3f, 0.6f) : glm::vec3(1.5f, 1, 1.5f);
         s.gravity = dust ? glm::vec3(0, -0.8f, 0) : glm::vec3(0, -9.81f, 0);
         s.drag = dust ? 1.2f : 0.1f;
-        s.startColour = dust ? glm::vec4(0.8f, 0.68f, 0.45f, 0.6f) : glm::vec4(0.6f, 0.42f, 0.22f, 1);
+        s.startColour =
+            dust ? glm::vec4(0.8f, 0.68f, 0.45f, 0.6f) : glm::vec4(0.6f, 0.42f, 0.22f, 1);
         s.endColour = glm::vec4(glm::vec3(s.startColour), 0);
         s.startSize = dust ? 0.03f : 0.05f;
         s.endSize = dust ? 0.08f : 0.05f;
@@ -98,8 +100,9 @@ std::optional<ParticleSettings> particlePreset(std::string_view name) {
 }
 
 const std::vector<std::string>& particlePresetNames() {
-    static const std::vector<std::string> names{"waterfall", "waterfallMist", "clouds", "lakeMist",
-                                                "torch",     "blood",         "woodChips", "sawdust"};
+    static const std::vector<std::string> names{"waterfall", "waterfallMist", "clouds",
+                                                "lakeMist",  "torch",         "blood",
+                                                "woodChips", "sawdust"};
     return names;
 }
 
@@ -112,9 +115,13 @@ void ParticleSystem::emit(int count) {
         Particle p;
         p.position = m_position;
         if (m_settings.shape == ParticleSettings::Shape::Box)
-            p.position += glm::vec3(unit(m_random), unit(m_random), unit(m_random)) * m_settings.extents;
-        p.velocity = m_settings.velocity + glm::vec3(unit(m_random), unit(m_random), unit(m_random)) * m_settings.velocityJitter;
-        p.lifetime = std::max(0.01f, m_settings.lifetime * (1 + m_settings.lifetimeJitter * unit(m_random)));
+            p.position +=
+                glm::vec3(unit(m_random), unit(m_random), unit(m_random)) * m_settings.extents;
+        p.velocity =
+            m_settings.velocity +
+            glm::vec3(unit(m_random), unit(m_random), unit(m_random)) * m_settings.velocityJitter;
+        p.lifetime =
+            std::max(0.01f, m_settings.lifetime * (1 + m_settings.lifetimeJitter * unit(m_random)));
         p.colour = m_settings.startColour;
         p.size = m_settings.startSize;
         m_particles.push_back(p);
@@ -132,7 +139,8 @@ void ParticleSystem::update(float dt) {
         m_carry -= float(count);
         emit(count);
         m_elapsed += dt;
-        if (m_settings.emitterDuration >= 0 && m_elapsed >= m_settings.emitterDuration) m_emitting = false;
+        if (m_settings.emitterDuration >= 0 && m_elapsed >= m_settings.emitterDuration)
+            m_emitting = false;
     }
     glm::vec3 acceleration = m_settings.gravity + m_settings.force;
     float keep = std::max(0.0f, 1 - m_settings.drag * dt);
@@ -144,11 +152,13 @@ void ParticleSystem::update(float dt) {
         p.colour = glm::mix(m_settings.startColour, m_settings.endColour, t);
         p.size = m_settings.startSize + (m_settings.endSize - m_settings.startSize) * t;
     }
-    m_particles.erase(std::remove_if(m_particles.begin(), m_particles.end(), [](const Particle& p) { return p.age >= p.lifetime; }),
+    m_particles.erase(std::remove_if(m_particles.begin(), m_particles.end(),
+                                     [](const Particle& p) { return p.age >= p.lifetime; }),
                       m_particles.end());
 }
 
-ParticleSystem& ParticleWorld::system(const std::string& owner, const ParticleSettings& settings, glm::vec3 position) {
+ParticleSystem& ParticleWorld::system(const std::string& owner, const ParticleSettings& settings,
+                                      glm::vec3 position) {
     auto& slot = m_systems[owner];
     if (!slot) slot = std::make_unique<ParticleSystem>(settings, position, m_nextSeed++);
     slot->setPosition(position);
@@ -168,9 +178,12 @@ void ParticleWorld::retireAllBut(const std::vector<std::string>& alive) {
 }
 
 void ParticleWorld::update(float dt) {
-    for (auto& [name, s] : m_systems) s->update(dt);
-    for (auto& s : m_orphans) s->update(dt);
-    m_orphans.erase(std::remove_if(m_orphans.begin(), m_orphans.end(), [](const auto& s) { return s->finished(); }),
+    for (auto& [name, s] : m_systems)
+        s->update(dt);
+    for (auto& s : m_orphans)
+        s->update(dt);
+    m_orphans.erase(std::remove_if(m_orphans.begin(), m_orphans.end(),
+                                   [](const auto& s) { return s->finished(); }),
                     m_orphans.end());
 }
 
@@ -195,7 +208,12 @@ void syncParticles(scene::EntityManager& entities, ParticleWorld& world) {
         const core::EnumValue* preset = property<core::EnumValue>(*c, "preset");
         auto settings = particlePreset(preset ? preset->name : "torch");
         if (!settings) continue;
-        if (const double* rate = property<double>(*c, "rate"); rate && *rate >= 0) settings->rate = float(*rate);
+        if (const double* rate = property<double>(*c, "rate"); rate && *rate >= 0) {
+            // A rate of its own keeps the emitter running, one-shot presets (blood, wood
+            // chips, sawdust) included: their burst, then this rate until the entity goes.
+            settings->rate = float(*rate);
+            settings->emitterDuration = -1;
+        }
         glm::vec3 position(0);
         if (const scene::Component* t = e->componentOfType("Transform"))
             if (const glm::vec3* p = property<glm::vec3>(*t, "position")) position = *p;

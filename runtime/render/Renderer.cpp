@@ -70,6 +70,63 @@ template <class T> T propertyOr(const scene::Component& c, const char* name, T f
 
 } // namespace
 
+bool entityLight(const scene::Entity& entity, const glm::vec3& position, double time, Light& out) {
+    const scene::Component* l = entity.componentOfType("Light");
+    if (!l) return false;
+    Light light;
+    std::string type = propertyOr<core::EnumValue>(*l, "type", {"point"}).name;
+    light.type = type == "box"           ? LightType::Box
+                 : type == "directional" ? LightType::Directional
+                                         : LightType::Point;
+    core::Colour c = propertyOr<core::Colour>(*l, "colour", {});
+    light.colour = {c.r, c.g, c.b};
+    light.intensity = float(propertyOr<double>(*l, "intensity", 1));
+    light.range = float(propertyOr<double>(*l, "range", 10));
+    light.extents = propertyOr<glm::vec3>(*l, "extents", glm::vec3(1));
+    light.direction = propertyOr<glm::vec3>(*l, "direction", glm::vec3(0, -1, 0));
+    light.position = position;
+    bool on = true;
+    if (scene::Component* h = entity.componentOfType("SoundHalo")) {
+        SoundHalo halo;
+        halo.start = propertyOr<double>(*h, "start", 0);
+        halo.end = propertyOr<double>(*h, "end", 1);
+        halo.startExtents = propertyOr<glm::vec3>(*h, "startExtents", halo.startExtents);
+        halo.endExtents = propertyOr<glm::vec3>(*h, "endExtents", halo.endExtents);
+        halo.startIntensity = float(propertyOr<double>(*h, "startIntensity", halo.startIntensity));
+        halo.endIntensity = float(propertyOr<double>(*h, "endIntensity", halo.endIntensity));
+        on = halo.at(time, light);
+    }
+    if (on) out = light;
+    return on;
+}
+
+float lightLevelAt(const std::vector<Light>& lights, const glm::vec3& point, glm::vec3 ambient) {
+    // The lit shader's terms without the surface: colour x intensity x attenuation, summed,
+    // as luminance (Rec. 709 weights). Point: (1 - d / range)^2 as in lighting.glsl; box:
+    // inside the box only, the shader's attenuation and falloff textures approximated by
+    // linear ramps to the box's edges; directional: full. Sound halos are not light.
+    auto luminance = [](glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; };
+    float sum = luminance(ambient);
+    for (const Light& light : lights) {
+        if (light.halo) continue;
+        float a = 0;
+        if (light.type == LightType::Point) {
+            float x = std::clamp(1.0f - glm::distance(point, light.position) /
+                                            std::max(1e-4f, light.range),
+                                 0.0f, 1.0f);
+            a = x * x;
+        } else if (light.type == LightType::Box) {
+            glm::vec3 q =
+                glm::abs(point - light.position) / glm::max(light.extents, glm::vec3(1e-4f));
+            if (q.x <= 1 && q.y <= 1 && q.z <= 1) a = (1 - std::max(q.x, q.z)) * (1 - q.y);
+        } else {
+            a = 1;
+        }
+        sum += luminance(light.colour) * light.intensity * a;
+    }
+    return std::clamp(sum, 0.0f, 1.0f);
+}
+
 Camera Camera::lookAt(glm::vec3 eye, glm::vec3 target, glm::vec3 up) {
     Camera c;
     c.position = eye;
@@ -577,34 +634,7 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
                 }
             }
         }
-        if (scene::Component* l = entity->componentOfType("Light")) {
-            Light light;
-            std::string type = propertyOr<core::EnumValue>(*l, "type", {"point"}).name;
-            light.type = type == "box"           ? LightType::Box
-                         : type == "directional" ? LightType::Directional
-                                                 : LightType::Point;
-            core::Colour c = propertyOr<core::Colour>(*l, "colour", {});
-            light.colour = {c.r, c.g, c.b};
-            light.intensity = float(propertyOr<double>(*l, "intensity", 1));
-            light.range = float(propertyOr<double>(*l, "range", 10));
-            light.extents = propertyOr<glm::vec3>(*l, "extents", glm::vec3(1));
-            light.direction = propertyOr<glm::vec3>(*l, "direction", glm::vec3(0, -1, 0));
-            light.position = position;
-            bool on = true;
-            if (scene::Component* h = entity->componentOfType("SoundHalo")) {
-                SoundHalo halo;
-                halo.start = propertyOr<double>(*h, "start", 0);
-                halo.end = propertyOr<double>(*h, "end", 1);
-                halo.startExtents = propertyOr<glm::vec3>(*h, "startExtents", halo.startExtents);
-                halo.endExtents = propertyOr<glm::vec3>(*h, "endExtents", halo.endExtents);
-                halo.startIntensity =
-                    float(propertyOr<double>(*h, "startIntensity", halo.startIntensity));
-                halo.endIntensity =
-                    float(propertyOr<double>(*h, "endIntensity", halo.endIntensity));
-                on = halo.at(time, light);
-            }
-            if (on) m_lights.push_back(light);
-        }
+        if (Light light; entityLight(*entity, position, time, light)) m_lights.push_back(light);
         if (scene::Component* w = entity->componentOfType("Water")) {
             glm::vec2 size = propertyOr<glm::vec2>(*w, "size", glm::vec2(10));
             std::string material = propertyOr<core::AssetPath>(*w, "material", {}).path;
@@ -965,7 +995,7 @@ void Renderer::render(const Camera& camera, double time, core::Diagnostics& diag
         float width = std::max(1e-4f, s.speed * s.duration);
         auto layer = m_waveformLayers.find(s.waveform.empty() ? m_waveformPath : s.waveform);
         float row = layer == m_waveformLayers.end() ? 0.0f : float(layer->second);
-        soundShape.emplace_back(1.0f / width, std::max(1e-4f, s.range), row, s.intensity);
+        soundShape.emplace_back(1.0f / width, 1.0f / std::max(1e-4f, s.range), row, s.intensity);
     }
 
     if (sound && m_soundMode == SoundWaveMode::Culled) uploadSoundWaves(soundSource, soundShape);

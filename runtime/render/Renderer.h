@@ -26,7 +26,8 @@ struct Mesh;
 }
 namespace kage::scene {
 class EntityManager;
-}
+class Entity;
+} // namespace kage::scene
 
 namespace kage::render {
 
@@ -62,6 +63,18 @@ struct Light {
     glm::vec3 direction{0, -1, 0}; // directional
     bool halo = false;             // box: use the sound halo attenuation texture
 };
+
+/** The light an entity's Light component gives at `time` at `position` (a SoundHalo on the
+ * same entity grows and fades it); false when the entity has no light or it is off then. */
+bool entityLight(const scene::Entity& entity, const glm::vec3& position, double time, Light& out);
+
+/**
+ * How lit a point is, 0..1 (the HUD's light bar, what guards see): the luminance of the
+ * ambient term plus every light's colour x intensity x attenuation at the point, clamped.
+ * Sound halos (Light::halo) do not count.
+ */
+float lightLevelAt(const std::vector<Light>& lights, const glm::vec3& point,
+                   glm::vec3 ambient = glm::vec3(0));
 
 /**
  * The sound halo light (the thesis's chosen approach, 6.3.3.2): a box light whose half
@@ -194,6 +207,7 @@ public:
     void setSoundGridCellSize(float metres) { m_soundCellSize = std::max(0.05f, metres); }
     void setSoundColour(glm::vec3 colour) { m_soundColour = colour; }
     void setAmbient(glm::vec3 ambient) { m_ambient = ambient; }
+    glm::vec3 ambient() const { return m_ambient; }
     /** The glow post-process: lit materials' `map` textures bloom (rendered offscreen, then
      * composited). */
     void setGlow(bool enabled, float intensity = 1.5f) {

@@ -98,13 +98,31 @@ struct Bench {
         return 2.75 * double(f % kPathFrames) / double(kPathFrames);
     }
 
+    /** What a frame draws besides the wavefront: the benchmark's scene, or one of the floor
+     * measurements (same size, same frame loop) that say what this machine can do at all. */
+    enum class Scene {
+        Stone8Lights, // the benchmark: Stone floor (diffuse, normal, specular maps), 8 lights
+        Stone1Light,  // the same floor under one point light
+        Plain8Lights, // Lit.kmaterial (no texture fetches) under the 8 lights: MEASURED.md's anchor
+        FullScreenQuad, // one unlit full-screen quad (one texture fetch): the floor of any frame
+    };
+    Scene scene = Scene::Stone8Lights;
+
     void draw(bool sound, SoundWaveMode mode) {
         renderer->setSoundWaveMode(mode);
         renderer->beginFrame();
-        renderer->submit(DrawItem{floor, "Base/materials/Stone.kmaterial",
-                                  glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
-        for (const Light& l : lights)
-            renderer->submit(l);
+        if (scene == Scene::FullScreenQuad) {
+            renderer->submit(OverlayQuad{
+                {0, 0}, {float(width), float(height)}, "Base/materials/Unlit.kmaterial"});
+        } else {
+            renderer->submit(DrawItem{floor,
+                                      scene == Scene::Plain8Lights
+                                          ? "Base/materials/Lit.kmaterial"
+                                          : "Base/materials/Stone.kmaterial",
+                                      glm::translate(glm::mat4(1), glm::vec3(0, -0.05f, 0))});
+            for (std::size_t i = 0; i < (scene == Scene::Stone1Light ? 1 : lights.size()); ++i)
+                renderer->submit(lights[i]);
+        }
         if (sound)
             for (const SoundWaveSource& s : sources)
                 renderer->submit(s);
@@ -179,6 +197,19 @@ void printRatio() {
             .count();
     };
     std::vector<double> lit, wave, plain, ratio, plainRatio;
+    // The machine's floor, timed alongside (every 4th frame of the first round, right after
+    // that frame's lit-only pair): a trivial full-screen shader, the floor under one light,
+    // and the 8-light shader without texture maps.
+    std::vector<double> quad, oneLight, plain8, quadRatio, oneLightRatio, plain8Ratio;
+    auto timeScene = [&](int f, Bench::Scene scene) {
+        b.scene = scene;
+        double t = timeFrame(f, false, SoundWaveMode::Culled);
+        b.scene = Bench::Scene::Stone8Lights;
+        return t;
+    };
+    for (Bench::Scene warm :
+         {Bench::Scene::FullScreenQuad, Bench::Scene::Stone1Light, Bench::Scene::Plain8Lights})
+        timeScene(0, warm); // compiles those programs
     for (int r = 0; r < rounds; ++r) {
         for (int f = 0; f < Bench::kPathFrames; ++f) {
             // A B B A: both orders, so load drifting during the frame pair biases neither.
@@ -193,6 +224,16 @@ void printRatio() {
                 double p = timeFrame(f, true, SoundWaveMode::Reference);
                 plain.push_back(p);
                 plainRatio.push_back(2 * p / (a + a2));
+                double q = timeScene(f, Bench::Scene::FullScreenQuad);
+                double o = timeScene(f, Bench::Scene::Stone1Light);
+                double l = timeScene(f, Bench::Scene::Plain8Lights);
+                double a3 = timeFrame(f, false, SoundWaveMode::Culled);
+                quad.push_back(q);
+                oneLight.push_back(o);
+                plain8.push_back(l);
+                quadRatio.push_back(q / a3);
+                oneLightRatio.push_back(o / a3);
+                plain8Ratio.push_back(l / a3);
             }
         }
     }
@@ -208,6 +249,13 @@ void printRatio() {
     std::printf("  ratio (ii)/(i): median per frame %.3f, of medians %.3f (goal <= 1.3); plain "
                 "loop / (i): %.2f\n",
                 median(ratio), median(wave) / median(lit), median(plainRatio));
+    std::printf("  this machine's floor, same run (ratio to (i) timed next to it):\n");
+    std::printf("       full-screen unlit quad:        median %8.2f ms/frame  (%.3f x (i))\n",
+                median(quad), median(quadRatio));
+    std::printf("       Stone floor, 1 point light:    median %8.2f ms/frame  (%.3f x (i))\n",
+                median(oneLight), median(oneLightRatio));
+    std::printf("       Lit.kmaterial (no maps), 8 lights: median %6.2f ms/frame  (%.3f x (i))\n",
+                median(plain8), median(plain8Ratio));
 }
 
 } // namespace

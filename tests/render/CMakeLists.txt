@@ -11,6 +11,11 @@ kage_test(render_test LABELS render
     SOURCES EglContext.cpp MaterialTest.cpp LevelOfDetailTest.cpp ShaderTest.cpp ShaderBaselineTest.cpp SoundWaveTest.cpp OverlayTest.cpp EffectsTest.cpp SceneSubmitTest.cpp
     LIBS kage_render kage_geometry PkgConfig::KAGE_RENDER_TEST_GL)
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR})
+# The render façade hosts draw through (engine::View) and the HUD's values from the game.
+kage_test(engine_view_test LABELS render
+    SOURCES EglContext.cpp EngineViewTest.cpp
+    LIBS kage_engine kage_render PkgConfig::KAGE_RENDER_TEST_GL)
+target_include_directories(engine_view_test PRIVATE ${PROJECT_SOURCE_DIR})
 # The renderer's wavefront benchmark (issue 6): its source is with the other benchmarks in
 # tests/bench; it is built here, where the EGL context and GL packages are. Its smoke run
 # drives the GL driver too, so it is labelled render as well (see test.sh).

@@ -80,6 +80,15 @@ TEST(PlayWindow, RenderDemoScenesShowSkyWaterAndParticles) {
     ASSERT_TRUE(start && particles);
     // The waterfall's mist at the foot of the cliff.
     EXPECT_GT(brightness(*particles, 60, 80, 100, 95), brightness(*start, 60, 80, 100, 95) + 30);
+    // Blood (right of the sawdust) is still spurting after 2 s: the scene gives the one-shot
+    // preset a rate, which keeps its emitter running. Blood-red pixels in that part.
+    int red = 0;
+    for (int y = 40; y < 140; ++y)
+        for (int x = 220; x < 300; ++x) {
+            const std::uint8_t* p = particles->at(x, y);
+            red += p[0] > p[1] + 50 && p[0] > p[2] + 50;
+        }
+    EXPECT_GE(red, 8) << "blood-red pixels where the Blood entity spurts";
 }
 
 TEST(PlayWindow, WindowFlagsAreUsageErrorsWhereTheyMakeNoSense) {

@@ -11,7 +11,7 @@
 const int kMaxSoundSources = 128;
 uniform int uSoundCount;
 uniform vec4 uSoundSource[kMaxSoundSources]; // xyz position, w: front radius c * t
-uniform vec4 uSoundShape[kMaxSoundSources];  // x: 1 / ring width, y: audible range, z: waveform layer, w: intensity
+uniform vec4 uSoundShape[kMaxSoundSources];  // x: 1 / ring width, y: 1 / audible range, z: waveform layer, w: intensity
 uniform sampler1DArray uSoundWaveforms; // one waveform per layer
 uniform vec3 uSoundColour;
 uniform sampler2D uSoundGrid;    // per cell: u, v of its first entry, entry count (0 outside the grid)
@@ -19,11 +19,14 @@ uniform sampler2D uSoundEntries; // per entry two texels side by side: the sourc
 uniform vec4 uSoundGridTransform; // xy: world x, z of the grid's corner; zw: grid texture coordinates per metre
 uniform float uSoundEntryStep;    // 1 / the entries texture's width
 
+// One test for "inside the ring and within range": u (1 - u) >= 0 exactly when u is in [0, 1],
+// and the fade 1 - d / range >= 0 exactly when d <= range (no division: k.y is 1 / range).
 float soundWave(vec3 p, vec4 s, vec4 k) {
     float d = distance(p, s.xyz);
     float u = (s.w - d) * k.x;
-    float inside = step(0.0, u) * step(u, 1.0) * step(d, k.y);
-    return inside * textureLod(uSoundWaveforms, vec2(u, k.z), 0.0).r * (1.0 - d / k.y) * k.w;
+    float fade = 1.0 - d * k.y;
+    float inside = step(0.0, min(u - u * u, fade));
+    return inside * textureLod(uSoundWaveforms, vec2(u, k.z), 0.0).r * fade * k.w;
 }
 
 float soundIntensity(vec3 p) {

@@ -1,0 +1,82 @@
+#pragma once
+
+#include "runtime/core/Error.h"
+#include "runtime/render/Hud.h"
+#include "runtime/render/Particles.h"
+#include "runtime/render/Renderer.h"
+
+#include <glm/vec3.hpp>
+
+#include <memory>
+
+namespace kage::engine {
+
+class Engine;
+
+/**
+ * What the HUD shows for the player (issue 6, item 4), each 0..1, read from the game:
+ * * health: the player's Health component, health / maxHealth (1 without one);
+ * * light: how lit the player stands, render::lightLevelAt over the scene's lights (Light
+ *   components, sound halos excluded) and `ambient`, at the player's position;
+ * * sound: how loud the player is, the loudest `noise` of the SoundSource components on the
+ *   player entity (clamped to 0..1).
+ * The player is the entity named "Player"; without one, health is full and light and sound
+ * are measured at the PlayerStart (nothing is heard there).
+ */
+render::HudValues playerHudValues(Engine& engine,
+                                  glm::vec3 ambient = glm::vec3(0.04f, 0.045f, 0.06f));
+
+/**
+ * The render façade hosts draw the engine's game through (`kage play`'s window, the studio's
+ * play viewport): the renderer, the particle systems of the scene's ParticleSystem entities
+ * and the HUD, kept in step with the engine. It needs only a current OpenGL 3.3 core context
+ * (made by the host: GLFW, a QOpenGLWidget, EGL), and draws into the bound framebuffer.
+ * \code
+ * engine::View view(engine);
+ * if (!view.initialize(diagnostics)) return;       // with the host's context current
+ * for (;;) {
+ *     engine.tick(dt);
+ *     view.update();                                // particles and HUD follow the ticks
+ *     view.render(camera, width, height, clock, diagnostics);
+ * }
+ * \endcode
+ * The engine must outlive the view.
+ */
+class View {
+public:
+    explicit View(Engine& engine);
+    ~View();
+
+    /** Compiles the base programs; false (with reasons) when the context cannot run them. */
+    bool initialize(core::Diagnostics& diagnostics);
+
+    /** Advances the particle systems by the fixed steps the engine ran since the last call
+     * (systems follow the scene's ParticleSystem entities and outlive them) and reads the
+     * HUD's values from the game. */
+    void update();
+
+    /**
+     * Draws the scene seen by `camera` into the bound framebuffer of `width` x `height`
+     * pixels, then the HUD (its notifications run on `hudClock`, seconds). A scene without
+     * lights is shown under a dim default moon rather than black. Problems go to
+     * `diagnostics`, each once.
+     */
+    void render(const render::Camera& camera, int width, int height, double hudClock,
+                core::Diagnostics& diagnostics);
+
+    render::Renderer& renderer() { return *m_renderer; }
+    render::Hud& hud() { return m_hud; }
+    const render::ParticleWorld& particles() const { return m_particles; }
+    /** Whether update() reads the HUD's values from the game (on) or leaves them to the host. */
+    void setHudFromGame(bool on) { m_hudFromGame = on; }
+
+private:
+    Engine& m_engine;
+    std::unique_ptr<render::Renderer> m_renderer;
+    render::ParticleWorld m_particles;
+    render::Hud m_hud;
+    long long m_particleTicks = -1;
+    bool m_hudFromGame = true;
+};
+
+} // namespace kage::engine
