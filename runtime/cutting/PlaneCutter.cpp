@@ -12,6 +12,7 @@
 #include <numeric>
 #include <sstream>
 #include <type_traits>
+#include <utility>
 
 namespace kage::cutting {
 
@@ -150,7 +151,16 @@ struct PieceBuild {
     std::vector<std::uint32_t> triangleSubmesh;
     std::vector<std::uint32_t> extraSlots; // triangles (before the cap) with a made vertex
     std::uint32_t triangleCount = 0;
-    std::uint32_t written = 0; // triangles written into indices
+    std::uint32_t written = 0;  // triangles written into indices
+    std::uint32_t capacity = 0; // triangles indices and triangleSubmesh have room for
+
+    /** Room for one more triangle: geometric growth (pieces after the first on a side). */
+    void reserveOne() {
+        if (written < capacity) return;
+        capacity = std::max<std::uint32_t>(2 * capacity, 32);
+        indices.resize(3 * std::size_t(capacity));
+        triangleSubmesh.resize(capacity);
+    }
     std::uint32_t capTriangles = 0;
     bool open = false;
 };
@@ -915,22 +925,28 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     const std::uint32_t* label = s.sets.parent.data();
     s.rootPiece.assign(s.sets.parent.size(), kNone);
     // Triangles per side bound those of each piece on it (exact when a side is one piece, the
-    // usual case; several pieces on a side are trimmed once written).
+    // usual case). The first piece on a side gets that bound up front, so the usual case writes
+    // without growing; later pieces on the side start small and grow geometrically (a side
+    // bound for each of many pieces would be quadratic in memory and zero fill).
     std::size_t sideTriangles[2] = {fastTriangles[0], fastTriangles[1]};
     for (const SubTriangle& sub : s.subTriangles)
         ++sideTriangles[sub.side == CutSide::Above];
     const std::size_t capTriangleCount = capOk ? s.cap.triangles.size() : 0;
     s.pieceMass.clear();
+    bool sideHasPiece[2] = {false, false};
     auto pieceOfNode = [&](std::uint32_t node, CutSide side) {
         std::uint32_t r = label[node];
         if (s.rootPiece[r] == kNone) {
             s.rootPiece[r] = static_cast<std::uint32_t>(builds.size());
             PieceBuild& b = builds.emplace_back();
             b.side = side;
-            const std::size_t bound = sideTriangles[side == CutSide::Above];
-            b.indices.resize(3 * (bound + capTriangleCount));
-            b.triangleSubmesh.resize(bound + capTriangleCount);
-            b.sourceVertices.reserve(vertexCount * bound / triangleCount * 9 / 8 + 64);
+            if (!std::exchange(sideHasPiece[side == CutSide::Above], true)) {
+                const std::size_t bound = sideTriangles[side == CutSide::Above];
+                b.capacity = static_cast<std::uint32_t>(bound + capTriangleCount);
+                b.indices.resize(3 * std::size_t(b.capacity));
+                b.triangleSubmesh.resize(b.capacity);
+                b.sourceVertices.reserve(vertexCount * bound / triangleCount * 9 / 8 + 64);
+            }
             s.pieceMass.emplace_back();
         }
         return s.rootPiece[r];
@@ -1008,7 +1024,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         PieceBuild* run = nullptr;
         std::uint32_t* runIndices = nullptr;
         std::uint32_t* runSubmesh = nullptr;
-        std::uint32_t runWritten = 0;
+        std::uint32_t runWritten = 0, runCapacity = 0;
         MassSums runMass;
         auto flush = [&](std::uint32_t piece) {
             if (run) {
@@ -1026,6 +1042,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             runIndices = run->indices.data();
             runSubmesh = run->triangleSubmesh.data();
             runWritten = run->written;
+            runCapacity = run->capacity;
         };
         auto cornerPosition = [&](const Corner& c) -> const glm::vec3& {
             return c.cutPoint == kNone ? position[c.a] : s.cutPoints[c.cutPoint].position;
@@ -1056,6 +1073,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     piece = pieceOfNode(p0, code == kAbove ? CutSide::Above : CutSide::Below);
                 }
                 if (piece != runPiece) flush(piece);
+                if (runWritten == runCapacity) {
+                    run->written = runWritten;
+                    run->reserveOne();
+                    runIndices = run->indices.data();
+                    runSubmesh = run->triangleSubmesh.data();
+                    runCapacity = run->capacity;
+                }
                 std::uint32_t* dst = runIndices + 3 * runWritten;
                 dst[0] = vertexIndex(v0);
                 dst[1] = vertexIndex(v1);
@@ -1072,6 +1096,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     std::uint32_t i1 = cornerIndex(piece, sub.corners[1]);
                     std::uint32_t i2 = cornerIndex(piece, sub.corners[2]);
                     PieceBuild& b = builds[piece];
+                    b.reserveOne();
                     if ((i0 | i1 | i2) & kExtraBit) b.extraSlots.push_back(b.written);
                     b.indices[3 * b.written] = i0;
                     b.indices[3 * b.written + 1] = i1;
@@ -1140,6 +1165,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 for (int k = 0; k < 3; ++k)
                     corner[k] = capVertex(piece, side, capIndex[k], cuts[k]);
                 PieceBuild& b = builds[piece];
+                b.reserveOne();
                 const bool below = side == CutSide::Below;
                 b.indices[3 * b.written] = corner[0];
                 b.indices[3 * b.written + 1] = corner[below ? 1 : 2];
@@ -1279,7 +1305,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         });
         b.indices.resize(3 * b.written);
         b.triangleSubmesh.resize(b.written);
-        if (b.written + b.written / 4 + 1024 < b.triangleSubmesh.capacity()) {
+        if (b.written + b.written / 4 + 64 < b.triangleSubmesh.capacity()) {
             // One of several pieces on its side: do not keep the side's worth of memory.
             b.indices.shrink_to_fit();
             b.triangleSubmesh.shrink_to_fit();

@@ -9,6 +9,12 @@ kage_test(kage_cutting_reference_tests
     SOURCES ReferenceClipTest.cpp
     LIBS kage_cutting kage_geometry)
 
+# Many disjoint components in one mesh; replaces the global operator new to bound a cut's memory.
+kage_test(kage_cutting_components_tests
+    LABELS unit;cutting
+    SOURCES ManyComponentsTest.cpp
+    LIBS kage_cutting kage_geometry)
+
 # The benchmark (against CGAL's clip and the classify floor) is tests/bench/CuttingBenchmark.cpp.
 
 # `kage cut` end to end (needs the kage executable of this build).
