@@ -225,7 +225,8 @@ struct MassSums {
                     glm::dvec3(pc) - reference);
     }
     /** Corners relative to the reference. */
-    void addRelative(const glm::dvec3& a, const glm::dvec3& b, const glm::dvec3& c) {
+    [[gnu::always_inline]] void addRelative(const glm::dvec3& a, const glm::dvec3& b,
+                                            const glm::dvec3& c) {
         const double v6 = glm::dot(a, glm::cross(b, c));
         volume6 += v6;
         moment += v6 * (a + b + c);
@@ -1026,7 +1027,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::uint32_t* runSubmesh = nullptr;
         std::uint32_t runWritten = 0, runCapacity = 0;
         MassSums runMass;
-        auto flush = [&](std::uint32_t piece) {
+        // Forced inline with vertexIndex and addRelative: calls cost ~5% of a 100k cut.
+        auto flush = [&](std::uint32_t piece) __attribute__((always_inline)) {
             if (run) {
                 run->written = runWritten;
                 s.pieceMass[runPiece].volume6 += runMass.volume6;
@@ -1047,7 +1049,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         auto cornerPosition = [&](const Corner& c) -> const glm::vec3& {
             return c.cutPoint == kNone ? position[c.a] : s.cutPoints[c.cutPoint].position;
         };
-        auto vertexIndex = [&](std::uint32_t v) {
+        auto vertexIndex = [&](std::uint32_t v) __attribute__((always_inline)) {
             std::uint32_t r = remap[v];
             if (r == kNone) {
                 r = remap[v] = static_cast<std::uint32_t>(run->sourceVertices.size());
