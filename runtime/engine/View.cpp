@@ -80,6 +80,7 @@ void View::update() {
 
 void View::render(const render::Camera& camera, int width, int height, double hudClock,
                   core::Diagnostics& diagnostics) {
+    if (width <= 0 || height <= 0) return; // a minimised window: nothing to draw into
     m_renderer->resize(width, height);
     m_renderer->beginFrame();
     m_renderer->submitScene(m_engine.entities(), camera, m_engine.simulatedSeconds(), diagnostics);

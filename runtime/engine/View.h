@@ -58,8 +58,8 @@ public:
     /**
      * Draws the scene seen by `camera` into the bound framebuffer of `width` x `height`
      * pixels, then the HUD (its notifications run on `hudClock`, seconds). A scene without
-     * lights is shown under a dim default moon rather than black. Problems go to
-     * `diagnostics`, each once.
+     * lights is shown under a dim default moon rather than black. An empty size (a minimised
+     * window) draws nothing. Problems go to `diagnostics`, each once.
      */
     void render(const render::Camera& camera, int width, int height, double hudClock,
                 core::Diagnostics& diagnostics);
