@@ -1026,16 +1026,18 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::uint32_t* runIndices = nullptr;
         std::uint32_t* runSubmesh = nullptr;
         std::uint32_t runWritten = 0, runCapacity = 0;
-        MassSums runMass;
+        // Two sums, for even and odd triangles: two dependency chains instead of one.
+        MassSums runMass, runMassOdd;
         // Forced inline with vertexIndex and addRelative: calls cost ~5% of a 100k cut.
         auto flush = [&](std::uint32_t piece) __attribute__((always_inline)) {
             if (run) {
                 run->written = runWritten;
-                s.pieceMass[runPiece].volume6 += runMass.volume6;
-                s.pieceMass[runPiece].moment += runMass.moment;
+                s.pieceMass[runPiece].volume6 += runMass.volume6 + runMassOdd.volume6;
+                s.pieceMass[runPiece].moment += runMass.moment + runMassOdd.moment;
             }
             runPiece = piece;
             runMass = MassSums{};
+            runMassOdd = MassSums{};
             if (piece == kNone) {
                 run = nullptr;
                 return;
@@ -1058,8 +1060,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             }
             return r;
         };
+        const std::uint8_t* codes = s.triangleCode.data();
         for (std::size_t t = 0; t < triangleCount; ++t) {
-            const std::uint8_t code = s.triangleCode[t];
+            const std::uint8_t code = codes[t];
             if (code == kSkip) continue;
             if (code != kSpecial) {
                 const std::uint32_t v0 = idx[3 * t], v1 = idx[3 * t + 1], v2 = idx[3 * t + 2];
@@ -1087,7 +1090,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 dst[1] = vertexIndex(v1);
                 dst[2] = vertexIndex(v2);
                 runSubmesh[runWritten++] = submesh;
-                runMass.addRelative(relative[v0], relative[v1], relative[v2]);
+                (t & 1 ? runMassOdd : runMass)
+                    .addRelative(relative[v0], relative[v1], relative[v2]);
             } else {
                 const SpecialInfo& info = s.specialInfo[next++];
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
@@ -1253,7 +1257,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         });
         {
             // Two independent min/max chains (the loop is latency bound).
-            auto extend = [](glm::vec3& l, glm::vec3& h, const glm::vec3& q) {
+            auto extend = [](glm::vec3 & l, glm::vec3 & h, const glm::vec3& q)
+                __attribute__((always_inline)) {
                 l.x = q.x < l.x ? q.x : l.x, l.y = q.y < l.y ? q.y : l.y,
                 l.z = q.z < l.z ? q.z : l.z;
                 h.x = q.x > h.x ? q.x : h.x, h.y = q.y > h.y ? q.y : h.y,
