@@ -6,6 +6,8 @@
 //
 // Run with LP_NUM_THREADS=2 (set here when unset). KAGE_BENCH_SMOKE=1 renders a few frames
 // at a small size. Also reported: the plain per-fragment loop over every source (reference).
+// Experiments: KAGE_BENCH_CELL=metres sets the wavefront grid's cell size, KAGE_BENCH_TIME a
+// fixed clock, KAGE_BENCH_ROUNDS the rounds of the printed A/B ratio, KAGE_BENCH_SIZE=WxH.
 
 #include "runtime/geometry/Primitives.h"
 #include "runtime/io/PackageFileSystem.h"
@@ -62,6 +64,8 @@ struct Bench {
             return;
         }
         renderer->resize(width, height);
+        if (const char* cell = std::getenv("KAGE_BENCH_CELL"))
+            renderer->setSoundGridCellSize(float(std::atof(cell)));
         floor = renderer->uploadMesh(geometry::makeBox({40, 0.1f, 40}));
         std::mt19937 random(2024);
         std::uniform_real_distribution<float> coordinate(-20, 20), start(0, 1.25f);
