@@ -31,10 +31,20 @@ TEST(PlayWindow, ScreenshotOfTheDemoAfterNFrames) {
     ASSERT_TRUE(image) << d.toString();
     EXPECT_EQ(image->width, 320);
     EXPECT_EQ(image->height, 180);
-    // The ground fills the lower half (lit by the moon); the sky above it is the clear colour.
+    // The skydome's night blue fills the top; the moonlit stone ground below it is grey, not blue.
     const std::uint8_t* ground = image->at(160, 170);
     const std::uint8_t* sky = image->at(160, 3);
-    EXPECT_GT(ground[0] + ground[1] + ground[2], sky[0] + sky[1] + sky[2] + 60);
+    EXPECT_GT(sky[2], sky[0] + 30);
+    EXPECT_GT(ground[0] + ground[1] + ground[2], 60);
+    EXPECT_LT(ground[2] - ground[0], sky[2] - sky[0] - 20);
+    // The two lanterns by the house cast warm light: pixels where red clearly exceeds blue.
+    int warm = 0;
+    for (int y = 0; y < 180; ++y)
+        for (int x = 0; x < 320; ++x) {
+            const std::uint8_t* c = image->at(x, y);
+            warm += c[0] > 80 && c[0] > c[2] + 30;
+        }
+    EXPECT_GT(warm, 100);
     int distinct = 0;
     for (int x = 0; x < 320; x += 8)
         distinct += image->at(x, 80)[2] != image->at(0, 80)[2];
