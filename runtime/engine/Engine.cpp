@@ -80,16 +80,19 @@ bool loadProjectContext(const std::string& project, io::Project& out, scene::Reg
     if (!loaded) return false;
     out = std::move(*loaded);
     registerBuiltinModules(registries);
-    for (const std::string& module : out.modules) scene::loadModule(registries, module, diagnostics, {out.file, 1, 1});
+    for (const std::string& module : out.modules)
+        scene::loadModule(registries, module, diagnostics, {out.file, 1, 1});
     int before = diagnostics.errorCount();
     templates.loadPackages(out.fileSystem(), out.packages, diagnostics);
     templates.check(diagnostics);
     return diagnostics.errorCount() == before && !diagnostics.hasErrors();
 }
 
-bool Engine::loadProject(const std::string& project, const std::string& scenePath, core::Diagnostics& diagnostics) {
+bool Engine::loadProject(const std::string& project, const std::string& scenePath,
+                         core::Diagnostics& diagnostics) {
     core::ScopedTimer timer("engine.load");
-    if (!loadProjectContext(project, m_project, *m_registries, *m_templates, diagnostics)) return false;
+    if (!loadProjectContext(project, m_project, *m_registries, *m_templates, diagnostics))
+        return false;
     m_files = m_project.fileSystem();
     std::string path = scenePath.empty() ? m_project.startScene : scenePath;
     std::string error;
@@ -138,28 +141,28 @@ void Engine::connectAgents(core::Diagnostics& diagnostics) {
     const ai::Library& library = m_registries->extension<ai::Library>();
     ai::TableCatalog catalog;
     std::map<std::string, std::shared_ptr<const ai::TableSet>> compiled;
-    for (scene::Entity* entity : m_entities->entities()) {
-        for (const auto& component : entity->components()) {
-            auto* agent = dynamic_cast<ai::Agent*>(component.get());
-            if (!agent) continue;
-            const std::string& table = agent->value<core::AssetPath>("table").path;
-            if (table.empty()) continue;
-            const scene::SceneEntity* description = m_scene.find(entity->name());
-            core::SourceLocation where = description ? description->where : core::SourceLocation{m_scene.path, 1, 1};
-            std::string error;
-            auto file = m_files.tryResolve(table, &error);
-            if (!file) {
-                diagnostics.error(where, "`" + entity->name() + "." + agent->name() + ".table`: " + error);
-                continue;
-            }
-            auto& tables = compiled[*file];
-            if (!tables) {
-                auto set = ai::TableSet::compile(*file, catalog, library, diagnostics);
-                if (!set) continue;
-                tables = std::make_shared<const ai::TableSet>(std::move(*set));
-            }
-            agent->setTables(tables, diagnostics);
+    for (scene::Component* component : agents()) {
+        auto* agent = static_cast<ai::Agent*>(component);
+        scene::Entity* entity = &agent->entity();
+        const std::string& table = agent->value<core::AssetPath>("table").path;
+        if (table.empty()) continue;
+        const scene::SceneEntity* description = m_scene.find(entity->name());
+        core::SourceLocation where =
+            description ? description->where : core::SourceLocation{m_scene.path, 1, 1};
+        std::string error;
+        auto file = m_files.tryResolve(table, &error);
+        if (!file) {
+            diagnostics.error(where,
+                              "`" + entity->name() + "." + agent->name() + ".table`: " + error);
+            continue;
         }
+        auto& tables = compiled[*file];
+        if (!tables) {
+            auto set = ai::TableSet::compile(*file, catalog, library, diagnostics);
+            if (!set) continue;
+            tables = std::make_shared<const ai::TableSet>(std::move(*set));
+        }
+        agent->setTables(tables, diagnostics);
     }
 #else
     (void)diagnostics;
@@ -170,12 +173,24 @@ void Engine::step() {
     // input → gameplay → physics → triggers → AI → audio → particles; systems join as they arrive.
     m_entities->beginTick();
 #if KAGE_HAS_AI
-    for (scene::Entity* entity : m_entities->entities())
-        for (const auto& component : entity->components())
-            if (auto* agent = dynamic_cast<ai::Agent*>(component.get())) agent->update(fixedStep());
+    // Entities created or destroyed by the agents settle at endTick: the list holds meanwhile.
+    for (scene::Component* agent : agents())
+        static_cast<ai::Agent*>(agent)->update(fixedStep());
 #endif
     m_entities->endTick();
     ++m_ticks;
+}
+
+const std::vector<scene::Component*>& Engine::agents() {
+    if (m_agentsGeneration == m_entities->generation()) return m_agents;
+    m_agents.clear();
+#if KAGE_HAS_AI
+    for (scene::Entity* entity : m_entities->entities())
+        for (const auto& component : entity->components())
+            if (dynamic_cast<ai::Agent*>(component.get())) m_agents.push_back(component.get());
+#endif
+    m_agentsGeneration = m_entities->generation();
+    return m_agents;
 }
 
 PlayReport Engine::report() const {
@@ -190,7 +205,8 @@ PlayReport Engine::report() const {
         if (e->isPrimary()) ++report.primaryEntities;
 #if KAGE_HAS_AI
         for (const auto& component : e->components())
-            if (auto* agent = dynamic_cast<const ai::Agent*>(component.get()); agent && agent->brain())
+            if (auto* agent = dynamic_cast<const ai::Agent*>(component.get());
+                agent && agent->brain())
                 report.agents[e->name()] = agent->currentState();
 #endif
     }

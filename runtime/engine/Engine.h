@@ -7,10 +7,12 @@
 #include "runtime/scene/Scene.h"
 #include "runtime/scene/Template.h"
 
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <optional>
 #include <string>
+#include <vector>
 
 namespace kage::engine {
 
@@ -54,7 +56,8 @@ public:
     ~Engine();
 
     /** PROJECT is a .kproject or its folder; an empty `scenePath` means the start scene. */
-    bool loadProject(const std::string& project, const std::string& scenePath, core::Diagnostics& diagnostics);
+    bool loadProject(const std::string& project, const std::string& scenePath,
+                     core::Diagnostics& diagnostics);
     /** Plays a copy of a scene the host already holds (the studio's open document). */
     bool loadScene(const scene::SceneDescription& scene, core::Diagnostics& diagnostics);
 
@@ -79,6 +82,9 @@ public:
 private:
     /** Gives every Agent its compiled behaviour table (each file compiled once). */
     void connectAgents(core::Diagnostics& diagnostics);
+    /** The live entities' Agent components in entity order, rebuilt only when the set of
+     *  entities changed (not a scan of every component each step). */
+    const std::vector<scene::Component*>& agents();
 
     io::Project m_project;
     io::PackageFileSystem m_files;
@@ -88,6 +94,8 @@ private:
     scene::SceneDescription m_scene;
     long long m_ticks = 0;
     double m_accumulator = 0;
+    std::vector<scene::Component*> m_agents;
+    std::uint64_t m_agentsGeneration = ~std::uint64_t(0);
 };
 
 /**

@@ -5,6 +5,7 @@
 #include "runtime/scene/Event.h"
 #include "runtime/scene/Scene.h"
 
+#include <cstdint>
 #include <functional>
 #include <map>
 #include <memory>
@@ -64,13 +65,19 @@ public:
     const Registries& registries() const { return *m_registries; }
     const TemplateLibrary& templates() const { return *m_templates; }
 
+    /** Changes whenever an entity is added or removed (an entity's components are fixed at
+     *  creation), so systems can keep lists of the components they run and rebuild them only
+     *  when it moves. */
+    std::uint64_t generation() const { return m_generation; }
+
     /** Number of components per type name, over live entities. */
     std::map<std::string, int> componentCounts() const;
 
 private:
     Entity& build(const std::string& name, const std::string& templateName,
-                  const std::vector<ComponentDecl>& components, const std::map<std::string, ValueDecl>& values,
-                  const SceneEntity* scene, bool primary);
+                  const std::vector<ComponentDecl>& components,
+                  const std::map<std::string, ValueDecl>& values, const SceneEntity* scene,
+                  bool primary);
     void add(std::unique_ptr<Entity> entity);
     void remove(std::string_view name);
 
@@ -81,6 +88,7 @@ private:
     std::vector<std::unique_ptr<Entity>> m_pendingCreate;
     std::vector<std::string> m_pendingDestroy;
     bool m_inTick = false;
+    std::uint64_t m_generation = 0;
     EventBus m_events;
 };
 

@@ -29,7 +29,7 @@ TEST(EntityManager, BuildsEntitiesFromTemplatesAndOverrides) {
     EXPECT_EQ(lamp.component("Transform")->value<glm::vec3>("position"), glm::vec3(1, 2, 3));
     EXPECT_DOUBLE_EQ(lamp.component("Light")->value<double>("intensity"), 2);
     EXPECT_DOUBLE_EQ(lamp.component("Light")->value<double>("range"), 10); // type default
-    EXPECT_THROW(entities.create(description), core::Error);                // name taken
+    EXPECT_THROW(entities.create(description), core::Error);               // name taken
     EXPECT_EQ(entities.create("P/Lamp", "Lamp1").name(), "Lamp1_2");
     EXPECT_EQ(entities.componentCounts().at("Light"), 2);
 }
@@ -58,7 +58,8 @@ TEST(EntityManager, CreationAndDestructionDuringATickAreDeferred) {
     entities.create("P/Lamp", "A");
     int created = 0;
     std::vector<std::string> destroyed;
-    auto onCreate = entities.events().subscribe<scene::EntityCreated>([&](const scene::EntityCreated&) { ++created; });
+    auto onCreate = entities.events().subscribe<scene::EntityCreated>(
+        [&](const scene::EntityCreated&) { ++created; });
     auto onDestroy = entities.events().subscribe<scene::EntityDestroyed>(
         [&](const scene::EntityDestroyed& e) { destroyed.push_back(e.name); });
     entities.beginTick();
@@ -79,8 +80,11 @@ TEST(EntityManager, CreationAndDestructionDuringATickAreDeferred) {
 TEST(Engine, PlaysTheDemoHeadless) {
     engine::Engine engine;
     core::Diagnostics d;
-    ASSERT_TRUE(engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d)) << d.toString();
-    for (int i = 0; i < 120; ++i) engine.step();
+    ASSERT_TRUE(
+        engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d))
+        << d.toString();
+    for (int i = 0; i < 120; ++i)
+        engine.step();
     engine::PlayReport report = engine.report();
     EXPECT_EQ(report.scene, "SilenceOfNight/scenes/Village.kscene");
     EXPECT_EQ(report.ticks, 120);
@@ -100,10 +104,36 @@ TEST(Engine, PlaysTheDemoHeadless) {
 TEST(Engine, PlayingACopyLeavesTheDocumentAlone) {
     engine::Engine engine;
     core::Diagnostics d;
-    ASSERT_TRUE(engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d));
+    ASSERT_TRUE(
+        engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d));
     scene::SceneDescription document = engine.scene();
     std::string before = io::writeXml(scene::sceneToXml(document));
     ASSERT_TRUE(engine.loadScene(document, d)) << d.toString();
     engine.entities().find("Guard1")->component("Health")->set("health", 1.0);
     EXPECT_EQ(io::writeXml(scene::sceneToXml(document)), before);
+}
+
+TEST(EntityManager, GenerationMovesWhenTheSetOfEntitiesChanges) {
+    test::TestWorld world;
+    addLamp(world);
+    scene::EntityManager entities(world.registries, world.templates);
+    const std::uint64_t start = entities.generation();
+    entities.create("P/Lamp", "A");
+    const std::uint64_t afterCreate = entities.generation();
+    EXPECT_NE(afterCreate, start);
+    entities.find("A")->component("Light"); // reading changes nothing
+    EXPECT_EQ(entities.generation(), afterCreate);
+    entities.beginTick();
+    entities.create("P/Lamp", "B");
+    entities.destroy("A");
+    EXPECT_EQ(entities.generation(), afterCreate) << "deferred changes settle at endTick";
+    entities.endTick();
+    EXPECT_NE(entities.generation(), afterCreate);
+    EXPECT_EQ(entities.names(), (std::vector<std::string>{"B"}));
+    const std::uint64_t beforeClear = entities.generation();
+    for (int i = 0; i < 2000; ++i)
+        entities.create("P/Lamp", "L");
+    entities.clear();
+    EXPECT_EQ(entities.size(), 0u);
+    EXPECT_NE(entities.generation(), beforeClear);
 }
