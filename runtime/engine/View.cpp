@@ -60,7 +60,8 @@ render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient) {
 }
 
 View::View(Engine& engine)
-    : m_engine(engine), m_renderer(std::make_unique<render::Renderer>(engine.files())) {}
+    : m_engine(engine), m_renderer(std::make_unique<render::Renderer>(engine.files())),
+      m_particleTicks(engine.ticks()) {}
 
 View::~View() = default;
 
@@ -72,7 +73,8 @@ bool View::initialize(core::Diagnostics& diagnostics) {
 void View::update() {
     render::syncParticles(m_engine.entities(), m_particles);
     long long ticks = m_engine.ticks();
-    if (m_particleTicks < 0 || ticks < m_particleTicks) m_particleTicks = ticks; // a new play
+    // Particles advance by every step since the view was made (the first one included).
+    if (ticks < m_particleTicks) m_particleTicks = ticks; // a new play
     for (; m_particleTicks < ticks; ++m_particleTicks)
         m_particles.update(float(m_engine.fixedStep()));
     if (m_hudFromGame) m_hud.setValues(playerHudValues(m_engine, m_renderer->ambient()));

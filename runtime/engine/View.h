@@ -75,7 +75,7 @@ private:
     std::unique_ptr<render::Renderer> m_renderer;
     render::ParticleWorld m_particles;
     render::Hud m_hud;
-    long long m_particleTicks = -1;
+    long long m_particleTicks = 0; // the engine step the particles have reached
     bool m_hudFromGame = true;
 };
 

@@ -592,6 +592,7 @@ void Renderer::drawScreenPasses(const std::string& materialPath,
 
 void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera, double time,
                            core::Diagnostics& diagnostics) {
+    const std::uint64_t pass = ++m_submitPass;
     for (scene::Entity* entity : entities.entities()) {
         if (entity->isPendingDestroy()) continue;
         glm::mat4 model(1.0f);
@@ -617,19 +618,22 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
                     float(propertyOr<double>(*m, ("lod" + n + "Distance").c_str(), 20.0 * level));
                 if (!files[std::size_t(level)].empty() && levels == level - 1) levels = level;
             }
-            int& state = m_lodState[entity->name()];
+            auto [slot, fresh] = m_drawState.try_emplace(entity->name());
+            EntityDrawState& drawn = slot->second;
+            // A name seen for the first time, or now another entity's: start afresh. The
+            // clock going back (a replay) restarts the flip-books too.
+            if (fresh || drawn.serial != entity->serial() || time < drawn.firstSeen)
+                drawn = EntityDrawState{entity->serial(), time, 0, pass};
+            drawn.lastPass = pass;
+            int& state = drawn.lod;
             float distance = glm::distance(camera.position, position);
             state = selectLevelOfDetail(distance, state, distances, levels,
                                         float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
             if (!files[std::size_t(state)].empty()) {
                 MeshId id = meshFile(files[std::size_t(state)], diagnostics);
                 if (id >= 0) {
-                    double start = m_firstSeen.emplace(entity->name(), time).first->second;
-                    if (time < start)
-                        start = m_firstSeen[entity->name()] =
-                            time; // the clock went back (a replay)
-                    m_items.push_back(
-                        {id, propertyOr<core::AssetPath>(*m, "material", {}).path, model, start});
+                    m_items.push_back({id, propertyOr<core::AssetPath>(*m, "material", {}).path,
+                                       model, drawn.firstSeen});
                     ++m_statistics.meshesPerLod[std::size_t(state)];
                 }
             }
@@ -658,6 +662,7 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
             m_sources.push_back(s);
         }
     }
+    std::erase_if(m_drawState, [pass](const auto& entry) { return entry.second.lastPass != pass; });
 }
 
 Renderer::Program* Renderer::program(const MaterialPass& pass, bool sound,

@@ -13,6 +13,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cstdint>
 #include <map>
 #include <memory>
 #include <string>
@@ -266,9 +267,17 @@ private:
                        core::Diagnostics& diagnostics);
     std::string m_skyMaterial;
     unsigned m_quadVao = 0, m_quadBuffer = 0;
-    std::map<std::string, int> m_lodState; // entity name -> level drawn last frame
-    std::map<std::string, double>
-        m_firstSeen; // entity name -> clock time its mesh was first submitted
+    /** What submitScene keeps per drawn entity between frames, by name: dropped in the first
+     *  frame the entity is not there, and started afresh when the name belongs to another
+     *  entity (a destroyed one's name is handed out again). */
+    struct EntityDrawState {
+        std::uint64_t serial = 0;   // the entity's (Entity::serial)
+        double firstSeen = 0;       // clock time its mesh was first submitted (flip-books start)
+        int lod = 0;                // level drawn last frame (hysteresis)
+        std::uint64_t lastPass = 0; // the submitScene call that last saw it
+    };
+    std::map<std::string, EntityDrawState, std::less<>> m_drawState;
+    std::uint64_t m_submitPass = 0;
 
     SoundWaveMode m_soundMode = SoundWaveMode::Culled;
     SoundWaveGrid m_soundGrid;

@@ -4,6 +4,7 @@
 #include "runtime/scene/Event.h"
 #include "runtime/scene/Registry.h"
 
+#include <cstdint>
 #include <memory>
 #include <string>
 #include <string_view>
@@ -35,8 +36,11 @@ public:
     void set(std::string_view property, core::PropertyValue value);
     void set(int index, core::PropertyValue value);
 
-    /** Typed read: value<double>("range"), value<glm::vec3>("position"). Throws on a type mismatch. */
-    template <class T> const T& value(std::string_view property) const { return std::get<T>(get(property)); }
+    /** Typed read: value<double>("range"), value<glm::vec3>("position"). Throws on a type mismatch.
+     */
+    template <class T> const T& value(std::string_view property) const {
+        return std::get<T>(get(property));
+    }
 
     virtual void onCreate() {}
     virtual void onPropertyChanged(int /*index*/) {}
@@ -60,6 +64,9 @@ public:
     const std::string& templateName() const { return m_template; }
     bool isPrimary() const { return m_primary; }
     bool isPendingDestroy() const { return m_pendingDestroy; }
+    /** Unique among the entities one EntityManager made (names are handed out again after a
+     *  destroy; serials never are): what systems key per-entity state by. 0 before it is added. */
+    std::uint64_t serial() const { return m_serial; }
 
     Component* component(std::string_view componentName) const;
     template <class T> T* component(std::string_view componentName) const {
@@ -79,6 +86,7 @@ private:
     std::string m_template;
     bool m_primary = false;
     bool m_pendingDestroy = false;
+    std::uint64_t m_serial = 0;
     EntityManager* m_manager = nullptr;
     std::vector<std::unique_ptr<Component>> m_components;
     EventBus m_events;

@@ -158,6 +158,7 @@ void EntityManager::add(std::unique_ptr<Entity> entity) {
     std::string name = raw->name();
     m_entities.emplace(name, std::move(entity));
     m_order.push_back(raw);
+    raw->m_serial = ++m_lastSerial;
     ++m_generation;
     for (const auto& c : raw->components())
         c->onCreate();

@@ -89,6 +89,7 @@ private:
     std::vector<std::string> m_pendingDestroy;
     bool m_inTick = false;
     std::uint64_t m_generation = 0;
+    std::uint64_t m_lastSerial = 0;
     EventBus m_events;
 };
 

@@ -93,6 +93,17 @@ TEST_F(SceneSubmit, MeshLodSwitchesWithHysteresisAndCountsTriangles) {
     EXPECT_EQ(frame({0, 0, 5}).trianglesDrawn, 0);
 }
 
+TEST_F(SceneSubmit, AnEntityTakingADestroyedOnesNameStartsAfresh) {
+    m_entities->create("T/Prop", "Crate");
+    EXPECT_EQ(frame({0, 0, 25}).trianglesDrawn, 4);
+    EXPECT_EQ(frame({0, 0, 19}).trianglesDrawn, 4); // the hysteresis keeps LOD 1
+    const std::uint64_t first = m_entities->find("Crate")->serial();
+    m_entities->destroy("Crate");
+    m_entities->create("T/Prop", "Crate"); // the name again, another entity, no frame between
+    EXPECT_NE(m_entities->find("Crate")->serial(), first);
+    EXPECT_EQ(frame({0, 0, 19}).trianglesDrawn, 12) << "the new crate has no LOD history";
+}
+
 TEST_F(SceneSubmit, LightsHalosAndWavesComeFromTheirComponents) {
     m_entities->create("T/Lamp", "Lamp");
     m_entities->create("T/Footstep", "Step");
