@@ -205,6 +205,9 @@ QString Document::uniqueName(const QString& base) const {
 QString Document::checkEntityName(const QString& name) {
     static const QRegularExpression valid(QStringLiteral("^[A-Za-z_][A-Za-z0-9_-]*$"));
     if (name.isEmpty()) return QStringLiteral("an entity needs a name");
+    if (name == QLatin1String("this"))
+        return QStringLiteral(
+            "`this` is reserved: `@this.Component` names the entity's own component");
     if (!valid.match(name).hasMatch())
         return QStringLiteral("`%1` is not a valid entity name: use letters, digits, `_` and `-`, "
                               "starting with a "
@@ -476,50 +479,101 @@ bool Document::renameEntity(const QString& oldName, const QString& newName, QStr
     }
     scene::SceneEntity after = *e;
     after.name = ss(newName);
-    // `@Old.Component` (not `@OldSuffix.`, not `x@Old.`) becomes `@New.Component` wherever it is
-    // written.
-    QRegularExpression reference(
-        QStringLiteral("(?<![A-Za-z0-9_])@%1(?=\\.)").arg(QRegularExpression::escape(oldName)));
-    auto rewrite = [&](scene::SceneEntity& entity) {
-        bool changed = false;
-        for (scene::ValueDecl& v : entity.overrides) {
-            QString text = qs(v.text);
-            if (!text.contains(reference)) continue;
-            text.replace(reference, QLatin1Char('@') + newName);
-            v.text = ss(text);
-            changed = true;
-        }
-        return changed;
-    };
-    rewrite(after);
     QStringList others = referencesTo(oldName);
     others.removeAll(oldName);
+    auto rewriteOf = [&](const QString& name) {
+        scene::SceneEntity changed = name == oldName ? after : *entity(name);
+        rewriteReferences(name, changed, oldName, newName);
+        return changed;
+    };
+    after = rewriteOf(oldName);
     QString title = QStringLiteral("Rename %1 to %2").arg(oldName, newName);
     if (others.isEmpty()) return pushEntityEdit(oldName, after, title);
     m_undo.beginMacro(others.size() == 1
                           ? title + QStringLiteral(" (and 1 reference)")
                           : title + QStringLiteral(" (and %1 references)").arg(others.size()));
     pushEntityEdit(oldName, after, title);
-    for (const QString& other : others) {
-        scene::SceneEntity changed = *entity(other);
-        if (rewrite(changed))
-            pushEntityEdit(other, changed, QStringLiteral("Update references in %1").arg(other));
-    }
+    for (const QString& other : others)
+        pushEntityEdit(other, rewriteOf(other),
+                       QStringLiteral("Update references in %1").arg(other));
     m_undo.endMacro();
     return true;
 }
 
+namespace {
+
+/** `@Old.Component` (not `@OldSuffix.`, not `x@Old.`) anywhere in a value. */
+QRegularExpression componentReferenceTo(const QString& name) {
+    return QRegularExpression(
+        QStringLiteral("(?<![A-Za-z0-9_])@%1(?=\\.)").arg(QRegularExpression::escape(name)));
+}
+
+/** A whole value naming the entity: `Old` or `@Old` (an Agent's aiManager, a guard's route). */
+bool namesEntity(const QString& text, const QString& name) {
+    QString t = text.trimmed();
+    return t == name || (t.startsWith(QLatin1Char('@')) && t.mid(1) == name);
+}
+
+bool isTextKind(const std::string& type) {
+    return type == "string" || type == "reference";
+}
+
+} // namespace
+
+bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& entity,
+                                 const QString& oldName, const QString& newName) const {
+    const QRegularExpression reference = componentReferenceTo(oldName);
+    bool changed = false;
+    for (scene::ValueDecl& v : entity.overrides) {
+        QString text = qs(v.text);
+        if (namesEntity(text, oldName)) {
+            text = (text.trimmed().startsWith(QLatin1Char('@')) ? QStringLiteral("@") : QString()) +
+                   newName;
+        } else if (text.contains(reference)) {
+            text.replace(reference, QLatin1Char('@') + newName);
+        } else {
+            continue;
+        }
+        v.text = ss(text);
+        changed = true;
+    }
+    // A link written in a template (Base/Guard's aiManager `priAI`) cannot change there (other
+    // scenes use the template): the entity gets an override with the new name instead.
+    for (const ComponentInfo& c : components(entityName)) {
+        if (!c.type) continue;
+        for (const scene::PropertyDesc& property : c.type->properties) {
+            if (!isTextKind(property.type)) continue;
+            const std::string component = ss(c.name);
+            bool overridden = std::any_of(
+                entity.overrides.begin(), entity.overrides.end(), [&](const scene::ValueDecl& v) {
+                    return v.component == component && v.property == property.name;
+                });
+            if (overridden) continue;
+            QString inherited = valueText(entityName, c.name, qs(property.name));
+            QString rewritten;
+            if (namesEntity(inherited, oldName))
+                rewritten = (inherited.trimmed().startsWith(QLatin1Char('@')) ? QStringLiteral("@")
+                                                                              : QString()) +
+                            newName;
+            else if (inherited.contains(reference))
+                rewritten = QString(inherited).replace(reference, QLatin1Char('@') + newName);
+            else
+                continue;
+            entity.setOverride(component, property.name, ss(rewritten));
+            changed = true;
+        }
+    }
+    return changed;
+}
+
 QStringList Document::referencesTo(const QString& entityName) const {
-    QRegularExpression reference(
-        QStringLiteral("(?<![A-Za-z0-9_])@%1(?=\\.)").arg(QRegularExpression::escape(entityName)));
     QStringList result;
+    const QString probe = entityName + QStringLiteral("_renamed");
     for (const auto* entities : {&m_scene.primary, &m_scene.entities})
-        for (const scene::SceneEntity& e : *entities)
-            for (const scene::ValueDecl& v : e.overrides)
-                if (qs(v.text).contains(reference)) {
-                    result << qs(e.name);
-                    break;
-                }
+        for (const scene::SceneEntity& e : *entities) {
+            scene::SceneEntity copy = e;
+            if (rewriteReferences(qs(e.name), copy, entityName, probe)) result << qs(e.name);
+        }
     return result;
 }
 

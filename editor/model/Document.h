@@ -243,6 +243,12 @@ Q_SIGNALS:
     void templatesChanged();
 
 private:
+    /** Rewrites in `entity` (named `entityName` in the scene) every value that refers to
+     *  `oldName`: `@Old.Component` references, whole values `Old` / `@Old`, and such values it
+     *  inherits from templates (as overrides). Whether anything changed. */
+    bool rewriteReferences(const QString& entityName, scene::SceneEntity& entity,
+                           const QString& oldName, const QString& newName) const;
+
     friend class ReplaceEntityCommand;
     friend class InsertEntityCommand;
     friend class ReplaceEntitiesCommand;

@@ -15,7 +15,9 @@ using kage::studio::model::SceneConsole;
 
 namespace {
 
-QString demoProject() { return QString::fromStdString(kage::io::dataRoot()) + "/projects/SilenceOfNight"; }
+QString demoProject() {
+    return QString::fromStdString(kage::io::dataRoot()) + "/projects/SilenceOfNight";
+}
 
 QByteArray readAll(const QString& path) {
     QFile file(path);
@@ -78,27 +80,36 @@ private Q_SLOTS:
         Document document;
         QVERIFY(open(document));
         QCOMPARE(document.valueText("Guard1", "Transform", "position"), QString("-6 0 0"));
-        QCOMPARE(document.origin("Guard1", "Transform", "position").kind, kage::scene::ValueOrigin::Kind::Override);
+        QCOMPARE(document.origin("Guard1", "Transform", "position").kind,
+                 kage::scene::ValueOrigin::Kind::Override);
         QCOMPARE(document.valueText("Guard1", "Health", "maxHealth"), QString("80"));
         auto fromTemplate = document.origin("Guard1", "Health", "maxHealth");
         QCOMPARE(fromTemplate.kind, kage::scene::ValueOrigin::Kind::Template);
-        QCOMPARE(QString::fromStdString(fromTemplate.templateName), QString("SilenceOfNight/Samurai"));
-        QCOMPARE(document.origin("Guard1", "Transform", "scale").kind, kage::scene::ValueOrigin::Kind::TypeDefault);
+        QCOMPARE(QString::fromStdString(fromTemplate.templateName),
+                 QString("SilenceOfNight/Samurai"));
+        QCOMPARE(document.origin("Guard1", "Transform", "scale").kind,
+                 kage::scene::ValueOrigin::Kind::TypeDefault);
     }
 
     void setOverrideIsInTheSavedFile() {
         Document document;
         QVERIFY(open(document));
         QString error;
-        QVERIFY2(document.setProperty("Guard1", "Health", "maxHealth", "120", &error), qPrintable(error));
-        QCOMPARE(document.origin("Guard1", "Health", "maxHealth").kind, kage::scene::ValueOrigin::Kind::Override);
+        QVERIFY2(document.setProperty("Guard1", "Health", "maxHealth", "120", &error),
+                 qPrintable(error));
+        QCOMPARE(document.origin("Guard1", "Health", "maxHealth").kind,
+                 kage::scene::ValueOrigin::Kind::Override);
         QByteArray saved = saveCopy(document, "override.kscene");
-        QVERIFY(saved.contains("<component name=\"Health\">\n                <property name=\"maxHealth\" value=\"120\"/>"));
+        QVERIFY(saved.contains("<component name=\"Health\">\n                <property "
+                               "name=\"maxHealth\" value=\"120\"/>"));
         // The saved file is a valid scene that says the same.
         kage::core::Diagnostics diagnostics;
-        auto scene = kage::scene::loadScene(m_dir.filePath("override.kscene").toStdString(), diagnostics);
+        auto scene =
+            kage::scene::loadScene(m_dir.filePath("override.kscene").toStdString(), diagnostics);
         QVERIFY2(scene, diagnostics.toString().c_str());
-        QCOMPARE(QString::fromStdString(scene->find("Guard1")->override("Health", "maxHealth")->text), QString("120"));
+        QCOMPARE(
+            QString::fromStdString(scene->find("Guard1")->override("Health", "maxHealth")->text),
+            QString("120"));
         QVERIFY(!document.isModified());
     }
 
@@ -108,7 +119,8 @@ private Q_SLOTS:
         QString error;
         QVERIFY(!document.setProperty("Guard1", "Health", "maxHealth", "lots", &error));
         QVERIFY(!error.isEmpty());
-        QVERIFY(!document.setProperty("Guard1", "Transform", "scale", "0 0 0", &error)); // below the range
+        QVERIFY(!document.setProperty("Guard1", "Transform", "scale", "0 0 0",
+                                      &error)); // below the range
         QVERIFY(!document.setProperty("Guard1", "Nope", "x", "1", &error));
         QCOMPARE(document.undoStack().count(), 0);
         QVERIFY(document.setProperty("Guard1", "Transform", "position", "(1.50,2,3)", &error));
@@ -126,6 +138,26 @@ private Q_SLOTS:
         QVERIFY(document.resetProperty("House", "Transform", "position"));
         QVERIFY(!QByteArray::fromStdString(document.serialize()).contains("value=\"0 0 -6\""));
         QCOMPARE(document.valueText("House", "Transform", "position"), QString("0 0 0"));
+    }
+
+    void renameUpdatesEntityLinksInheritedFromTemplates() {
+        Document document;
+        QVERIFY(open(document));
+        const std::string before = document.serialize();
+        QString error;
+        QVERIFY(!document.renameEntity("Guard1", "this", &error)); // `@this.X` is the own entity
+        QVERIFY(error.contains("reserved"));
+        // Base/Guard's `aiManager="priAI"` reaches the guards from a template: renaming priAI
+        // gives each guard the new name as an override (the template is other scenes' too).
+        QCOMPARE(document.valueText("Guard1", "Agent", "aiManager"), QString("priAI"));
+        QCOMPARE(document.referencesTo("priAI"), (QStringList{"Guard1", "Guard2"}));
+        QVERIFY2(document.renameEntity("priAI", "HQ", &error), qPrintable(error));
+        QCOMPARE(document.valueText("Guard1", "Agent", "aiManager"), QString("HQ"));
+        QCOMPARE(document.valueText("Guard2", "Agent", "aiManager"), QString("HQ"));
+        QCOMPARE(document.undoStack().count(), 1); // one step for the rename and its links
+        document.undoStack().undo();
+        QCOMPARE(document.valueText("Guard1", "Agent", "aiManager"), QString("priAI"));
+        QCOMPARE(document.serialize(), before);
     }
 
     void renameKeepsNamesUnique() {
@@ -176,10 +208,12 @@ private Q_SLOTS:
         Document document;
         QVERIFY(open(document));
         for (int x = 1; x <= 5; ++x)
-            QVERIFY(document.setProperty("Guard1", "Transform", "position", QString("%1 0 0").arg(x), nullptr, true));
+            QVERIFY(document.setProperty("Guard1", "Transform", "position",
+                                         QString("%1 0 0").arg(x), nullptr, true));
         QCOMPARE(document.undoStack().count(), 1);
         QCOMPARE(document.valueText("Guard1", "Transform", "position"), QString("5 0 0"));
-        QVERIFY(document.setProperty("Guard1", "Transform", "scale", "2 2 2", nullptr, true)); // another property
+        QVERIFY(document.setProperty("Guard1", "Transform", "scale", "2 2 2", nullptr,
+                                     true)); // another property
         QCOMPARE(document.undoStack().count(), 2);
         document.undoStack().undo();
         document.undoStack().undo();
@@ -216,10 +250,12 @@ private Q_SLOTS:
         QVERIFY2(kage::scene::loadScene(m_dir.filePath("edited.kscene").toStdString(), diagnostics),
                  diagnostics.toString().c_str());
 
-        while (document.undoStack().canUndo()) document.undoStack().undo();
+        while (document.undoStack().canUndo())
+            document.undoStack().undo();
         QCOMPARE(QByteArray::fromStdString(document.serialize()), m_original);
         QCOMPARE(saveCopy(document, "undone.kscene"), m_original);
-        while (document.undoStack().canRedo()) document.undoStack().redo();
+        while (document.undoStack().canRedo())
+            document.undoStack().redo();
         QCOMPARE(QByteArray::fromStdString(document.serialize()), edited);
     }
 
