@@ -11,12 +11,7 @@
 #include <QFileInfo>
 #include <QSettings>
 
-#include <cerrno>
-#include <cstdio>
-#include <cstring>
-
-#include <fcntl.h>
-#include <unistd.h>
+#include <charconv>
 
 namespace kage::studio::model {
 
@@ -40,6 +35,7 @@ Autosave::Autosave(Document& document, QObject* parent) : QObject(parent), m_doc
         m_changedSinceAutosave = false;
         m_written.clear();
         m_created.clear();
+        m_foreign = hasRecovery();
     });
     connect(&m_document, &Document::saved, this, [this] {
         m_changedSinceAutosave = false;
@@ -69,49 +65,9 @@ QString Autosave::recoveryFileFor(const QString& sceneFile) {
            QLatin1Char('-') + hash + QStringLiteral(".kscene.recovery");
 }
 
-QString Autosave::templatesFolder() const {
-    QString file = recoveryFile();
-    return file.isEmpty() ? QString() : file + QStringLiteral(".templates");
-}
-
 QString Autosave::recoveryFile() const {
     return m_document.isOpen() ? recoveryFileFor(m_document.sceneFile()) : QString();
 }
-
-namespace {
-
-/** fsync of a folder, so that renames in it are on disk. */
-void syncFolder(const QString& folder) {
-    int fd = ::open(QFile::encodeName(folder).constData(), O_RDONLY | O_DIRECTORY);
-    if (fd < 0) return;
-    ::fsync(fd);
-    ::close(fd);
-}
-
-/** Puts `fresh` where `target` is in one step (renameat2 RENAME_EXCHANGE), so that `target`
- * always is either the old or the new folder, complete; the old one is removed afterwards. */
-bool replaceFolder(const QString& fresh, const QString& target, std::string* message) {
-    QByteArray from = QFile::encodeName(fresh), to = QFile::encodeName(target);
-    if (QFileInfo::exists(target)) {
-        if (::renameat2(AT_FDCWD, from.constData(), AT_FDCWD, to.constData(), RENAME_EXCHANGE) !=
-            0) {
-            if (message)
-                *message =
-                    std::string("cannot replace ") + to.constData() + ": " + std::strerror(errno);
-            return false;
-        }
-        QDir(fresh).removeRecursively(); // the old folder, now under the fresh one's name
-    } else if (::rename(from.constData(), to.constData()) != 0) {
-        if (message)
-            *message =
-                std::string("cannot rename to ") + to.constData() + ": " + std::strerror(errno);
-        return false;
-    }
-    syncFolder(QFileInfo(target).absolutePath());
-    return true;
-}
-
-} // namespace
 
 bool Autosave::autosaveNow(QString* error) {
     if (!m_document.isOpen()) return false;
@@ -128,43 +84,123 @@ bool Autosave::autosaveNow(QString* error) {
         m_changedSinceAutosave = false;
         return false;
     }
-    if (!m_changedSinceAutosave && QFileInfo::exists(file)) return false;
+    if (!m_changedSinceAutosave && QFileInfo::exists(file) && !m_foreign) return false;
+    return write(false, error);
+}
+
+void Autosave::keepDiscarded() {
+    // Only this session's autosave, brought up to date and marked; none is made for it.
+    if (!m_document.isOpen() || !m_document.isModified() || m_foreign || !hasRecovery()) return;
+    write(true, nullptr);
+}
+
+bool Autosave::write(bool discarded, QString* error) {
+    QString file = recoveryFile();
     QDir().mkpath(stateDirectory());
-    bool existed = QFileInfo::exists(file);
     std::string message;
-    // Edited templates first (`Package__Name.ktemplate`) into a fresh folder that then takes the
-    // old one's place in one step; then the scene, which marks a recovery. A crash or a failed
-    // write anywhere leaves the previous autosave whole.
-    QString folder = templatesFolder();
-    QDir fresh(folder + QStringLiteral(".new"));
-    fresh.removeRecursively(); // a crashed autosave's leftovers
-    if (!QDir().mkpath(fresh.path())) message = "cannot create " + fresh.path().toStdString();
-    for (const QString& name : m_document.editedTemplates()) {
-        if (!message.empty()) break;
-        std::string text = m_document.serializeTemplate(name);
-        if (text.empty()) continue; // created and undone
-        const scene::EntityTemplate* t = m_document.templates().find(name.toStdString());
-        auto onDisk = t ? io::readTextFile(t->file, 16u * 1024u * 1024u) : std::nullopt;
-        if (onDisk && *onDisk == text) continue;
-        QString target =
-            fresh.filePath(QString(name).replace(QLatin1Char('/'), QStringLiteral("__")) +
-                           QStringLiteral(".ktemplate"));
-        if (!io::writeFileAtomically(target.toStdString(), text, &message)) break;
+    if (m_foreign && QFileInfo::exists(file)) {
+        // Not this session's to overwrite: keep it beside, under the time it was written.
+        QString aside = file + QStringLiteral(".previous-") +
+                        QFileInfo(file).lastModified().toString(QStringLiteral("yyyyMMdd-hhmmss"));
+        QFile::remove(aside);
+        if (!QFile::rename(file, aside)) {
+            message = "cannot move the earlier recovery " + file.toStdString() + " aside";
+        } else {
+            removeRecovery(file); // an earlier version's templates folder, if any
+            core::log(core::LogLevel::Warning, "studio",
+                      "an earlier autosave of this scene that was not recovered was kept as " +
+                          aside.toStdString());
+        }
     }
-    if (message.empty()) replaceFolder(fresh.path(), folder, &message);
-    if (!message.empty() ||
-        !io::writeFileAtomically(file.toStdString(), m_document.serialize(), &message)) {
-        fresh.removeRecursively();
-        if (error) *error = QString::fromStdString(message);
-        core::log(core::LogLevel::Warning, "studio",
-                  "autosave to " + file.toStdString() + " failed: " + message);
-        return false;
+    if (message.empty()) {
+        m_foreign = false;
+        RecoveryContents contents;
+        contents.discarded = discarded;
+        contents.scene = m_document.serialize();
+        for (const QString& name : m_document.editedTemplates()) {
+            std::string text = m_document.serializeTemplate(name);
+            if (text.empty()) continue; // created and undone
+            const scene::EntityTemplate* t = m_document.templates().find(name.toStdString());
+            auto onDisk = t ? io::readTextFile(t->file, 16u * 1024u * 1024u) : std::nullopt;
+            if (onDisk && *onDisk == text) continue;
+            contents.templates.emplace_back(name, std::move(text));
+        }
+        bool existed = QFileInfo::exists(file);
+        // One atomic write (temp, fsync, rename, folder fsync): the scene and its templates
+        // together, or the previous autosave whole.
+        if (io::writeFileAtomically(file.toStdString(), encode(contents), &message)) {
+            if (!existed) m_created.insert(file);
+            m_written = file;
+            m_changedSinceAutosave = false;
+            Q_EMIT autosaved(file);
+            return true;
+        }
     }
-    if (!existed) m_created.insert(file);
-    m_written = file;
-    m_changedSinceAutosave = false;
-    Q_EMIT autosaved(file);
-    return true;
+    if (error) *error = QString::fromStdString(message);
+    core::log(core::LogLevel::Warning, "studio",
+              "autosave to " + file.toStdString() + " failed: " + message);
+    return false;
+}
+
+namespace {
+constexpr char kMagic[] = "KAGE-RECOVERY 1\n";
+constexpr std::size_t kMaxRecoveryBytes = 80u * 1024u * 1024u;
+} // namespace
+
+std::string Autosave::encode(const RecoveryContents& contents) {
+    std::string out = kMagic;
+    if (contents.discarded) out += "discarded\n";
+    auto section = [&out](const std::string& header, const std::string& text) {
+        out += header + ' ' + std::to_string(text.size()) + '\n';
+        out += text;
+        out += '\n';
+    };
+    section("scene", contents.scene);
+    for (const auto& [name, text] : contents.templates)
+        section("template " + name.toStdString(), text);
+    return out;
+}
+
+std::optional<RecoveryContents> Autosave::decode(const std::string& text) {
+    RecoveryContents contents;
+    if (text.rfind(kMagic, 0) != 0) {
+        contents.scene = text; // an earlier version's recovery: the bare scene
+        return contents;
+    }
+    std::size_t at = sizeof(kMagic) - 1;
+    bool sawScene = false;
+    while (at < text.size()) {
+        std::size_t eol = text.find('\n', at);
+        if (eol == std::string::npos) return std::nullopt;
+        std::string header = text.substr(at, eol - at);
+        at = eol + 1;
+        if (header == "discarded") {
+            contents.discarded = true;
+            continue;
+        }
+        std::size_t space = header.rfind(' ');
+        if (space == std::string::npos) return std::nullopt;
+        std::size_t length = 0;
+        auto [end, ec] =
+            std::from_chars(header.data() + space + 1, header.data() + header.size(), length);
+        if (ec != std::errc() || end != header.data() + header.size() ||
+            length > text.size() - at || at + length >= text.size() || text[at + length] != '\n')
+            return std::nullopt; // truncated or not written by Kage
+        std::string body = text.substr(at, length);
+        at += length + 1;
+        std::string kind = header.substr(0, space);
+        if (kind == "scene") {
+            contents.scene = std::move(body);
+            sawScene = true;
+        } else if (kind.rfind("template ", 0) == 0 && kind.size() > 9) {
+            contents.templates.emplace_back(QString::fromStdString(kind.substr(9)),
+                                            std::move(body));
+        } else {
+            return std::nullopt;
+        }
+    }
+    if (!sawScene) return std::nullopt;
+    return contents;
 }
 
 bool Autosave::hasRecovery() const {
@@ -172,27 +208,30 @@ bool Autosave::hasRecovery() const {
     return !file.isEmpty() && QFileInfo::exists(file);
 }
 
-std::optional<std::string> Autosave::recoveryText() const {
+std::optional<RecoveryContents> Autosave::readRecovery() const {
     if (!hasRecovery()) return std::nullopt;
-    return io::readTextFile(recoveryFile().toStdString(), 64u * 1024u * 1024u);
+    const QString file = recoveryFile();
+    auto text = io::readTextFile(file.toStdString(), kMaxRecoveryBytes);
+    if (!text) return std::nullopt;
+    auto contents = decode(*text);
+    if (!contents || text->rfind(kMagic, 0) == 0) return contents;
+    // An earlier version's recovery: the templates beside it, `Package__Name.ktemplate` (a
+    // package name has no "__" in what that version wrote unambiguously; the first one splits).
+    QDir folder(file + QStringLiteral(".templates"));
+    for (const QString& entry :
+         folder.entryList({QStringLiteral("*.ktemplate")}, QDir::Files, QDir::Name)) {
+        QString name = entry.chopped(int(sizeof(".ktemplate") - 1));
+        int split = name.indexOf(QStringLiteral("__"));
+        if (split <= 0) continue;
+        name.replace(split, 2, QLatin1Char('/'));
+        if (auto body = io::readTextFile(folder.filePath(entry).toStdString(), 16u * 1024u * 1024u))
+            contents->templates.emplace_back(name, std::move(*body));
+    }
+    return contents;
 }
 
 QDateTime Autosave::recoveryTime() const {
     return QFileInfo(recoveryFile()).lastModified();
-}
-
-std::vector<std::pair<QString, std::string>> Autosave::recoveredTemplates() const {
-    std::vector<std::pair<QString, std::string>> result;
-    if (!hasRecovery()) return result;
-    QDir folder(templatesFolder());
-    for (const QString& entry :
-         folder.entryList({QStringLiteral("*.ktemplate")}, QDir::Files, QDir::Name)) {
-        QString name = entry.chopped(int(sizeof(".ktemplate") - 1))
-                           .replace(QStringLiteral("__"), QStringLiteral("/"));
-        if (auto text = io::readTextFile(folder.filePath(entry).toStdString(), 16u * 1024u * 1024u))
-            result.emplace_back(name, std::move(*text));
-    }
-    return result;
 }
 
 void Autosave::removeRecovery(const QString& file) {
@@ -203,6 +242,7 @@ void Autosave::removeRecovery(const QString& file) {
 
 void Autosave::discardRecovery() {
     QString file = recoveryFile();
+    m_foreign = false;
     if (file.isEmpty()) return;
     removeRecovery(file);
     m_created.remove(file);

@@ -80,6 +80,7 @@ bool Document::openProject(const QString& project, const QString& scenePath, QSt
     m_undo.clear();
     m_selection.clear();
     m_editedTemplates.clear();
+    m_templatesAsLoaded.clear();
     m_createdTemplateFiles.clear();
     m_project = std::move(loaded);
     m_files = std::move(files);
@@ -967,11 +968,14 @@ void Document::replaceTemplate(const std::string& name,
     const scene::EntityTemplate* old = m_templates->find(name);
     bool structural = !old || !entityTemplate || old->parents != entityTemplate->parents ||
                       old->complete != entityTemplate->complete;
+    if (m_editedTemplates.insert(name).second)
+        m_templatesAsLoaded[name] =
+            old ? std::optional<std::string>(io::writeXml(scene::templateToXml(*old)))
+                : std::nullopt;
     if (entityTemplate)
         m_templates->put(*entityTemplate);
     else
         m_templates->remove(name);
-    m_editedTemplates.insert(name);
     for (const QString& instance : templateInstances(qname))
         if (!affected.contains(instance)) affected << instance;
     Q_EMIT templateChanged(qname);
@@ -986,10 +990,18 @@ std::string Document::serializeTemplate(const QString& templateName) const {
     return t ? io::writeXml(scene::templateToXml(*t)) : std::string();
 }
 
+bool Document::templateDiffersFromLoaded(const std::string& name) const {
+    auto loaded = m_templatesAsLoaded.find(name);
+    if (loaded == m_templatesAsLoaded.end()) return false;
+    const scene::EntityTemplate* t = m_templates->find(name);
+    if (!t || !loaded->second) return bool(t) != bool(loaded->second);
+    return io::writeXml(scene::templateToXml(*t)) != *loaded->second;
+}
+
 QStringList Document::editedTemplates() const {
     QStringList names;
     for (const std::string& name : m_editedTemplates)
-        names << qs(name);
+        if (templateDiffersFromLoaded(name)) names << qs(name);
     return names;
 }
 
@@ -1006,6 +1018,10 @@ bool Document::saveTemplates(QString* error) {
             continue;
         }
         std::string text = io::writeXml(scene::templateToXml(*t));
+        // Edited and undone: the file keeps its bytes (and the comments the data model drops).
+        if (auto loaded = m_templatesAsLoaded.find(name);
+            loaded != m_templatesAsLoaded.end() && loaded->second == text)
+            continue;
         auto onDisk = io::readTextFile(t->file, 16u * 1024u * 1024u);
         if (onDisk && *onDisk == text) continue; // unchanged: the file keeps its bytes and its date
         std::error_code ignored;
@@ -1019,6 +1035,7 @@ bool Document::saveTemplates(QString* error) {
             return false;
         }
         if (!onDisk) m_createdTemplateFiles[name] = t->file;
+        m_templatesAsLoaded[name] = text; // what is on disk now
         core::log(core::LogLevel::Info, "studio", "saved template " + t->file);
     }
     return true;

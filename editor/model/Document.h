@@ -283,6 +283,10 @@ private:
     QString m_sceneFile;
     QStringList m_selection;
     std::set<std::string> m_editedTemplates;
+    /** Each edited template's canonical text before its first edit (nullopt: it did not exist),
+     *  then as last saved: an edit undone back to it is no change to write or autosave. */
+    std::map<std::string, std::optional<std::string>> m_templatesAsLoaded;
+    bool templateDiffersFromLoaded(const std::string& name) const;
     std::map<std::string, std::string>
         m_createdTemplateFiles; // template → file this session created
     mutable std::unordered_map<std::string, EntityLocation> m_index;

@@ -434,21 +434,30 @@ bool MainWindow::openScene(const QString& scenePath, QString* error) {
 
 void MainWindow::offerRecovery() {
     if (!m_autosave->hasRecovery()) return;
-    auto text = m_autosave->recoveryText();
-    if (!text) return;
+    auto kept = m_autosave->readRecovery();
+    if (!kept) {
+        core::log(core::LogLevel::Warning, "studio",
+                  "the autosave " + m_autosave->recoveryFile().toStdString() +
+                      " cannot be read; it is left where it is");
+        return;
+    }
     QString answer = qEnvironmentVariable("KAGE_STUDIO_RECOVERY");
     if (answer == QLatin1String("ignore")) return; // kept for a later session
     bool accept = answer == QLatin1String("accept");
     if (answer != QLatin1String("accept") && answer != QLatin1String("decline")) {
+        const QString when = m_autosave->recoveryTime().toString(Qt::ISODate);
         QMessageBox box(
             QMessageBox::Question, tr("Recover unsaved changes"),
-            tr("Kage Studio did not save %1 the last time: changes were autosaved at %2.\n\n"
-               "Recover them? (Declining deletes the autosave.)")
-                .arg(m_document.scenePackagePath(),
-                     m_autosave->recoveryTime().toString(Qt::ISODate)),
+            kept->discarded
+                ? tr("When %1 was last closed (%2) you chose not to save its changes; they were "
+                     "kept all the same.\n\nRecover them? (Declining deletes them.)")
+                      .arg(m_document.scenePackagePath(), when)
+                : tr("Kage Studio did not save %1 the last time: changes were autosaved at "
+                     "%2.\n\nRecover them? (Declining deletes the autosave.)")
+                      .arg(m_document.scenePackagePath(), when),
             QMessageBox::Yes | QMessageBox::No, this);
         box.setObjectName("recoveryQuestion");
-        box.setDefaultButton(QMessageBox::Yes);
+        box.setDefaultButton(kept->discarded ? QMessageBox::No : QMessageBox::Yes);
         box.setDetailedText(m_autosave->recoveryFile());
         accept = box.exec() == QMessageBox::Yes;
     }
@@ -459,10 +468,14 @@ void MainWindow::offerRecovery() {
         return;
     }
     QString error;
-    if (!m_document.applyRecovery(*text, &error, m_autosave->recoveredTemplates())) {
-        QMessageBox::warning(this, tr("Recover unsaved changes"), error);
+    if (!m_document.applyRecovery(kept->scene, &error, kept->templates)) {
+        QMessageBox::warning(this, tr("Recover unsaved changes"),
+                             error + tr("\n\nThe autosave is kept (%1); the first autosave of "
+                                        "this session moves it aside rather than over it.")
+                                         .arg(m_autosave->recoveryFile()));
         return;
     }
+    m_autosave->adoptRecovery();
     core::log(core::LogLevel::Info, "studio",
               "recovered autosaved changes of " + m_document.scenePackagePath().toStdString() +
                   " from " + m_autosave->recoveryFile().toStdString());
@@ -494,7 +507,10 @@ bool MainWindow::confirmDiscard() {
         tr("%1 has unsaved changes. Save them?").arg(m_document.scenePackagePath()),
         QMessageBox::Save | QMessageBox::Discard | QMessageBox::Cancel, QMessageBox::Save);
     if (answer == QMessageBox::Save) return save();
-    return answer == QMessageBox::Discard;
+    if (answer != QMessageBox::Discard) return false;
+    // A recovery survives a clean quit; marked, so the next start does not push it back.
+    m_autosave->keepDiscarded();
+    return true;
 }
 
 void MainWindow::closeEvent(QCloseEvent* event) {

@@ -64,6 +64,14 @@ bool copyTree(const QString& from, const QString& to) {
     return true;
 }
 
+QStringList recoveredTemplateNames(const kage::studio::model::Autosave& autosave) {
+    QStringList names;
+    if (auto kept = autosave.readRecovery())
+        for (const auto& entry : kept->templates)
+            names << entry.first;
+    return names;
+}
+
 QByteArray readAll(const QString& path) {
     QFile file(path);
     return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
@@ -650,6 +658,44 @@ private Q_SLOTS:
         double d1 = document().valueText("House", "Mesh", "lod1Distance").toDouble();
         double d3 = document().valueText("House", "Mesh", "lod3Distance").toDouble();
         QVERIFY(d1 > 0 && d3 > d1);
+        // Applied after a cancelled run, the levels it did not make go in the same step: with
+        // lod1..lod3 at 20/40/60 m and only a new lod1, the old lod2 and lod3 are not drawn after
+        // it (the game would mix old and new meshes, the old ones nearer than the new one).
+        QString oldLod1 = document().valueText("House", "Mesh", "lod1Mesh");
+        for (int level = 1; level <= 3; ++level)
+            QVERIFY(document().setProperty("House", "Mesh", QString("lod%1Distance").arg(level),
+                                           QString::number(20 * level)));
+        lod->ratio(1)->setValue(0.5);
+        lod->ratio(2)->setValue(0.01);
+        lod->ratio(3)->setValue(0.01);
+        QVERIFY(lod->generate());
+        // The first level done, the second (the slow one) begun: cancel.
+        QTRY_VERIFY_WITH_TIMEOUT(lod->progress()->value() > lod->progress()->maximum() / 3, 60000);
+        lod->cancel();
+        QTRY_COMPARE_WITH_TIMEOUT(finished.count(), 4, 60000);
+        QVERIFY(lod->lastRunCancelled());
+        const std::size_t made = lod->generated().size();
+        QVERIFY2(made >= 1 && made < 3, qPrintable(QString::number(made)));
+        steps = document().undoStack().index();
+        QVERIFY2(lod->apply(&error), qPrintable(error));
+        QCOMPARE(document().undoStack().index(), steps + 1);
+        QVERIFY(document().valueText("House", "Mesh", "lod1Mesh") != oldLod1);
+        for (std::size_t level = made + 1; level <= 3; ++level)
+            QVERIFY2(
+                document().valueText("House", "Mesh", QString("lod%1Mesh").arg(level)).isEmpty(),
+                qPrintable(QString("lod%1Mesh is still set").arg(level)));
+        double previousDistance = 0;
+        for (std::size_t level = 1; level <= made; ++level) {
+            double d = document()
+                           .valueText("House", "Mesh", QString("lod%1Distance").arg(level))
+                           .toDouble();
+            QVERIFY(d > previousDistance);
+            previousDistance = d;
+        }
+        // Undone, the authored levels are back as they were.
+        document().undoStack().undo();
+        QCOMPARE(document().valueText("House", "Mesh", "lod1Mesh"), oldLod1);
+        QCOMPARE(document().valueText("House", "Mesh", "lod3Distance"), QString("60"));
         undoAll();
         // Opening the project again: an entity of the same name is read afresh (here its mesh
         // file changed on disk meanwhile).
@@ -762,9 +808,9 @@ private Q_SLOTS:
                                                     true) == "SilenceOfNight/Scout");
         QVERIFY(!crashing->document().createEntity("SilenceOfNight/Scout").isEmpty());
         QVERIFY(crashing->autosave().autosaveNow());
-        QString folder = crashing->autosave().templatesFolder();
-        QVERIFY(QFileInfo::exists(folder + "/SilenceOfNight__Samurai.ktemplate"));
-        QVERIFY(QFileInfo::exists(folder + "/SilenceOfNight__Scout.ktemplate"));
+        QString recovery = crashing->autosave().recoveryFile();
+        QCOMPARE(recoveredTemplateNames(crashing->autosave()),
+                 QStringList({"SilenceOfNight/Samurai", "SilenceOfNight/Scout"}));
         QCOMPARE(readAll(templateFile), templateBefore); // the template's own file is untouched
         crashing.reset();                                // the crash
 
@@ -784,7 +830,7 @@ private Q_SLOTS:
         QCOMPARE(doc.valueText("Guard1", "Health", "maxHealth"), QString("80"));
         QVERIFY(!doc.contains("Scout"));
         QVERIFY(recovered.save());
-        QVERIFY(!QFileInfo::exists(folder));
+        QVERIFY(!QFileInfo::exists(recovery));
         QCOMPARE(readAll(templateFile), templateBefore);
         QCOMPARE(readAll(m_sceneFile), m_original);
         QVERIFY(!QFileInfo::exists(m_tree.path() +
@@ -806,6 +852,9 @@ private Q_SLOTS:
         QVERIFY(window->close());
         window.reset();
         QVERIFY(QFileInfo::exists(recovery)); // only saving or declining removes it
+        // ... marked as changes the user chose not to save, so the next start asks with "No".
+        auto kept = kage::studio::model::Autosave::decode(readAll(recovery).toStdString());
+        QVERIFY(kept && kept->discarded);
         QFile::remove(recovery);
     }
 
@@ -822,8 +871,10 @@ private Q_SLOTS:
                     {"--crash-session", m_project, "template"});
         QVERIFY(child.waitForFinished(60000));
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
-        QVERIFY(QFileInfo::exists(recovery + ".templates/SilenceOfNight__Samurai.ktemplate"));
-        QVERIFY(!QFileInfo::exists(recovery + ".templates.new")); // replaced as a whole
+        auto written = kage::studio::model::Autosave::decode(readAll(recovery).toStdString());
+        QVERIFY(written);
+        QCOMPARE(written->templates.size(), std::size_t(1)); // the scene and its template together
+        QCOMPARE(written->templates.front().first, QString("SilenceOfNight/Samurai"));
         qputenv("KAGE_STUDIO_RECOVERY", "accept");
         MainWindow next;
         QString error;
@@ -835,35 +886,123 @@ private Q_SLOTS:
         undoAllOf(next.document());
         QVERIFY(next.save());
         QVERIFY(!QFileInfo::exists(recovery));
-        QVERIFY(!QFileInfo::exists(recovery + ".templates"));
         QCOMPARE(readAll(m_sceneFile), m_original);
     }
 
-    void autosaveReplacesTheTemplatesFolderAsAWhole() {
+    void autosaveWritesTheSceneAndItsTemplatesAsOneFile() {
         auto window = std::make_unique<MainWindow>();
         QString error;
         QVERIFY(window->openProject(m_project, &error));
         kage::studio::model::Autosave& autosave = window->autosave();
-        QString folder = autosave.templatesFolder();
-        // Leftovers of an autosave that crashed half-way are never taken for the new folder.
-        QVERIFY(QDir().mkpath(folder + ".new"));
-        QVERIFY(writeAll(folder + ".new/Base__Stale.ktemplate", "<stale/>"));
+        const QString recovery = autosave.recoveryFile();
         QVERIFY(window->document().setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth",
                                                     "140"));
+        // A template whose short name has "__" (allowed) comes back under its own name.
+        QCOMPARE(window->document().createTemplate("SilenceOfNight", "Guard__Night",
+                                                   {"SilenceOfNight/Samurai"}, true),
+                 QString("SilenceOfNight/Guard__Night"));
         QVERIFY(autosave.autosaveNow());
-        QVERIFY(readAll(folder + "/SilenceOfNight__Samurai.ktemplate").contains("140"));
-        QVERIFY(!QFileInfo::exists(folder + "/Base__Stale.ktemplate"));
-        QVERIFY(!QFileInfo::exists(folder + ".new"));
+        QCOMPARE(recoveredTemplateNames(autosave),
+                 QStringList({"SilenceOfNight/Guard__Night", "SilenceOfNight/Samurai"}));
         // The next autosave replaces it: the new value, and no template that is no longer edited.
+        window->document().undoStack().undo(); // the new template
         QVERIFY(window->document().setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth",
                                                     "141"));
         QVERIFY(autosave.autosaveNow());
-        QVERIFY(readAll(folder + "/SilenceOfNight__Samurai.ktemplate").contains("141"));
-        QCOMPARE(autosave.recoveredTemplates().size(), std::size_t(1));
-        QVERIFY(!QFileInfo::exists(folder + ".new"));
+        auto kept = autosave.readRecovery();
+        QVERIFY(kept);
+        QCOMPARE(kept->templates.size(), std::size_t(1));
+        QVERIFY(kept->templates.front().second.find("141") != std::string::npos);
+        QCOMPARE(QString::fromStdString(kept->scene).toUtf8(),
+                 QByteArray(window->document().serialize().c_str()));
+        // A truncated file (a disk that filled up under another writer) is not taken for one.
+        QByteArray whole = readAll(recovery);
+        QVERIFY(writeAll(recovery, whole.left(whole.size() - 40)));
+        QVERIFY(!autosave.readRecovery());
+        QVERIFY(writeAll(recovery, whole));
         undoAllOf(window->document());
         QVERIFY(window->save());
-        QVERIFY(!QFileInfo::exists(folder));
+        QVERIFY(!QFileInfo::exists(recovery));
+    }
+
+    void anUndoneTemplateEditLeavesItsFileAlone() {
+        // The data model drops comments: a template edited and undone is not rewritten on save.
+        QString templateFile =
+            m_tree.path() + "/packages/SilenceOfNight/templates/Samurai.ktemplate";
+        QByteArray original = readAll(templateFile);
+        QByteArray commented =
+            QByteArray(original).replace("<template", "<!-- written by hand -->\n<template");
+        QVERIFY(writeAll(templateFile, commented));
+        {
+            auto window = std::make_unique<MainWindow>();
+            QString error;
+            QVERIFY(window->openProject(m_project, &error));
+            kage::studio::model::Document& doc = window->document();
+            QVERIFY(doc.setTemplateValue("SilenceOfNight/Samurai", "Health", "maxHealth", "99"));
+            doc.undoStack().undo();
+            QVERIFY(doc.editedTemplates().isEmpty()); // nothing to autosave either
+            QVERIFY(doc.setProperty("House", "Transform", "position", "1 1 1"));
+            QVERIFY(window->save());
+            QCOMPARE(readAll(templateFile), commented);
+            undoAllOf(doc);
+            QVERIFY(window->save());
+        }
+        QVERIFY(writeAll(templateFile, original));
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void anEarlierVersionsRecoveryIsStillRead() {
+        // Before one file held everything: the bare scene, templates in `<file>.templates/`.
+        QString recovery = kage::studio::model::Autosave::recoveryFileFor(m_sceneFile);
+        kage::studio::model::Autosave::removeRecoveryOf(m_sceneFile);
+        QString templateFile =
+            m_tree.path() + "/packages/SilenceOfNight/templates/Samurai.ktemplate";
+        QVERIFY(QDir().mkpath(kage::studio::model::Autosave::stateDirectory()));
+        QVERIFY(writeAll(recovery, readAll(m_sceneFile).replace("0 0 -6", "0 0 -8")));
+        QVERIFY(QDir().mkpath(recovery + ".templates"));
+        QVERIFY(writeAll(recovery + ".templates/SilenceOfNight__Samurai.ktemplate",
+                         readAll(templateFile).replace("80", "160")));
+        qputenv("KAGE_STUDIO_RECOVERY", "accept");
+        MainWindow next;
+        QString error;
+        bool opened = next.openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY2(opened, qPrintable(error));
+        QVERIFY(next.document().isModified());
+        QCOMPARE(next.document().valueText("Guard1", "Health", "maxHealth"), QString("160"));
+        undoAllOf(next.document());
+        QVERIFY(next.save());
+        QVERIFY(!QFileInfo::exists(recovery));
+        QVERIFY(!QFileInfo::exists(recovery + ".templates"));
+        QCOMPARE(readAll(m_sceneFile), m_original);
+    }
+
+    void aRecoveryKeptForLaterIsMovedAsideNotOverwritten() {
+        QString recovery = kage::studio::model::Autosave::recoveryFileFor(m_sceneFile);
+        kage::studio::model::Autosave::removeRecoveryOf(m_sceneFile);
+        QByteArray earlier = readAll(m_sceneFile).replace("0 0 -6", "0 0 -9");
+        QVERIFY(QDir().mkpath(kage::studio::model::Autosave::stateDirectory()));
+        QVERIFY(writeAll(recovery, earlier));
+        qputenv("KAGE_STUDIO_RECOVERY", "ignore");
+        auto window = std::make_unique<MainWindow>();
+        QString error;
+        bool opened = window->openProject(m_project, &error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        QVERIFY(opened);
+        QVERIFY(window->document().setProperty("House", "Transform", "position", "6 6 6"));
+        QVERIFY(window->autosave().autosaveNow());
+        QVERIFY(readAll(recovery).contains("value=\"6 6 6\""));
+        QDir state(kage::studio::model::Autosave::stateDirectory());
+        QStringList aside =
+            state.entryList({QFileInfo(recovery).fileName() + ".previous-*"}, QDir::Files);
+        QCOMPARE(aside.size(), 1);
+        QCOMPARE(readAll(state.filePath(aside.front())), earlier);
+        QFile::remove(state.filePath(aside.front()));
+        undoAllOf(window->document());
+        QVERIFY(!window->autosave().autosaveNow()); // this session's own: removed again
+        QVERIFY(!QFileInfo::exists(recovery));
+        window.reset();
+        QCOMPARE(readAll(m_sceneFile), m_original);
     }
 
     void saveAsRemovesTheAutosaveOfTheOldName() {
