@@ -286,7 +286,8 @@ namespace {
 /** The `u<Name>` sampler uniforms a shader declares (with its includes expanded), as aliases:
  * `uDiffuse` -> `diffuse`. */
 std::set<std::string> sampledAliases(const ShaderSource& source) {
-    static const std::regex kSampler(R"(uniform\s+\w*sampler\w*\s+u(\w+))");
+    // Qualifiers may come first (`uniform highp sampler2D uDiffuse`).
+    static const std::regex kSampler(R"(uniform\s+(?:\w+\s+)*?\w*sampler\w*\s+u(\w+))");
     // Bound by the renderer itself, never by a material's alias.
     static const std::set<std::string> kRenderer{
         "boxAttenuation", "haloAttenuation", "boxFalloff", "soundWaveforms",
