@@ -4,6 +4,7 @@
 
 #include "runtime/core/Property.h"
 #include "runtime/core/Text.h"
+#include "runtime/render/LevelOfDetail.h"
 
 #include <algorithm>
 #include <cmath>
@@ -22,21 +23,50 @@ template <class T> std::optional<T> parsed(const QString& text, core::PropertyKi
     return std::get<T>(*value);
 }
 
-/** Sets `component.property` of `entity` to `text` when the effective value differs. */
+/**
+ * Float tolerance of "unchanged" (relative, at least absolute for small values): a file's `2.50`
+ * and the tool's 2.5f are the same, and float noise of a round trip is no edit.
+ */
+constexpr float kSameTolerance = 1e-5f;
+
+bool same(float a, float b) {
+    return std::abs(a - b) <= kSameTolerance * std::max({1.0f, std::abs(a), std::abs(b)});
+}
+bool same(const glm::vec3& a, const glm::vec3& b) {
+    return same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
+}
+/** The same rotation: a stored quaternion need not be of unit length nor the shortest sign. */
+bool same(glm::quat a, glm::quat b) {
+    if (glm::length(a) < 1e-6f || glm::length(b) < 1e-6f) return a == b;
+    a = glm::normalize(a);
+    b = glm::normalize(b);
+    if (glm::dot(a, b) < 0) b = -b;
+    return same(a.w, b.w) && same(a.x, b.x) && same(a.y, b.y) && same(a.z, b.z);
+}
+
+/**
+ * Sets `component.property` of `entity` to `value` when the effective value differs from it.
+ * The comparison is of parsed values, not texts: the file keeps its own spelling of a value the
+ * tool did not change (`0.9962 -0.0872 0 0` stays, though the canonical text differs).
+ */
+template <class T>
 void setIfChanged(const Document& document, const QString& name, scene::SceneEntity& entity,
-                  const QString& component, const char* property, const std::string& text) {
-    if (ss(document.valueText(name, component, property)) == text) return;
-    entity.setOverride(ss(component), property, text);
+                  const QString& component, const char* property, const T& value,
+                  core::PropertyKind kind) {
+    auto current = parsed<T>(document.valueText(name, component, property), kind);
+    if (current && same(*current, value)) return;
+    entity.setOverride(ss(component), property, core::formatValue(value));
 }
 
 bool posesInto(const Document& document, const QString& name, const Pose& p,
                scene::SceneEntity& after) {
     QString transform = componentOfType(document, name, "Transform");
     if (transform.isEmpty()) return false;
-    setIfChanged(document, name, after, transform, "position", core::formatValue(p.position));
-    setIfChanged(document, name, after, transform, "rotation",
-                 core::formatValue(glm::normalize(p.rotation)));
-    setIfChanged(document, name, after, transform, "scale", core::formatValue(p.scale));
+    setIfChanged(document, name, after, transform, "position", p.position,
+                 core::PropertyKind::Vec3);
+    setIfChanged(document, name, after, transform, "rotation", glm::normalize(p.rotation),
+                 core::PropertyKind::Quat);
+    setIfChanged(document, name, after, transform, "scale", p.scale, core::PropertyKind::Vec3);
     return true;
 }
 
@@ -128,7 +158,7 @@ bool setTriggerBox(Document& document, const QString& entity, const TriggerBox& 
     p.rotation = box.rotation;
     posesInto(document, entity, p, after);
     glm::vec3 extents = glm::max(box.extents, glm::vec3(0.0f));
-    setIfChanged(document, entity, after, trigger, "extents", core::formatValue(extents));
+    setIfChanged(document, entity, after, trigger, "extents", extents, core::PropertyKind::Vec3);
     if (sameOverrides(*e, after)) return true; // the widget was clicked, nothing changed
     return document.editEntity(entity, after, QStringLiteral("Edit trigger volume %1").arg(entity),
                                mergeKey);
@@ -231,17 +261,30 @@ float hearingRadius(float hearingThreshold) {
     return kNoiseRange * std::clamp(1.0f - hearingThreshold, 0.0f, 1.0f);
 }
 
+LodSwitching lodSwitching(const std::function<std::string(const std::string& property)>& text) {
+    LodSwitching lod;
+    for (int level = 1; level <= 3; ++level) {
+        std::string n = std::to_string(level);
+        auto from = core::parseDouble(text("lod" + n + "Distance"));
+        lod.distances[std::size_t(level - 1)] = float(from.value_or(20.0 * level));
+        if (!text("lod" + n + "Mesh").empty() && lod.levels == level - 1) lod.levels = level;
+    }
+    return lod;
+}
+
+int lodLevel(const LodSwitching& lod, double distance) {
+    // From level 0 the hysteresis never applies: it only holds a coarser level on the way back.
+    return render::selectLevelOfDetail(float(distance), 0, lod.distances, lod.levels, 0.0f);
+}
+
 int lodLevel(const Document& document, const QString& entity, double distance) {
     QString mesh = componentOfType(document, entity, "Mesh");
     if (mesh.isEmpty()) return -1;
-    int level = 0;
-    for (int n = 1; n <= 3; ++n) {
-        QString file = document.valueText(entity, mesh, QStringLiteral("lod%1Mesh").arg(n));
-        auto from = core::parseDouble(
-            ss(document.valueText(entity, mesh, QStringLiteral("lod%1Distance").arg(n))));
-        if (!file.isEmpty() && from && distance >= *from) level = n;
-    }
-    return level;
+    return lodLevel(lodSwitching([&](const std::string& property) {
+                        return ss(
+                            document.valueText(entity, mesh, QString::fromStdString(property)));
+                    }),
+                    distance);
 }
 
 QString placeTemplate(Document& document, const QString& templateName, const glm::vec3& position,

@@ -8,7 +8,10 @@
 #include <glm/gtc/quaternion.hpp>
 #include <glm/vec3.hpp>
 
+#include <array>
+#include <functional>
 #include <optional>
+#include <string>
 #include <vector>
 
 namespace kage::studio::model {
@@ -79,10 +82,23 @@ inline constexpr float kNoiseRange = 10.0f;
 float hearingRadius(float hearingThreshold);
 
 /**
- * The LOD level (0 = the full mesh, up to 3) a Mesh entity uses when the camera is `distance`
- * metres away: the highest level that has a mesh and whose switch distance is reached. -1 when
- * the entity has no Mesh component.
+ * An entity's LOD switching as the runtime reads its Mesh (render::Renderer::submitScene): the
+ * switch distances of lod1..lod3 and how many coarser levels are drawn. Only levels contiguous
+ * from lod1 that have a mesh count: with lod1Mesh empty, a set lod2Mesh is never drawn.
  */
+struct LodSwitching {
+    std::array<float, 3> distances{20.0f, 40.0f, 60.0f};
+    int levels = 0;
+};
+/** Reads the switching from a Mesh's property texts (`text("lod1Mesh")`, `text("lod1Distance")`).
+ */
+LodSwitching lodSwitching(const std::function<std::string(const std::string& property)>& text);
+/**
+ * The level (0 = the full mesh, up to 3) drawn at `distance` metres: the runtime's
+ * render::selectLevelOfDetail for a camera coming from nearer (levels walked in order from 0).
+ */
+int lodLevel(const LodSwitching& lod, double distance);
+/** lodLevel of an entity's Mesh component; -1 when the entity has none. */
 int lodLevel(const Document& document, const QString& entity, double distance);
 
 /**

@@ -435,6 +435,16 @@ bool LodPanel::apply(QString* error) {
     bool ok = true;
     for (const auto& [property, value] : properties)
         ok = m_document.setProperty(m_entity, component, property, value, &message) && ok;
+    // Fewer levels than three (a cancelled run): the later authored ones go in the same step, or
+    // the game would draw an old coarser mesh after a new one, from a distance below the new
+    // one's. No override of them is left (an empty mesh only when a template gives one).
+    for (std::size_t level = m_generated.size() + 1; level <= 3; ++level) {
+        QString mesh = QStringLiteral("lod%1Mesh").arg(level);
+        m_document.resetProperty(m_entity, component, mesh);
+        if (!m_document.valueText(m_entity, component, mesh).isEmpty())
+            ok = m_document.setProperty(m_entity, component, mesh, {}, &message) && ok;
+        m_document.resetProperty(m_entity, component, QStringLiteral("lod%1Distance").arg(level));
+    }
     undo.endMacro();
     if (!ok) return fail(message);
     m_generatedFor.clear(); // applied: the levels are the entity's authored ones now

@@ -38,9 +38,10 @@ namespace kage::studio::ui {
  * in the GUI thread shows. "Apply" writes the levels as OBJ files into the project's own package
  * (`<package>/meshes/<mesh>_lodN.obj`, another name if that exists: nothing is overwritten) and
  * sets the lodNMesh / lodNDistance properties in one undo step (the files stay when it is undone);
- * the distance suggested for a level is where its error projects to under one pixel. A preview
- * distance colours the viewport by the level each entity would use, where the viewport offers it
- * (setLodPreview).
+ * levels a cancelled run did not make are cleared in that step, so no older coarser level is left
+ * after the new ones. The distance suggested for a level is where its error projects to under
+ * one pixel. A preview distance colours the viewport by the level each entity would use, where
+ * the viewport offers it (setLodPreview).
  */
 class LodPanel : public QWidget {
     Q_OBJECT

@@ -305,8 +305,7 @@ struct SceneViewport::Impl {
         Kind kind = Kind::Marker;
         model::Pose pose;
         LoadedMesh* mesh = nullptr; // drawn by the mesh's instanced actor; the rest is batched too
-        std::array<double, 3> lodFrom{-1, -1,
-                                      -1}; // switch distances of levels 1..3 (-1: no such level)
+        model::LodSwitching lod;    // its Mesh's levels, read as the runtime reads them
         bool visible = true;
         bool selected = false;
         bool hasMesh = false; // a Mesh component (LOD levels), drawn or not
@@ -493,7 +492,7 @@ struct SceneViewport::Impl {
 
         LoadedMesh* loaded = nullptr;
         entry.visible = true;
-        entry.lodFrom = {-1, -1, -1};
+        entry.lod = {};
         entry.hasMesh = false;
         std::string meshComponent = find("Mesh");
         if (!meshComponent.empty()) {
@@ -501,13 +500,9 @@ struct SceneViewport::Impl {
             std::string asset = text(*e, meshComponent, "mesh");
             if (!asset.empty()) loaded = mesh(asset);
             entry.visible = text(*e, meshComponent, "visible") != "false";
-            for (int n = 1; n <= 3; ++n) {
-                std::string levelMesh =
-                    text(*e, meshComponent, ("lod" + std::to_string(n) + "Mesh").c_str());
-                auto from = core::parseDouble(
-                    text(*e, meshComponent, ("lod" + std::to_string(n) + "Distance").c_str()));
-                if (!levelMesh.empty() && from) entry.lodFrom[std::size_t(n - 1)] = *from;
-            }
+            entry.lod = model::lodSwitching([&](const std::string& property) {
+                return text(*e, meshComponent, property.c_str());
+            });
         }
         if (loaded)
             entry.kind = Kind::Mesh;
@@ -576,16 +571,11 @@ struct SceneViewport::Impl {
         batchesDirty = true;
     }
 
-    /** The LOD level the preview colours an entity by: the highest level whose distance is reached.
+    /** The LOD level the preview colours an entity by: the one the runtime draws (model::lodLevel).
      */
     int lodLevel(const Entry& entry) const {
-        if (!entry.hasMesh) return -1;
-        int level = 0;
-        for (int n = 0; n < 3; ++n)
-            if (entry.lodFrom[std::size_t(n)] >= 0 && lodDistance &&
-                *lodDistance >= entry.lodFrom[std::size_t(n)])
-                level = n + 1;
-        return level;
+        if (!entry.hasMesh || !lodDistance) return -1;
+        return model::lodLevel(entry.lod, *lodDistance);
     }
 
     /** Mesh instances: per mesh file a position, quaternion (w x y z), scale and colour per entity.
@@ -1441,12 +1431,31 @@ struct SceneViewport::Impl {
                             QStringLiteral("waypoint-drag-%1").arg(dragCount));
     }
 
+    /** True when a waypoint of the selected route is picked: Del is then the waypoint's. */
+    bool waypointPicked() {
+        QString name;
+        Entry* route = selectedRoute(&name);
+        return route && name == waypointRoute && selectedWaypoint >= 0 &&
+               selectedWaypoint < int(route->waypoints.size());
+    }
+
+    /**
+     * The picked route changed (an undo, the inspector, or the tools' own edit): the pick stays
+     * only while the route has as many waypoints as before (the same ones, moved perhaps). Else
+     * it is dropped, so Del never deletes a waypoint nobody picked, nor is swallowed by a pick
+     * that no longer exists; the tools' own adds and deletes pick again after their edit.
+     */
+    void pickedRouteChanged(std::size_t waypointsBefore) {
+        auto it = entries.find(waypointRoute);
+        if (it == entries.end() || it->second.waypoints.size() != waypointsBefore ||
+            selectedWaypoint >= int(it->second.waypoints.size()))
+            selectWaypoint(it == entries.end() ? QString() : waypointRoute, -1);
+    }
+
     void deleteWaypoint() {
         QString name;
         Entry* route = selectedRoute(&name);
-        if (!route || name != waypointRoute || selectedWaypoint < 0 ||
-            selectedWaypoint >= int(route->waypoints.size()))
-            return;
+        if (!route || !waypointPicked()) return;
         std::vector<ai::Waypoint> list = route->waypoints;
         list.erase(list.begin() + selectedWaypoint);
         model::setWaypoints(document, name, route->routeComponent, list,
@@ -1784,7 +1793,11 @@ SceneViewport::SceneViewport(model::Document& document, QWidget* parent)
     });
     connect(&document, &model::Document::entityChanged, this, [this](const QString& name) {
         Impl& d = *m_impl;
+        auto before = d.entries.find(name);
+        std::size_t waypointsBefore =
+            before != d.entries.end() ? before->second.waypoints.size() : 0;
         d.update(name);
+        if (name == d.waypointRoute) d.pickedRouteChanged(waypointsBefore);
         if (!d.gizmoDrag) d.syncTools();
         d.requestRender();
     });
@@ -2083,7 +2096,7 @@ bool SceneViewport::eventFilter(QObject* watched, QEvent* event) {
         // While flying the movement keys are not the tool shortcuts; Del on a picked waypoint is
         // the waypoint's.
         if ((d.flying && flyKey(key->key())) ||
-            (key->key() == Qt::Key_Delete && d.selectedWaypoint >= 0 && d.selectedRoute())) {
+            (key->key() == Qt::Key_Delete && d.waypointPicked())) {
             event->accept();
             return true;
         }
@@ -2095,7 +2108,7 @@ bool SceneViewport::eventFilter(QObject* watched, QEvent* event) {
             d.flyKeys.insert(key->key());
             return true;
         }
-        if (key->key() == Qt::Key_Delete && d.selectedWaypoint >= 0 && d.selectedRoute()) {
+        if (key->key() == Qt::Key_Delete && d.waypointPicked()) {
             d.deleteWaypoint();
             return true;
         }

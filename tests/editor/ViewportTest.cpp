@@ -8,6 +8,7 @@
 #include "editor/viewport/SceneViewport.h"
 
 #include "runtime/io/Schema.h"
+#include "runtime/render/LevelOfDetail.h"
 
 #include <QAction>
 #include <QApplication>
@@ -277,6 +278,97 @@ private Q_SLOTS:
         QCOMPARE(m_document.serialize(), m_original);
     }
 
+    void toolsWriteOnlyWhatTheyChange() {
+        // Values as a file may spell them: a rotation not of unit length, a scale not canonical.
+        kage::scene::SceneEntity raw = *m_document.entity("Guard1");
+        raw.setOverride("Transform", "rotation", "0.9962 -0.0872 0 0");
+        raw.setOverride("Transform", "scale", "1.0 1 1");
+        QVERIFY(m_document.editEntity("Guard1", raw, "as in the file"));
+        m_document.undoStack().setClean();
+        m_document.setSelection({"Guard1"});
+        QCoreApplication::processEvents();
+        // A translate drag writes the position, and leaves the rotation and scale as they were.
+        auto handle = m_view->gizmoHandlePosition(SceneViewport::Axis::X);
+        QVERIFY(handle);
+        drag(view(), *handle, *handle + QPoint(90, 0), {}, 12);
+        glm::vec3 p = vec3(m_document.valueText("Guard1", "Transform", "position"));
+        QVERIFY2(p.x > -5.0f, qPrintable(m_document.valueText("Guard1", "Transform", "position")));
+        QString saved = QString::fromStdString(m_document.serialize());
+        QVERIFY2(saved.contains(R"(<property name="rotation" value="0.9962 -0.0872 0 0"/>)"),
+                 qPrintable(m_document.valueText("Guard1", "Transform", "rotation")));
+        QVERIFY2(saved.contains(R"(<property name="scale" value="1.0 1 1"/>)"),
+                 qPrintable(m_document.valueText("Guard1", "Transform", "scale")));
+        // Nothing else became an override (the position already was one).
+        QCOMPARE(m_document.entity("Guard1")->overrides.size(), raw.overrides.size());
+
+        // A trigger volume spelled so too: pressing and releasing the box widget without moving
+        // it is no edit (no undo step, the document stays unmodified).
+        QString box = model::placeTemplate(m_document, "Base/TriggerBox", glm::vec3(0, 1, 6));
+        raw = *m_document.entity(box);
+        raw.setOverride("Transform", "position", "0.0 1 6.00");
+        raw.setOverride("Transform", "rotation", "0.9962 0 -0.0872 0");
+        raw.setOverride("Trigger", "extents", "1.50 1 1.0");
+        QVERIFY(m_document.editEntity(box, raw, "as in the file"));
+        m_document.undoStack().setClean();
+        QCoreApplication::processEvents();
+        QVERIFY(m_view->boxWidgetShown());
+        std::string before = m_document.serialize();
+        int steps = m_document.undoStack().count();
+        for (int face : {1, 4}) {
+            auto at = m_view->triggerHandlePosition(face);
+            QVERIFY(at);
+            mouse(view(), QEvent::MouseMove, *at, Qt::NoButton, Qt::NoButton);
+            click(view(), *at);
+            QTest::qWait(20); // the widget's release is handled at the next event loop turn
+        }
+        QCOMPARE(m_document.undoStack().count(), steps);
+        QVERIFY(!m_document.isModified());
+        QCOMPARE(m_document.serialize(), before);
+        // The same handle dragged is an edit (the press above did reach the widget).
+        auto at = m_view->triggerHandlePosition(1);
+        drag(view(), *at, *at + QPoint(40, 0), {}, 8);
+        QTRY_COMPARE(m_document.undoStack().count(), steps + 1);
+        while (m_document.undoStack().canUndo())
+            m_document.undoStack().undo();
+        QCOMPARE(m_document.serialize(), m_original);
+    }
+
+    void deleteIsTheEntitysOnceThePickedWaypointIsGone() {
+        QString route = model::placeTemplate(m_document, "Base/PatrolRoute", glm::vec3(0, 0, 4));
+        QCOMPARE(route, QString("PatrolRoute"));
+        QCoreApplication::processEvents();
+        // The main window's Delete (remove the selected entities) is a shortcut of the window.
+        QAction remove("Delete");
+        remove.setShortcut(QKeySequence(Qt::Key_Delete));
+        m_view->addAction(&remove);
+        int removals = 0;
+        connect(&remove, &QAction::triggered, this, [&] { ++removals; });
+        auto count = [&] { return int(model::waypoints(m_document, route, "Route").size()); };
+        click(view(), screen(-4, 0, 4), Qt::ControlModifier);
+        click(view(), screen(4, 0, 4), Qt::ControlModifier);
+        QCOMPARE(count(), 2);
+        QCOMPARE(m_view->selectedWaypoint(), 1);
+        // Ctrl+Z takes the picked waypoint away: the pick goes with it, and Del is the window's.
+        m_document.undoStack().undo();
+        QCOMPARE(count(), 1);
+        QCOMPARE(m_view->selectedWaypoint(), -1);
+        QTest::keyClick(view(), Qt::Key_Delete);
+        QCOMPARE(removals, 1);
+        QCOMPARE(count(), 1);
+        // Picked again, Del is the waypoint's.
+        auto first = m_view->waypointPosition(route, 0);
+        QVERIFY(first);
+        click(view(), *first);
+        QCOMPARE(m_view->selectedWaypoint(), 0);
+        QTest::keyClick(view(), Qt::Key_Delete);
+        QCOMPARE(count(), 0);
+        QCOMPARE(removals, 1);
+        m_view->removeAction(&remove);
+        while (m_document.undoStack().canUndo())
+            m_document.undoStack().undo();
+        QCOMPARE(m_document.serialize(), m_original);
+    }
+
     void waypointsAreAddedInsertedMovedAndDeleted() {
         QString route = model::placeTemplate(m_document, "Base/PatrolRoute", glm::vec3(0, 0, 4));
         QCOMPARE(route, QString("PatrolRoute"));
@@ -373,6 +465,27 @@ private Q_SLOTS:
         QCOMPARE(m_view->previewLodLevel("Guard1"), 0); // no lower levels
         m_view->setLodPreview(10.0);
         QCOMPARE(m_view->previewLodLevel("House"), 0);
+        // The level the runtime draws (Renderer::submitScene): only levels contiguous from lod1
+        // count, walked in order (render::selectLevelOfDetail). lod2 without lod1 is never drawn.
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod1Mesh", ""));
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod2Mesh", "Base/meshes/unit_box.obj"));
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod2Distance", "40"));
+        QCOMPARE(model::lodLevel(m_document, "House", 100), 0);
+        m_view->setLodPreview(100.0);
+        QCOMPARE(m_view->previewLodLevel("House"), 0);
+        // Distances out of order: lod2's 30 m counts only once lod1's 50 m is reached.
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod1Mesh", "Base/meshes/unit_box.obj"));
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod1Distance", "50"));
+        QVERIFY(m_document.setProperty("House", "Mesh", "lod2Distance", "30"));
+        QCOMPARE(model::lodLevel(m_document, "House", 35), 0);
+        QCOMPARE(model::lodLevel(m_document, "House", 60), 2);
+        m_view->setLodPreview(35.0);
+        QCOMPARE(m_view->previewLodLevel("House"), 0);
+        m_view->setLodPreview(60.0);
+        QCOMPARE(m_view->previewLodLevel("House"), 2);
+        for (float d = 0; d <= 120; d += 2.5f)
+            QCOMPARE(model::lodLevel(m_document, "House", d),
+                     kage::render::selectLevelOfDetail(d, 0, {50, 30, 60}, 2, 0.1f));
         m_view->setLodPreview(std::nullopt);
         QCOMPARE(m_view->previewLodLevel("House"), -1);
     }
