@@ -482,9 +482,10 @@ bool Document::renameEntity(const QString& oldName, const QString& newName, QStr
     after.name = ss(newName);
     QStringList others = referencesTo(oldName);
     others.removeAll(oldName);
+    const bool inherited = templatesMention(oldName);
     auto rewriteOf = [&](const QString& name) {
         scene::SceneEntity changed = name == oldName ? after : *entity(name);
-        rewriteReferences(name, changed, oldName, newName);
+        rewriteReferences(name, changed, oldName, newName, inherited);
         return changed;
     };
     after = rewriteOf(oldName);
@@ -521,8 +522,20 @@ bool isTextKind(const std::string& type) {
 
 } // namespace
 
+bool Document::templatesMention(const QString& name) const {
+    const QRegularExpression reference = componentReferenceTo(name);
+    for (const std::string& templateName : m_templates->names())
+        if (const scene::EntityTemplate* t = m_templates->find(templateName))
+            for (const scene::ValueDecl& v : t->values) {
+                QString text = qs(v.text);
+                if (namesEntity(text, name) || text.contains(reference)) return true;
+            }
+    return false;
+}
+
 bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& entity,
-                                 const QString& oldName, const QString& newName) const {
+                                 const QString& oldName, const QString& newName,
+                                 bool inherited) const {
     const QRegularExpression reference = componentReferenceTo(oldName);
     bool changed = false;
     for (scene::ValueDecl& v : entity.overrides) {
@@ -540,6 +553,7 @@ bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& 
     }
     // A link written in a template (Base/Guard's aiManager `priAI`) cannot change there (other
     // scenes use the template): the entity gets an override with the new name instead.
+    if (!inherited) return changed;
     for (const ComponentInfo& c : components(entityName)) {
         if (!c.type) continue;
         for (const scene::PropertyDesc& property : c.type->properties) {
@@ -570,10 +584,14 @@ bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& 
 QStringList Document::referencesTo(const QString& entityName) const {
     QStringList result;
     const QString probe = entityName + QStringLiteral("_renamed");
+    // Only when a template names the entity can an instance inherit a link to it: a rename
+    // in a 10,000-entity scene reads inherited values only then.
+    const bool inherited = templatesMention(entityName);
     for (const auto* entities : {&m_scene.primary, &m_scene.entities})
         for (const scene::SceneEntity& e : *entities) {
             scene::SceneEntity copy = e;
-            if (rewriteReferences(qs(e.name), copy, entityName, probe)) result << qs(e.name);
+            if (rewriteReferences(qs(e.name), copy, entityName, probe, inherited))
+                result << qs(e.name);
         }
     return result;
 }

@@ -245,9 +245,12 @@ Q_SIGNALS:
 private:
     /** Rewrites in `entity` (named `entityName` in the scene) every value that refers to
      *  `oldName`: `@Old.Component` references, whole values `Old` / `@Old`, and such values it
-     *  inherits from templates (as overrides). Whether anything changed. */
+     *  inherits from templates (as overrides; only looked for when `inherited`). Whether
+     *  anything changed. */
     bool rewriteReferences(const QString& entityName, scene::SceneEntity& entity,
-                           const QString& oldName, const QString& newName) const;
+                           const QString& oldName, const QString& newName, bool inherited) const;
+    /** Whether any template's value names the entity (`Name`, `@Name`, `@Name.X`). */
+    bool templatesMention(const QString& name) const;
 
     friend class ReplaceEntityCommand;
     friend class InsertEntityCommand;
