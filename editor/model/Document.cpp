@@ -510,10 +510,18 @@ QRegularExpression componentReferenceTo(const QString& name) {
         QStringLiteral("(?<![A-Za-z0-9_])@%1(?=\\.)").arg(QRegularExpression::escape(name)));
 }
 
-/** A whole value naming the entity: `Old` or `@Old` (an Agent's aiManager, a guard's route). */
-bool namesEntity(const QString& text, const QString& name) {
-    QString t = text.trimmed();
-    return t == name || (t.startsWith(QLatin1Char('@')) && t.mid(1) == name);
+/**
+ * `text` with its references to the entity `oldName` renamed to `newName` — `@Old.Component`
+ * anywhere, or a whole value `Old` / `@Old` (an Agent's aiManager, a guard's route) — or nullopt
+ * when it has none.
+ */
+std::optional<QString> renamedValue(const QString& text, const QString& oldName,
+                                    const QString& newName, const QRegularExpression& reference) {
+    const QString t = text.trimmed();
+    if (t == oldName) return newName;
+    if (t.startsWith(QLatin1Char('@')) && t.mid(1) == oldName) return QLatin1Char('@') + newName;
+    if (!text.contains(reference)) return std::nullopt;
+    return QString(text).replace(reference, QLatin1Char('@') + newName);
 }
 
 bool isTextKind(const std::string& type) {
@@ -527,8 +535,7 @@ bool Document::templatesMention(const QString& name) const {
     for (const std::string& templateName : m_templates->names())
         if (const scene::EntityTemplate* t = m_templates->find(templateName))
             for (const scene::ValueDecl& v : t->values) {
-                QString text = qs(v.text);
-                if (namesEntity(text, name) || text.contains(reference)) return true;
+                if (renamedValue(qs(v.text), name, name, reference)) return true;
             }
     return false;
 }
@@ -538,19 +545,11 @@ bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& 
                                  bool inherited) const {
     const QRegularExpression reference = componentReferenceTo(oldName);
     bool changed = false;
-    for (scene::ValueDecl& v : entity.overrides) {
-        QString text = qs(v.text);
-        if (namesEntity(text, oldName)) {
-            text = (text.trimmed().startsWith(QLatin1Char('@')) ? QStringLiteral("@") : QString()) +
-                   newName;
-        } else if (text.contains(reference)) {
-            text.replace(reference, QLatin1Char('@') + newName);
-        } else {
-            continue;
+    for (scene::ValueDecl& v : entity.overrides)
+        if (auto renamed = renamedValue(qs(v.text), oldName, newName, reference)) {
+            v.text = ss(*renamed);
+            changed = true;
         }
-        v.text = ss(text);
-        changed = true;
-    }
     // A link written in a template (Base/Guard's aiManager `priAI`) cannot change there (other
     // scenes use the template): the entity gets an override with the new name instead.
     if (!inherited) return changed;
@@ -564,17 +563,10 @@ bool Document::rewriteReferences(const QString& entityName, scene::SceneEntity& 
                     return v.component == component && v.property == property.name;
                 });
             if (overridden) continue;
-            QString inherited = valueText(entityName, c.name, qs(property.name));
-            QString rewritten;
-            if (namesEntity(inherited, oldName))
-                rewritten = (inherited.trimmed().startsWith(QLatin1Char('@')) ? QStringLiteral("@")
-                                                                              : QString()) +
-                            newName;
-            else if (inherited.contains(reference))
-                rewritten = QString(inherited).replace(reference, QLatin1Char('@') + newName);
-            else
-                continue;
-            entity.setOverride(component, property.name, ss(rewritten));
+            auto rewritten = renamedValue(valueText(entityName, c.name, qs(property.name)), oldName,
+                                          newName, reference);
+            if (!rewritten) continue;
+            entity.setOverride(component, property.name, ss(*rewritten));
             changed = true;
         }
     }

@@ -780,11 +780,9 @@ private Q_SLOTS:
         QCOMPARE(child.exitStatus(), QProcess::CrashExit);
         QVERIFY(QFileInfo::exists(recovery));
         QCOMPARE(readAll(m_sceneFile), m_original); // the document itself untouched
-        qputenv("KAGE_STUDIO_RECOVERY", "accept");
         MainWindow next;
         QString error;
-        bool opened = next.openProject(m_project, &error);
-        qunsetenv("KAGE_STUDIO_RECOVERY");
+        bool opened = openAnsweringRecovery(next, "accept", &error);
         QVERIFY2(opened, qPrintable(error));
         QCOMPARE(next.document().valueText("Guard2", "Transform", "position"), QString("3 0 -4"));
         QVERIFY(next.document().isModified());
@@ -875,11 +873,9 @@ private Q_SLOTS:
         QVERIFY(written);
         QCOMPARE(written->templates.size(), std::size_t(1)); // the scene and its template together
         QCOMPARE(written->templates.front().first, QString("SilenceOfNight/Samurai"));
-        qputenv("KAGE_STUDIO_RECOVERY", "accept");
         MainWindow next;
         QString error;
-        bool opened = next.openProject(m_project, &error);
-        qunsetenv("KAGE_STUDIO_RECOVERY");
+        bool opened = openAnsweringRecovery(next, "accept", &error);
         QVERIFY2(opened, qPrintable(error));
         QCOMPARE(next.document().valueText("Guard1", "Health", "maxHealth"), QString("155"));
         QCOMPARE(next.document().valueText("Guard2", "Transform", "position"), QString("3 0 -4"));
@@ -962,11 +958,9 @@ private Q_SLOTS:
         QVERIFY(QDir().mkpath(recovery + ".templates"));
         QVERIFY(writeAll(recovery + ".templates/SilenceOfNight__Samurai.ktemplate",
                          readAll(templateFile).replace("80", "160")));
-        qputenv("KAGE_STUDIO_RECOVERY", "accept");
         MainWindow next;
         QString error;
-        bool opened = next.openProject(m_project, &error);
-        qunsetenv("KAGE_STUDIO_RECOVERY");
+        bool opened = openAnsweringRecovery(next, "accept", &error);
         QVERIFY2(opened, qPrintable(error));
         QVERIFY(next.document().isModified());
         QCOMPARE(next.document().valueText("Guard1", "Health", "maxHealth"), QString("160"));
@@ -983,11 +977,9 @@ private Q_SLOTS:
         QByteArray earlier = readAll(m_sceneFile).replace("0 0 -6", "0 0 -9");
         QVERIFY(QDir().mkpath(kage::studio::model::Autosave::stateDirectory()));
         QVERIFY(writeAll(recovery, earlier));
-        qputenv("KAGE_STUDIO_RECOVERY", "ignore");
         auto window = std::make_unique<MainWindow>();
         QString error;
-        bool opened = window->openProject(m_project, &error);
-        qunsetenv("KAGE_STUDIO_RECOVERY");
+        bool opened = openAnsweringRecovery(*window, "ignore", &error);
         QVERIFY(opened);
         QVERIFY(window->document().setProperty("House", "Transform", "position", "6 6 6"));
         QVERIFY(window->autosave().autosaveNow());
@@ -1041,11 +1033,9 @@ private Q_SLOTS:
         QByteArray kept = readAll(m_sceneFile).replace("0 0 -6", "0 0 -7");
         QVERIFY(kept != m_original);
         QVERIFY(writeAll(recovery, kept));
-        qputenv("KAGE_STUDIO_RECOVERY", "ignore");
         auto window = std::make_unique<MainWindow>();
         QString error;
-        bool opened = window->openProject(m_project, &error);
-        qunsetenv("KAGE_STUDIO_RECOVERY");
+        bool opened = openAnsweringRecovery(*window, "ignore", &error);
         QVERIFY(opened);
         QVERIFY(!window->document().isModified());
         QVERIFY(window->document().setProperty("House", "Transform", "position", "5 5 5"));
@@ -1058,6 +1048,15 @@ private Q_SLOTS:
     }
 
 private:
+    /** Opens the test project in `window`, its recovery question answered by `answer`
+     *  (accept, decline or ignore). */
+    bool openAnsweringRecovery(MainWindow& window, const char* answer, QString* error) {
+        qputenv("KAGE_STUDIO_RECOVERY", answer);
+        bool opened = window.openProject(m_project, error);
+        qunsetenv("KAGE_STUDIO_RECOVERY");
+        return opened;
+    }
+
     static bool CommandPalette_scoreOrders() {
         using kage::studio::ui::CommandPalette;
         return CommandPalette::score("dup", "Edit › Duplicate") >
