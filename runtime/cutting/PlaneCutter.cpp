@@ -935,6 +935,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     const std::size_t capTriangleCount = capOk ? s.cap.triangles.size() : 0;
     s.pieceMass.clear();
     bool sideHasPiece[2] = {false, false};
+    // The first piece on the side with more triangles (usually the larger half) does not sum its
+    // uncut triangles: they are the input's sums (kept by the topology) less those of every other
+    // uncut triangle and of the triangles that were split. That needs the input's sums moved to
+    // this cut's reference, exact for a closed, consistently oriented surface only.
+    const bool deriveOnePiece = result.inputClosed && topology.isConsistentlyOriented();
+    const bool derivedSide = sideTriangles[1] > sideTriangles[0];
+    std::uint32_t derivedPiece = kNone;
     auto pieceOfNode = [&](std::uint32_t node, CutSide side) {
         std::uint32_t r = label[node];
         if (s.rootPiece[r] == kNone) {
@@ -947,6 +954,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 b.indices.resize(3 * std::size_t(b.capacity));
                 b.triangleSubmesh.resize(b.capacity);
                 b.sourceVertices.reserve(vertexCount * bound / triangleCount * 9 / 8 + 64);
+                if (deriveOnePiece && (side == CutSide::Above) == derivedSide)
+                    derivedPiece = s.rootPiece[r];
             }
             s.pieceMass.emplace_back();
         }
@@ -1014,6 +1023,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     // computeMassProperties would sum the finished mesh: the figures match it up to rounding).
     const glm::dvec3 massReference = plane.point;
     std::vector<std::uint32_t> subPiece(s.subTriangles.size());
+    MassSums otherUncut; // uncut triangles outside the derived piece
+    MassSums splitInput; // the input triangles that were split, as they were
     {
         std::size_t next = 0;
         const std::uint32_t* idx = mesh.indices.data();
@@ -1028,12 +1039,17 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         std::uint32_t runWritten = 0, runCapacity = 0;
         // Two sums, for even and odd triangles: two dependency chains instead of one.
         MassSums runMass, runMassOdd;
+        bool runSums = true; // false for the derived piece
         // Forced inline with vertexIndex and addRelative: calls cost ~5% of a 100k cut.
         auto flush = [&](std::uint32_t piece) __attribute__((always_inline)) {
             if (run) {
                 run->written = runWritten;
-                s.pieceMass[runPiece].volume6 += runMass.volume6 + runMassOdd.volume6;
-                s.pieceMass[runPiece].moment += runMass.moment + runMassOdd.moment;
+                const double volume6 = runMass.volume6 + runMassOdd.volume6;
+                const glm::dvec3 moment = runMass.moment + runMassOdd.moment;
+                s.pieceMass[runPiece].volume6 += volume6;
+                s.pieceMass[runPiece].moment += moment;
+                otherUncut.volume6 += volume6;
+                otherUncut.moment += moment;
             }
             runPiece = piece;
             runMass = MassSums{};
@@ -1043,6 +1059,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 return;
             }
             run = &builds[piece];
+            runSums = piece != derivedPiece;
             runIndices = run->indices.data();
             runSubmesh = run->triangleSubmesh.data();
             runWritten = run->written;
@@ -1056,7 +1073,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             if (r == kNone) {
                 r = remap[v] = static_cast<std::uint32_t>(run->sourceVertices.size());
                 run->sourceVertices.push_back(v);
-                relative[v] = glm::dvec3(position[v]) - massReference;
+                if (runSums) relative[v] = glm::dvec3(position[v]) - massReference;
             }
             return r;
         };
@@ -1090,10 +1107,13 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 dst[1] = vertexIndex(v1);
                 dst[2] = vertexIndex(v2);
                 runSubmesh[runWritten++] = submesh;
-                (t & 1 ? runMassOdd : runMass)
-                    .addRelative(relative[v0], relative[v1], relative[v2]);
+                if (runSums)
+                    (t & 1 ? runMassOdd : runMass)
+                        .addRelative(relative[v0], relative[v1], relative[v2]);
             } else {
                 const SpecialInfo& info = s.specialInfo[next++];
+                splitInput.add(position[idx[3 * t]], position[idx[3 * t + 1]],
+                               position[idx[3 * t + 2]], massReference);
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
                     const SubTriangle& sub = s.subTriangles[k];
                     flush(kNone); // the sub-triangle's piece writes directly
@@ -1224,6 +1244,17 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             resolve(t);
         for (std::uint32_t t = b.written - b.capTriangles; t < b.written; ++t)
             resolve(t);
+    }
+
+    // The derived piece's uncut triangles: the input's sums, moved to this cut's reference, less
+    // the other uncut and the split triangles'. Its split parts and cap were summed as they were
+    // written (with the rounded crossing points: the pieces' figures are those of their meshes).
+    if (derivedPiece != kNone) {
+        const Topology::VolumeSums& input = topology.volumeSums();
+        MassSums& m = s.pieceMass[derivedPiece];
+        m.volume6 += input.volume6 - otherUncut.volume6 - splitInput.volume6;
+        m.moment += input.moment + 4.0 * input.volume6 * (input.reference - massReference) -
+                    otherUncut.moment - splitInput.moment;
     }
 
     // 7. Assemble the meshes.

@@ -8,6 +8,7 @@
 #include <bit>
 #include <cmath>
 #include <cstring>
+#include <limits>
 
 namespace kage::geometry {
 
@@ -82,10 +83,17 @@ Topology Topology::build(const Mesh& mesh) {
         }
     }
     const std::size_t pointCount = t.m_pointPosition.size();
+    glm::vec3 lo(std::numeric_limits<float>::infinity()),
+        hi(-std::numeric_limits<float>::infinity());
     for (const glm::vec3& q : t.m_pointPosition) {
         const float a = std::max({std::fabs(q.x), std::fabs(q.y), std::fabs(q.z)});
         t.m_maxAbsCoordinate = a > t.m_maxAbsCoordinate ? a : t.m_maxAbsCoordinate; // NaN ignored
+        lo = glm::min(lo, q);
+        hi = glm::max(hi, q);
     }
+    const glm::dvec3 reference =
+        pointCount ? 0.5 * (glm::dvec3(lo) + glm::dvec3(hi)) : glm::dvec3(0.0);
+    t.m_volumeSums.reference = reference;
 
     // Triangle points; indices out of range make a triangle degenerate rather than crash.
     t.m_trianglePoints.resize(triangleCount * 3);
@@ -106,7 +114,14 @@ Topology Topology::build(const Mesh& mesh) {
         if (bad || p[0] == p[1] || p[1] == p[2] || p[2] == p[0]) {
             degenerate[f] = 1;
             t.m_degenerateTriangles.push_back(static_cast<std::uint32_t>(f));
+            continue;
         }
+        const glm::dvec3 a = glm::dvec3(t.m_pointPosition[p[0]]) - reference;
+        const glm::dvec3 b = glm::dvec3(t.m_pointPosition[p[1]]) - reference;
+        const glm::dvec3 c = glm::dvec3(t.m_pointPosition[p[2]]) - reference;
+        const double v6 = glm::dot(a, glm::cross(b, c));
+        t.m_volumeSums.volume6 += v6;
+        t.m_volumeSums.moment += v6 * (a + b + c);
     }
 
     // 2. Bucket triangle sides by their low point (counting sort), then group equal high points.

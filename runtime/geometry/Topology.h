@@ -55,6 +55,19 @@ public:
     /** Largest absolute coordinate of any point (0 without points; NaN coordinates ignored):
      *  the scale of the mesh's float rounding. */
     float maxAbsCoordinate() const { return m_maxAbsCoordinate; }
+    /** Six times the signed volume enclosed by the welded surface and its first moment
+     *  (sum over non-degenerate triangles of v6 * (a + b + c), corners relative to `reference`,
+     *  in double): for a closed, outward-oriented mesh the solid's volume is volume6 / 6 and its
+     *  centroid reference + moment / (4 volume6). `reference` is the centre of the points'
+     *  bounds (accuracy far from the origin). A cut of a closed mesh into closed pieces splits
+     *  these sums exactly among the pieces, which is how the plane cutter gets one piece's
+     *  figures without summing its triangles. */
+    struct VolumeSums {
+        double volume6 = 0;
+        glm::dvec3 moment{0.0};
+        glm::dvec3 reference{0.0};
+    };
+    const VolumeSums& volumeSums() const { return m_volumeSums; }
     /** The three point ids of a triangle. */
     glm::uvec3 trianglePoints(std::size_t t) const {
         return {m_trianglePoints[3 * t], m_trianglePoints[3 * t + 1], m_trianglePoints[3 * t + 2]};
@@ -131,6 +144,7 @@ private:
     std::size_t m_boundaryLoopCount = 0;
     std::size_t m_usedPointCount = 0;
     float m_maxAbsCoordinate = 0;
+    VolumeSums m_volumeSums;
 };
 
 } // namespace kage::geometry
