@@ -251,8 +251,9 @@ struct PlaneCutter::Scratch {
     std::vector<std::uint32_t> rootPiece;
     std::vector<std::uint32_t> pieceTriangles; // triangles of each piece (counted before writing)
     std::vector<MassSums> pieceMass;
-    std::vector<glm::dvec3> relative; // per input vertex, set at its first use in a cut
+    std::vector<glm::dvec3> relative; // per input vertex of a summed piece, set in the vertex pass
     std::vector<std::uint32_t> vertexRemap;
+    std::vector<std::uint8_t> used; // per vertex, for meshes with unused vertices
     std::vector<std::uint32_t> degree;
     std::vector<std::uint32_t> stack;
     std::vector<std::uint32_t> outOffset, outSegments;
@@ -918,7 +919,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                                " cut chain(s) end on its boundary and were not capped");
     }
 
-    // 6. Pieces: components in first-use order over the triangles, written in one pass.
+    // 6. Pieces: components in the order of their first input vertex, written in one pass.
     std::vector<PieceBuild> builds;
     // Every union is done: label each node with its root once, so the pass below looks labels
     // up instead of walking the forest.
@@ -962,14 +963,59 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         return s.rootPiece[r];
     };
 
-    // Input vertices off the plane belong to exactly one piece; each gets its index there when
-    // a triangle first uses it. Vertices made for a piece (on-plane input vertices, edge
-    // crossings, cap vertices) come after them: their indices are written as kExtraBit | n and
-    // resolved once the piece's input vertices are all known.
+    // Input vertices off the plane belong to exactly one piece (that of their point) and are
+    // numbered there in input order, in one pass over the vertices; vertices that no
+    // non-degenerate triangle uses belong to none. Vertices made for a piece (on-plane input
+    // vertices, edge crossings, cap vertices) come after them: their indices are written as
+    // kExtraBit | n and resolved once the piece's input vertices are all known.
     constexpr std::uint32_t kExtraBit = 0x80000000u;
     if (vertexCount >= kExtraBit) return fail("the mesh has too many vertices to cut");
-    s.vertexRemap.assign(vertexCount, kNone);
+    s.vertexRemap.resize(vertexCount);
     std::uint32_t* remap = s.vertexRemap.data();
+    // Each input vertex's position relative to the mass reference (the plane's point), in
+    // double, converted once (for the vertices of pieces that sum their uncut triangles).
+    const glm::dvec3 massReference = plane.point;
+    if (s.relative.size() < vertexCount) s.relative.resize(vertexCount);
+    glm::dvec3* relative = s.relative.data();
+    {
+        const std::uint32_t* vertexPoint = topology.vertexPoint().data();
+        const std::int8_t* side = s.side.data();
+        const glm::vec3* position = mesh.positions.data();
+        const std::uint8_t* used = nullptr;
+        if (!topology.everyVertexUsed()) {
+            s.used.assign(vertexCount, 0);
+            for (std::size_t t = 0; t < triangleCount; ++t)
+                if (s.triangleCode[t] != kSkip)
+                    for (int k = 0; k < 3; ++k)
+                        s.used[mesh.indices[3 * t + k]] = 1;
+            used = s.used.data();
+        }
+        for (std::size_t v = 0; v < vertexCount; ++v) {
+            const std::uint32_t p = vertexPoint[v];
+            const int sd = side[p];
+            if (sd == 0 || (used && !used[v])) {
+                remap[v] = kNone;
+                continue;
+            }
+            std::uint32_t piece = s.rootPiece[label[p]];
+            if (piece == kNone) piece = pieceOfNode(p, sd > 0 ? CutSide::Above : CutSide::Below);
+            std::vector<std::uint32_t>& list = builds[piece].sourceVertices;
+            remap[v] = static_cast<std::uint32_t>(list.size());
+            list.push_back(static_cast<std::uint32_t>(v));
+            if (piece != derivedPiece) relative[v] = glm::dvec3(position[v]) - massReference;
+        }
+    }
+    // A side with one piece holding input vertices: every uncut triangle on it is in that piece.
+    std::uint32_t onlyPiece[2] = {kNone, kNone};
+    {
+        std::uint32_t count[2] = {0, 0};
+        for (std::uint32_t i = 0; i < builds.size(); ++i) {
+            const int k = builds[i].side == CutSide::Above;
+            if (count[k]++ == 0) onlyPiece[k] = i;
+        }
+        for (int k = 0; k < 2; ++k)
+            if (count[k] != 1) onlyPiece[k] = kNone;
+    }
     s.extraOf.reset(s.cutPoints.size() + 64);
     s.cutVertex.assign(2 * s.cutPoints.size(), CutVertex{});
     enum : std::uint32_t { kExtraCopy = 0x40000000u, kExtraCap = 0x80000000u };
@@ -985,22 +1031,10 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         if (inserted) b.extraVertices.push_back(recipe);
         return value;
     };
-    // Each input vertex's position relative to the mass reference (the plane's point), in
-    // double, converted once when a piece first uses the vertex rather than once per corner.
-    if (s.relative.size() < vertexCount) s.relative.resize(vertexCount);
-    glm::dvec3* relative = s.relative.data();
     auto cornerIndex = [&](std::uint32_t piece, const Corner& corner) -> std::uint32_t {
         if (corner.cutPoint == kNone) {
-            std::uint32_t& r = remap[corner.a];
-            if (r != kNone) return r;
-            if (s.side[topology.pointOfVertex(corner.a)] != 0) {
-                // Off the plane: its point is in this sub-triangle's piece.
-                PieceBuild& b = builds[piece];
-                r = static_cast<std::uint32_t>(b.sourceVertices.size());
-                b.sourceVertices.push_back(corner.a);
-                relative[corner.a] = glm::dvec3(mesh.positions[corner.a]) - plane.point;
-                return r;
-            }
+            const std::uint32_t r = remap[corner.a];
+            if (r != kNone) return r; // off the plane: its point is in this sub-triangle's piece
             return extraVertex(piece, {VertexRecipe::Copy, corner.a, corner.a, 0.0f, kNone},
                                {kExtraCopy | piece, corner.a, 0, 0});
         }
@@ -1021,7 +1055,6 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     // Triangles in input order (the split parts where their triangle was), with each piece's
     // volume and moment summed on the way (relative to the plane's point, as
     // computeMassProperties would sum the finished mesh: the figures match it up to rounding).
-    const glm::dvec3 massReference = plane.point;
     std::vector<std::uint32_t> subPiece(s.subTriangles.size());
     MassSums otherUncut; // uncut triangles outside the derived piece
     MassSums splitInput; // the input triangles that were split, as they were
@@ -1040,7 +1073,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         // Two sums, for even and odd triangles: two dependency chains instead of one.
         MassSums runMass, runMassOdd;
         bool runSums = true; // false for the derived piece
-        // Forced inline with vertexIndex and addRelative: calls cost ~5% of a 100k cut.
+        // Forced inline with addRelative: calls cost ~5% of a 100k cut.
         auto flush = [&](std::uint32_t piece) __attribute__((always_inline)) {
             if (run) {
                 run->written = runWritten;
@@ -1068,15 +1101,6 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         auto cornerPosition = [&](const Corner& c) -> const glm::vec3& {
             return c.cutPoint == kNone ? position[c.a] : s.cutPoints[c.cutPoint].position;
         };
-        auto vertexIndex = [&](std::uint32_t v) __attribute__((always_inline)) {
-            std::uint32_t r = remap[v];
-            if (r == kNone) {
-                r = remap[v] = static_cast<std::uint32_t>(run->sourceVertices.size());
-                run->sourceVertices.push_back(v);
-                if (runSums) relative[v] = glm::dvec3(position[v]) - massReference;
-            }
-            return r;
-        };
         const std::uint8_t* codes = s.triangleCode.data();
         for (std::size_t t = 0; t < triangleCount; ++t) {
             const std::uint8_t code = codes[t];
@@ -1087,13 +1111,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 if ((v0 >= vertexCount) | (v1 >= vertexCount) | (v2 >= vertexCount) |
                     (submesh >= submeshCount))
                     return fail(*checkTriangle(t));
-                // The piece, by the first corner's point (the index array is read anyway).
-                const std::uint32_t p0 = vertexPoint[v0];
-                std::uint32_t piece = s.rootPiece[label[p0]];
-                if (piece == kNone) {
-                    flush(kNone); // a new piece moves the others
-                    piece = pieceOfNode(p0, code == kAbove ? CutSide::Above : CutSide::Below);
-                }
+                // The piece: the side's only one, or by the first corner's point.
+                std::uint32_t piece = onlyPiece[code];
+                if (piece == kNone) piece = s.rootPiece[label[vertexPoint[v0]]];
                 if (piece != runPiece) flush(piece);
                 if (runWritten == runCapacity) {
                     run->written = runWritten;
@@ -1103,9 +1123,9 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                     runCapacity = run->capacity;
                 }
                 std::uint32_t* dst = runIndices + 3 * runWritten;
-                dst[0] = vertexIndex(v0);
-                dst[1] = vertexIndex(v1);
-                dst[2] = vertexIndex(v2);
+                dst[0] = remap[v0];
+                dst[1] = remap[v1];
+                dst[2] = remap[v2];
                 runSubmesh[runWritten++] = submesh;
                 if (runSums)
                     (t & 1 ? runMassOdd : runMass)

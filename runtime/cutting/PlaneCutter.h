@@ -117,13 +117,13 @@ struct CutResult {
  * 5. per piece: volume, mass share, centre of mass, fixed point, cap centre, bounds.
  *
  * The per-triangle work is two passes over the triangles: one classifies them and joins the
- * points of the uncut ones (union-find); after the cap, one writes every piece's triangles,
- * numbers its vertices and sums its volume and moment (except for the uncut triangles of one
- * piece of a closed input, whose sums are the input's, Topology::volumeSums, less the rest). A
- * piece's vertices are the input vertices in the order its triangles first use them, then the
- * vertices the cut made (copies of on-plane vertices and edge crossings as its triangles need them,
- * then the cap's); its triangles keep the input order (split triangles where they were), then the
- * cap.
+ * points of the uncut ones (union-find); after the cap and one pass over the vertices that numbers
+ * each piece's input vertices, one writes every piece's triangles and sums its volume and moment
+ * (except for the uncut triangles of one piece of a closed input, whose sums are the input's,
+ * Topology::volumeSums, less the rest). A piece's vertices are the input vertices its triangles
+ * use, in input order, then the vertices the cut made (copies of on-plane vertices and edge
+ * crossings as its triangles need them, then the cap's); its triangles keep the input order
+ * (split triangles where they were), then the cap.
  *
  * Input requirements: a valid Mesh layout, finite positions, no non-manifold edges (edges with
  * three or more triangles are rejected with their location). Open meshes are cut; only loops

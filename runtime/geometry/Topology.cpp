@@ -124,6 +124,15 @@ Topology Topology::build(const Mesh& mesh) {
         t.m_volumeSums.moment += v6 * (a + b + c);
     }
 
+    {
+        std::vector<char> used(vertexCount, 0);
+        for (std::size_t f = 0; f < triangleCount; ++f)
+            if (!degenerate[f])
+                for (int k = 0; k < 3; ++k)
+                    used[mesh.indices[3 * f + k]] = 1;
+        t.m_everyVertexUsed = std::find(used.begin(), used.end(), 0) == used.end();
+    }
+
     // 2. Bucket triangle sides by their low point (counting sort), then group equal high points.
     std::vector<std::uint32_t> bucketStart(pointCount + 1, 0);
     for (std::size_t f = 0; f < triangleCount; ++f) {

@@ -68,6 +68,8 @@ public:
         glm::dvec3 reference{0.0};
     };
     const VolumeSums& volumeSums() const { return m_volumeSums; }
+    /** Every vertex is a corner of some non-degenerate triangle. */
+    bool everyVertexUsed() const { return m_everyVertexUsed; }
     /** The three point ids of a triangle. */
     glm::uvec3 trianglePoints(std::size_t t) const {
         return {m_trianglePoints[3 * t], m_trianglePoints[3 * t + 1], m_trianglePoints[3 * t + 2]};
@@ -145,6 +147,7 @@ private:
     std::size_t m_usedPointCount = 0;
     float m_maxAbsCoordinate = 0;
     VolumeSums m_volumeSums;
+    bool m_everyVertexUsed = true;
 };
 
 } // namespace kage::geometry
