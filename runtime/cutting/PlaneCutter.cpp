@@ -143,10 +143,35 @@ struct SpecialInfo {
     std::uint32_t firstSub = 0, subCount = 0;
 };
 
+/** A growable array of ids without the zero fill of std::vector::resize and with an inline
+ *  append (the vertex pass appends every vertex). */
+class IdList {
+public:
+    std::uint32_t size() const { return m_size; }
+    const std::uint32_t* data() const { return m_data.get(); }
+    void reserve(std::size_t n) {
+        if (n > m_capacity) regrow(n);
+    }
+    void push_back(std::uint32_t id) {
+        if (m_size == m_capacity) regrow(2 * std::size_t(m_capacity) + 64);
+        m_data[m_size++] = id;
+    }
+
+private:
+    [[gnu::noinline]] void regrow(std::size_t n) {
+        std::unique_ptr<std::uint32_t[]> grown(new std::uint32_t[n]);
+        std::copy(m_data.get(), m_data.get() + m_size, grown.get());
+        m_data = std::move(grown);
+        m_capacity = static_cast<std::uint32_t>(n);
+    }
+    std::unique_ptr<std::uint32_t[]> m_data;
+    std::uint32_t m_size = 0, m_capacity = 0;
+};
+
 struct PieceBuild {
     CutSide side = CutSide::Below;
-    std::vector<std::uint32_t> sourceVertices; // input vertices, in input order
-    std::vector<VertexRecipe> extraVertices;   // appended after them
+    IdList sourceVertices;                   // input vertices, in input order
+    std::vector<VertexRecipe> extraVertices; // appended after them
     std::vector<std::uint32_t> indices;
     std::vector<std::uint32_t> triangleSubmesh;
     std::vector<std::uint32_t> extraSlots; // triangles (before the cap) with a made vertex
@@ -990,6 +1015,8 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                         s.used[mesh.indices[3 * t + k]] = 1;
             used = s.used.data();
         }
+        std::uint32_t listPiece = kNone; // the piece `list` belongs to
+        IdList* list = nullptr;
         for (std::size_t v = 0; v < vertexCount; ++v) {
             const std::uint32_t p = vertexPoint[v];
             const int sd = side[p];
@@ -998,10 +1025,14 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
                 continue;
             }
             std::uint32_t piece = s.rootPiece[label[p]];
-            if (piece == kNone) piece = pieceOfNode(p, sd > 0 ? CutSide::Above : CutSide::Below);
-            std::vector<std::uint32_t>& list = builds[piece].sourceVertices;
-            remap[v] = static_cast<std::uint32_t>(list.size());
-            list.push_back(static_cast<std::uint32_t>(v));
+            if (piece == kNone || piece != listPiece) {
+                if (piece == kNone) // a new piece (moves the others)
+                    piece = pieceOfNode(p, sd > 0 ? CutSide::Above : CutSide::Below);
+                list = &builds[piece].sourceVertices;
+                listPiece = piece;
+            }
+            remap[v] = list->size();
+            list->push_back(static_cast<std::uint32_t>(v));
             if (piece != derivedPiece) relative[v] = glm::dvec3(position[v]) - massReference;
         }
     }
