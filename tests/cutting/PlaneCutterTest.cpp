@@ -9,6 +9,7 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
 using namespace kage;
@@ -74,6 +75,37 @@ TEST(PlaneCutter, SameInputGivesIdenticalOutput) {
             EXPECT_TRUE(checks::sameMesh(a.pieces[i].mesh, b.pieces[i].mesh));
             EXPECT_EQ(a.pieces[i].volume, b.pieces[i].volume);
         }
+    }
+}
+
+TEST(PlaneCutter, UnusedVerticesGoToNoPiece) {
+    // Vertices no triangle uses, and one used only by a degenerate triangle, off the plane on
+    // both sides: the pieces are those of the clean mesh and every piece vertex is used.
+    geometry::Mesh clean = geometry::makeTorus(1.0f, 0.3f, 24, 12);
+    geometry::Mesh mesh = clean;
+    const std::uint32_t first = static_cast<std::uint32_t>(mesh.positions.size());
+    for (glm::vec3 p :
+         {glm::vec3(0.0f, 0.5f, 3.0f), glm::vec3(0.0f, -0.5f, 3.0f), glm::vec3(2.0f, 0.2f, 0.0f)}) {
+        mesh.positions.push_back(p);
+        mesh.normals.push_back({0, 1, 0});
+        mesh.tangents.push_back({1, 0, 0, 1});
+        mesh.uv0.push_back({0.5f, 0.5f});
+    }
+    mesh.addTriangle(first + 2, first + 2, mesh.indices[0]); // degenerate: welds to two points
+    const CutPlane plane{{0.0, 0.0, 0.0}, {0.1, 1.0, 0.05}};
+    CutResult withSpare = PlaneCutter().cut(mesh, plane);
+    CutResult expected = PlaneCutter().cut(clean, plane);
+    ASSERT_EQ(checks::checkCut(mesh, plane, withSpare), "");
+    ASSERT_EQ(withSpare.pieces.size(), expected.pieces.size());
+    for (std::size_t i = 0; i < expected.pieces.size(); ++i) {
+        const geometry::Mesh& piece = withSpare.pieces[i].mesh;
+        std::vector<char> used(piece.positions.size(), 0);
+        for (std::uint32_t v : piece.indices)
+            used[v] = 1;
+        EXPECT_EQ(std::count(used.begin(), used.end(), 0), 0) << "piece " << i;
+        EXPECT_EQ(piece.positions.size(), expected.pieces[i].mesh.positions.size());
+        EXPECT_EQ(piece.triangleCount(), expected.pieces[i].mesh.triangleCount());
+        EXPECT_NEAR(withSpare.pieces[i].volume, expected.pieces[i].volume, 1e-12);
     }
 }
 

@@ -1,5 +1,5 @@
-#include "runtime/geometry/Mesh.h"
 #include "runtime/geometry/Topology.h"
+#include "runtime/geometry/Mesh.h"
 
 #include <gtest/gtest.h>
 
@@ -11,12 +11,14 @@ Mesh meshOf(std::vector<glm::vec3> positions, std::vector<std::uint32_t> indices
     Mesh m;
     m.positions = std::move(positions);
     m.submeshes.push_back({});
-    for (std::size_t i = 0; i + 2 < indices.size(); i += 3) m.addTriangle(indices[i], indices[i + 1], indices[i + 2]);
+    for (std::size_t i = 0; i + 2 < indices.size(); i += 3)
+        m.addTriangle(indices[i], indices[i + 1], indices[i + 2]);
     return m;
 }
 
 Mesh tetrahedron() {
-    return meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}}, {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
+    return meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, 0, 1}},
+                  {0, 2, 1, 0, 1, 3, 0, 3, 2, 1, 2, 3});
 }
 
 } // namespace
@@ -41,12 +43,14 @@ TEST(Topology, TetrahedronIsClosedManifoldSphere) {
     EXPECT_TRUE(t.isConsistentlyOriented());
     EXPECT_EQ(t.eulerCharacteristic(), 2);
     EXPECT_EQ(t.componentCount(), 1u);
-    for (std::uint32_t e = 0; e < t.edgeCount(); ++e) EXPECT_EQ(t.edgeTriangleCount(e), 2u);
+    for (std::uint32_t e = 0; e < t.edgeCount(); ++e)
+        EXPECT_EQ(t.edgeTriangleCount(e), 2u);
 }
 
 TEST(Topology, SeamDuplicatesWeldIntoOnePoint) {
     // Two triangles sharing the edge (1,0,0)-(0,1,0), but each with its own copies (a UV seam).
-    Mesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}}, {0, 1, 2, 3, 4, 5});
+    Mesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {1, 0, 0}, {1, 1, 0}, {0, 1, 0}},
+                    {0, 1, 2, 3, 4, 5});
     m.uv0 = {{0, 0}, {1, 0}, {0, 1}, {0.5f, 0.5f}, {1, 1}, {0.2f, 0.7f}};
     Topology t = Topology::build(m);
     EXPECT_EQ(t.pointCount(), 4u);
@@ -69,7 +73,8 @@ TEST(Topology, NegativeZeroWeldsWithPositiveZero) {
 }
 
 TEST(Topology, ThreeTrianglesOnOneEdgeAreNonManifold) {
-    Mesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}}, {0, 1, 2, 1, 0, 3, 0, 1, 4});
+    Mesh m = meshOf({{0, 0, 0}, {1, 0, 0}, {0, 1, 0}, {0, -1, 0}, {0, 0, 1}},
+                    {0, 1, 2, 1, 0, 3, 0, 1, 4});
     Topology t = Topology::build(m);
     ASSERT_EQ(t.nonManifoldEdges().size(), 1u);
     const Topology::Edge& e = t.edge(t.nonManifoldEdges()[0]);
@@ -127,4 +132,28 @@ TEST(Topology, MeshCachesUntilEdited) {
     m.positions[3] = {0, 0, 2};
     EXPECT_NE(geometryFingerprint(m), geometryFingerprint(tetrahedron()));
     EXPECT_EQ(m.topology().pointPosition(3), glm::vec3(0, 0, 2));
+}
+
+TEST(Topology, VolumeSumsGiveTheSolidsVolumeAndCentroid) {
+    Mesh m = tetrahedron();
+    for (glm::vec3& p : m.positions)
+        p += glm::vec3(100.0f, -40.0f, 7.0f); // far from the origin
+    const Topology::VolumeSums& sums = Topology::build(m).volumeSums();
+    EXPECT_NEAR(sums.volume6, 1.0, 1e-9); // the unit corner tetrahedron: volume 1/6
+    const glm::dvec3 centroid = sums.reference + sums.moment / (4.0 * sums.volume6);
+    EXPECT_NEAR(centroid.x, 100.25, 1e-9);
+    EXPECT_NEAR(centroid.y, -39.75, 1e-9);
+    EXPECT_NEAR(centroid.z, 7.25, 1e-9);
+    EXPECT_EQ(sums.reference, glm::dvec3(100.5, -39.5, 7.5)); // the centre of the bounds
+}
+
+TEST(Topology, EveryVertexUsedCountsNonDegenerateTrianglesOnly) {
+    EXPECT_TRUE(Topology::build(tetrahedron()).everyVertexUsed());
+    Mesh spare = tetrahedron();
+    spare.positions.push_back({5, 5, 5}); // no triangle uses it
+    EXPECT_FALSE(Topology::build(spare).everyVertexUsed());
+    Mesh degenerate = tetrahedron();
+    degenerate.positions.push_back({0, 0, 0}); // a copy of vertex 0, used by a degenerate triangle
+    degenerate.addTriangle(0, 4, 1);
+    EXPECT_FALSE(Topology::build(degenerate).everyVertexUsed());
 }
