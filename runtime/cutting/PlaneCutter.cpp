@@ -1133,18 +1133,49 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
             return c.cutPoint == kNone ? position[c.a] : s.cutPoints[c.cutPoint].position;
         };
         const std::uint8_t* codes = s.triangleCode.data();
+        const std::uint32_t* triangleSubmesh = mesh.triangleSubmesh.data();
+        // A run of uncut triangles of a side's only piece, from u on: no piece lookups, and no
+        // room checks (the side's first piece has room for all of the side's triangles). Stops
+        // at the run's end or at a triangle with an index out of range; returns where.
+        auto uncutRun = [&]<bool kSums>(std::size_t u, std::uint8_t runCode) {
+            std::uint32_t w = runWritten;
+            for (; u < triangleCount && codes[u] == runCode; ++u) {
+                const std::uint32_t v0 = idx[3 * u], v1 = idx[3 * u + 1], v2 = idx[3 * u + 2];
+                const std::uint32_t submesh = triangleSubmesh[u];
+                if ((v0 >= vertexCount) | (v1 >= vertexCount) | (v2 >= vertexCount) |
+                    (submesh >= submeshCount))
+                    break;
+                std::uint32_t* dst = runIndices + 3 * w;
+                dst[0] = remap[v0];
+                dst[1] = remap[v1];
+                dst[2] = remap[v2];
+                runSubmesh[w++] = submesh;
+                if constexpr (kSums)
+                    (u & 1 ? runMassOdd : runMass)
+                        .addRelative(relative[v0], relative[v1], relative[v2]);
+            }
+            runWritten = w;
+            return u;
+        };
         for (std::size_t t = 0; t < triangleCount; ++t) {
             const std::uint8_t code = codes[t];
             if (code == kSkip) continue;
+            if (code != kSpecial && onlyPiece[code] != kNone) {
+                if (onlyPiece[code] != runPiece) flush(onlyPiece[code]);
+                const std::size_t end = runSums ? uncutRun.template operator()<true>(t, code)
+                                                : uncutRun.template operator()<false>(t, code);
+                if (end < triangleCount && codes[end] == code) return fail(*checkTriangle(end));
+                t = end - 1;
+                continue;
+            }
             if (code != kSpecial) {
                 const std::uint32_t v0 = idx[3 * t], v1 = idx[3 * t + 1], v2 = idx[3 * t + 2];
-                const std::uint32_t submesh = mesh.triangleSubmesh[t];
+                const std::uint32_t submesh = triangleSubmesh[t];
                 if ((v0 >= vertexCount) | (v1 >= vertexCount) | (v2 >= vertexCount) |
                     (submesh >= submeshCount))
                     return fail(*checkTriangle(t));
-                // The piece: the side's only one, or by the first corner's point.
-                std::uint32_t piece = onlyPiece[code];
-                if (piece == kNone) piece = s.rootPiece[label[vertexPoint[v0]]];
+                // One of several pieces on the side: by the first corner's point.
+                const std::uint32_t piece = s.rootPiece[label[vertexPoint[v0]]];
                 if (piece != runPiece) flush(piece);
                 if (runWritten == runCapacity) {
                     run->written = runWritten;

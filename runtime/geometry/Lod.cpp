@@ -236,7 +236,10 @@ LodLevel generateLod(const Mesh& mesh, const LodOptions& options) {
     LodLevel level;
     const Progress& progress = options.progress;
     auto cancel = [&level] {
-        level = LodLevel{.targetTriangles = level.targetTriangles, .cancelled = true};
+        LodLevel empty;
+        empty.targetTriangles = level.targetTriangles;
+        empty.cancelled = true;
+        level = std::move(empty);
         return level;
     };
     const std::size_t input = mesh.triangleCount();
