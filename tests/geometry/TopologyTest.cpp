@@ -138,7 +138,8 @@ TEST(Topology, VolumeSumsGiveTheSolidsVolumeAndCentroid) {
     Mesh m = tetrahedron();
     for (glm::vec3& p : m.positions)
         p += glm::vec3(100.0f, -40.0f, 7.0f); // far from the origin
-    const Topology::VolumeSums& sums = Topology::build(m).volumeSums();
+    const Topology topology = Topology::build(m);
+    const Topology::VolumeSums& sums = topology.volumeSums();
     EXPECT_NEAR(sums.volume6, 1.0, 1e-9); // the unit corner tetrahedron: volume 1/6
     const glm::dvec3 centroid = sums.reference + sums.moment / (4.0 * sums.volume6);
     EXPECT_NEAR(centroid.x, 100.25, 1e-9);
