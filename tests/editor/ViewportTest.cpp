@@ -76,6 +76,11 @@ private:
     std::string m_original;
 
     QWidget* view() { return m_view->renderWidget(); }
+    /** Undoes every step on the stack (the test then compares with the file's bytes). */
+    void undoAll() {
+        while (m_document.undoStack().canUndo())
+            m_document.undoStack().undo();
+    }
     QPoint screen(float x, float y, float z) {
         auto p = m_view->worldToScreen(QVector3D(x, y, z));
         return p ? *p : QPoint(-1, -1);
@@ -233,8 +238,7 @@ private Q_SLOTS:
                  qPrintable(m_document.valueText("Guard1", "Transform", "scale")));
 
         // Every drag undone: the same bytes as the file.
-        while (m_document.undoStack().canUndo())
-            m_document.undoStack().undo();
+        undoAll();
         QCOMPARE(m_document.serialize(), m_original);
     }
 
@@ -273,8 +277,7 @@ private Q_SLOTS:
         m_document.setSelection({});
         QCoreApplication::processEvents();
         QCOMPARE(m_view->entityAt(screen(position.x, 2.0f, 6)), name);
-        while (m_document.undoStack().canUndo())
-            m_document.undoStack().undo();
+        undoAll();
         QCOMPARE(m_document.serialize(), m_original);
     }
 
@@ -328,8 +331,7 @@ private Q_SLOTS:
         auto at = m_view->triggerHandlePosition(1);
         drag(view(), *at, *at + QPoint(40, 0), {}, 8);
         QTRY_COMPARE(m_document.undoStack().count(), steps + 1);
-        while (m_document.undoStack().canUndo())
-            m_document.undoStack().undo();
+        undoAll();
         QCOMPARE(m_document.serialize(), m_original);
     }
 
@@ -364,8 +366,7 @@ private Q_SLOTS:
         QCOMPARE(count(), 0);
         QCOMPARE(removals, 1);
         m_view->removeAction(&remove);
-        while (m_document.undoStack().canUndo())
-            m_document.undoStack().undo();
+        undoAll();
         QCOMPARE(m_document.serialize(), m_original);
     }
 
@@ -411,8 +412,7 @@ private Q_SLOTS:
         QCOMPARE(model::routeType(m_document, route, "Route"), kage::ai::RouteType::Static);
         QVERIFY(m_document.addComponent("Guard1", "Patrol", "PatrolRoute"));
         QCOMPARE(model::routesOfGuard(m_document, "Guard1"), QStringList{"Guard1"});
-        while (m_document.undoStack().canUndo())
-            m_document.undoStack().undo();
+        undoAll();
         QCOMPARE(m_document.serialize(), m_original);
     }
 
