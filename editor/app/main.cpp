@@ -6,7 +6,8 @@
 #include <QVTKOpenGLNativeWidget.h>
 
 int main(int argc, char** argv) {
-    QSurfaceFormat::setDefaultFormat(QVTKOpenGLNativeWidget::defaultFormat()); // before the QApplication
+    QSurfaceFormat::setDefaultFormat(
+        QVTKOpenGLNativeWidget::defaultFormat()); // before the QApplication
     QApplication app(argc, argv);
     return kage::studio::ui::runStudio(app);
 }

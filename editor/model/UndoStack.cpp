@@ -7,10 +7,12 @@ class UndoStack::Macro : public UndoCommand {
 public:
     explicit Macro(QString text) : UndoCommand(std::move(text)) {}
     void redo() override {
-        for (auto& child : children) child->redo();
+        for (auto& child : children)
+            child->redo();
     }
     void undo() override {
-        for (auto it = children.rbegin(); it != children.rend(); ++it) (*it)->undo();
+        for (auto it = children.rbegin(); it != children.rend(); ++it)
+            (*it)->undo();
     }
     std::vector<std::unique_ptr<UndoCommand>> children;
 };
@@ -33,7 +35,8 @@ void UndoStack::push(std::unique_ptr<UndoCommand> command) {
     }
     bool wasClean = isClean(), couldUndo = canUndo(), couldRedo = canRedo();
     m_commands.resize(std::size_t(m_index));
-    if (m_cleanIndex > m_index) m_cleanIndex = -1; // the saved state was undone and is now unreachable
+    if (m_cleanIndex > m_index)
+        m_cleanIndex = -1; // the saved state was undone and is now unreachable
     // Never merge into the saved state: the step after a save must be undoable on its own.
     bool canMerge = m_index > 0 && m_index != m_cleanIndex && command->id() != -1 &&
                     m_commands.back()->id() == command->id();
@@ -83,8 +86,12 @@ void UndoStack::endMacro() {
     }
 }
 
-QString UndoStack::undoText() const { return canUndo() ? m_commands[std::size_t(m_index - 1)]->text() : QString(); }
-QString UndoStack::redoText() const { return canRedo() ? m_commands[std::size_t(m_index)]->text() : QString(); }
+QString UndoStack::undoText() const {
+    return canUndo() ? m_commands[std::size_t(m_index - 1)]->text() : QString();
+}
+QString UndoStack::redoText() const {
+    return canRedo() ? m_commands[std::size_t(m_index)]->text() : QString();
+}
 
 const UndoCommand* UndoStack::command(int index) const {
     return index >= 0 && index < count() ? m_commands[std::size_t(index)].get() : nullptr;

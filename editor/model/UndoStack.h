@@ -21,7 +21,8 @@ public:
     virtual void redo() = 0;
     virtual void undo() = 0;
     virtual int id() const { return -1; }
-    /** Absorbs `other` (pushed right after this one, same id) and returns true, or returns false. */
+    /** Absorbs `other` (pushed right after this one, same id) and returns true, or returns false.
+     */
     virtual bool mergeWith(const UndoCommand& /*other*/) { return false; }
 
     const QString& text() const { return m_text; }

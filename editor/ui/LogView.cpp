@@ -14,17 +14,19 @@ constexpr std::size_t kMaxRecords = 5000;
 
 QString line(const core::LogRecord& record) {
     return QStringLiteral("%1 [%2] %3")
-        .arg(QString::fromUtf8(core::logLevelName(record.level)), QString::fromStdString(record.channel),
-             QString::fromStdString(record.message));
+        .arg(QString::fromUtf8(core::logLevelName(record.level)),
+             QString::fromStdString(record.channel), QString::fromStdString(record.message));
 }
 } // namespace
 
-LogView::LogView(QWidget* parent) : QWidget(parent), m_level(new QComboBox(this)), m_text(new QPlainTextEdit(this)) {
+LogView::LogView(QWidget* parent)
+    : QWidget(parent), m_level(new QComboBox(this)), m_text(new QPlainTextEdit(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     auto* bar = new QHBoxLayout();
     bar->addWidget(new QLabel(tr("Show"), this));
-    for (core::LogLevel level : {core::LogLevel::Debug, core::LogLevel::Info, core::LogLevel::Warning, core::LogLevel::Error})
+    for (core::LogLevel level : {core::LogLevel::Debug, core::LogLevel::Info,
+                                 core::LogLevel::Warning, core::LogLevel::Error})
         m_level->addItem(QString::fromUtf8(core::logLevelName(level)), int(level));
     m_level->setCurrentIndex(1);
     m_level->setObjectName("logLevel");
@@ -40,21 +42,29 @@ LogView::LogView(QWidget* parent) : QWidget(parent), m_level(new QComboBox(this)
     QPointer<LogView> self(this);
     m_sink = std::make_shared<core::CallbackSink>([self](const core::LogRecord& record) {
         QMetaObject::invokeMethod(
-            self, [self, record] {
+            self,
+            [self, record] {
                 if (self) self->append(record);
             },
             Qt::QueuedConnection);
     });
     // The studio shows information too; the dock's filter decides what a designer sees.
-    if (core::Logger::instance().level() > core::LogLevel::Info) core::Logger::instance().setLevel(core::LogLevel::Info);
+    if (core::Logger::instance().level() > core::LogLevel::Info)
+        core::Logger::instance().setLevel(core::LogLevel::Info);
     core::Logger::instance().addSink(m_sink);
 }
 
-LogView::~LogView() { core::Logger::instance().removeSink(m_sink); }
+LogView::~LogView() {
+    core::Logger::instance().removeSink(m_sink);
+}
 
-void LogView::setMinimumLevel(core::LogLevel level) { m_level->setCurrentIndex(m_level->findData(int(level))); }
+void LogView::setMinimumLevel(core::LogLevel level) {
+    m_level->setCurrentIndex(m_level->findData(int(level)));
+}
 
-QString LogView::shownText() const { return m_text->toPlainText(); }
+QString LogView::shownText() const {
+    return m_text->toPlainText();
+}
 
 void LogView::append(const core::LogRecord& record) {
     m_records.push_back(record);

@@ -18,8 +18,9 @@ constexpr int kNameRole = Qt::UserRole + 1; // the entity's name before an in-pl
 }
 
 Outliner::Outliner(model::Document& document, QWidget* parent)
-    : QWidget(parent), m_document(document), m_filter(new QLineEdit(this)), m_view(new QTreeView(this)),
-      m_model(new QStandardItemModel(this)), m_proxy(new QSortFilterProxyModel(this)) {
+    : QWidget(parent), m_document(document), m_filter(new QLineEdit(this)),
+      m_view(new QTreeView(this)), m_model(new QStandardItemModel(this)),
+      m_proxy(new QSortFilterProxyModel(this)) {
     auto* layout = new QVBoxLayout(this);
     layout->setContentsMargins(2, 2, 2, 2);
     m_filter->setPlaceholderText(tr("Search entities"));
@@ -43,7 +44,8 @@ Outliner::Outliner(model::Document& document, QWidget* parent)
         m_proxy->setFilterFixedString(text);
         m_view->expandAll();
     });
-    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this, &Outliner::selectionFromView);
+    connect(m_view->selectionModel(), &QItemSelectionModel::selectionChanged, this,
+            &Outliner::selectionFromView);
     connect(m_model, &QStandardItemModel::itemChanged, this, &Outliner::itemEdited);
     connect(&m_document, &model::Document::entitiesChanged, this, &Outliner::rebuild);
     connect(&m_document, &model::Document::selectionChanged, this, &Outliner::selectFromDocument);
@@ -89,7 +91,8 @@ QStringList Outliner::visibleEntities() const {
     QStringList names;
     for (int g = 0; g < m_proxy->rowCount(); ++g) {
         QModelIndex group = m_proxy->index(g, 0);
-        for (int r = 0; r < m_proxy->rowCount(group); ++r) names << m_proxy->index(r, 0, group).data().toString();
+        for (int r = 0; r < m_proxy->rowCount(group); ++r)
+            names << m_proxy->index(r, 0, group).data().toString();
     }
     return names;
 }
@@ -102,7 +105,8 @@ void Outliner::selectFromDocument() {
     for (int g = 0; g < m_model->rowCount(); ++g) {
         QStandardItem* group = m_model->item(g);
         for (int r = 0; r < group->rowCount(); ++r) {
-            if (!m_document.selection().contains(group->child(r)->data(kNameRole).toString())) continue;
+            if (!m_document.selection().contains(group->child(r)->data(kNameRole).toString()))
+                continue;
             QModelIndex index = m_proxy->mapFromSource(group->child(r)->index());
             if (!index.isValid()) continue; // filtered out
             selection.select(index, index.siblingAtColumn(1));

@@ -53,11 +53,13 @@ bool Agent::setTables(std::shared_ptr<const TableSet> tables, core::Diagnostics&
     const Library& library = tables->library();
     core::SourceLocation where{tables->table(0).path, 0, 0};
     std::string defaultName = text(*this, "defaultState");
-    int defaultState = defaultName.empty() ? tables->table(0).startState : library.stateIndex(defaultName);
+    int defaultState =
+        defaultName.empty() ? tables->table(0).startState : library.stateIndex(defaultName);
     if (defaultState < 0) {
-        diagnostics.error(where, defaultName.empty()
-                                     ? "the table declares no `defaults` and the agent has no defaultState"
-                                     : "unknown default state `" + defaultName + "`");
+        diagnostics.error(where,
+                          defaultName.empty()
+                              ? "the table declares no `defaults` and the agent has no defaultState"
+                              : "unknown default state `" + defaultName + "`");
         return false;
     }
     std::string globalName = text(*this, "globalState");
@@ -123,18 +125,21 @@ void Agent::onDestroy() {
 }
 
 void AIManager::registerAgent(Agent* agent) {
-    if (agent && std::find(m_agents.begin(), m_agents.end(), agent) == m_agents.end()) m_agents.push_back(agent);
+    if (agent && std::find(m_agents.begin(), m_agents.end(), agent) == m_agents.end())
+        m_agents.push_back(agent);
 }
 
 void AIManager::unregisterAgent(Agent* agent) {
     m_agents.erase(std::remove(m_agents.begin(), m_agents.end(), agent), m_agents.end());
 }
 
-std::vector<Agent*> AIManager::agentsNear(const glm::vec3& point, float radius, const Agent* except) const {
+std::vector<Agent*> AIManager::agentsNear(const glm::vec3& point, float radius,
+                                          const Agent* except) const {
     std::vector<Agent*> near;
     for (Agent* agent : m_agents) {
         if (agent == except || !agent->brain() || !agent->brain()->context().body) continue;
-        if (glm::distance(agent->brain()->context().body->position(), point) <= radius) near.push_back(agent);
+        if (glm::distance(agent->brain()->context().body->position(), point) <= radius)
+            near.push_back(agent);
     }
     return near;
 }

@@ -31,7 +31,8 @@ public:
 
     AgentBrain* brain() { return m_brain.get(); }
     const AgentBrain* brain() const { return m_brain.get(); }
-    /** Current, previous and global state names for the studio's debugging panels ("" when none). */
+    /** Current, previous and global state names for the studio's debugging panels ("" when none).
+     */
     std::string currentState() const;
     std::string previousState() const;
     std::string globalState() const;
@@ -60,7 +61,8 @@ public:
     void unregisterAgent(Agent* agent);
     const std::vector<Agent*>& agents() const { return m_agents; }
     /** Registered agents within `radius` of `point`, excluding `except`. */
-    std::vector<Agent*> agentsNear(const glm::vec3& point, float radius, const Agent* except = nullptr) const;
+    std::vector<Agent*> agentsNear(const glm::vec3& point, float radius,
+                                   const Agent* except = nullptr) const;
     void forEachAgent(const std::function<void(const FellowInfo&)>& visit) const override;
 
 private:

@@ -37,7 +37,9 @@ public:
 
     const StateMachine& machine() const { return m_machine; }
     const TableSet& tables() const { return *m_tables; }
-    const std::string& currentStateName() const { return m_tables->stateName(m_machine.currentState()); }
+    const std::string& currentStateName() const {
+        return m_tables->stateName(m_machine.currentState());
+    }
     /** The sense of the last pair that changed the state ("not_SenseSeePlayer"), or "". */
     const std::string& lastFiredSense() const { return m_lastFiredSense; }
     /** How many ticks have run. */

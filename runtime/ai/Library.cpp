@@ -22,20 +22,30 @@ template <class Desc> int indexOf(const std::vector<Desc>& items, std::string_vi
 
 } // namespace
 
-int Library::addSense(SenseDesc sense) { return addOrReplace(m_senses, std::move(sense)); }
-int Library::addState(StateDesc state) { return addOrReplace(m_states, std::move(state)); }
-int Library::senseIndex(std::string_view name) const { return indexOf(m_senses, name); }
-int Library::stateIndex(std::string_view name) const { return indexOf(m_states, name); }
+int Library::addSense(SenseDesc sense) {
+    return addOrReplace(m_senses, std::move(sense));
+}
+int Library::addState(StateDesc state) {
+    return addOrReplace(m_states, std::move(state));
+}
+int Library::senseIndex(std::string_view name) const {
+    return indexOf(m_senses, name);
+}
+int Library::stateIndex(std::string_view name) const {
+    return indexOf(m_states, name);
+}
 
 std::vector<std::string> Library::senseNames() const {
     std::vector<std::string> names;
-    for (const SenseDesc& sense : m_senses) names.push_back(sense.name);
+    for (const SenseDesc& sense : m_senses)
+        names.push_back(sense.name);
     return names;
 }
 
 std::vector<std::string> Library::stateNames() const {
     std::vector<std::string> names;
-    for (const StateDesc& state : m_states) names.push_back(state.name);
+    for (const StateDesc& state : m_states)
+        names.push_back(state.name);
     return names;
 }
 

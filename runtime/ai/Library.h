@@ -10,12 +10,16 @@ namespace kage::ai {
 struct AgentContext;
 
 /** The words of the SSMap language that are not senses or states of the library. */
-inline constexpr std::string_view kSenseDefault = "Default";        // a sense that is always true
-inline constexpr std::string_view kNegationPrefix = "not_";         // not_SenseSeePlayer
-inline constexpr std::string_view kStateGlobal = "StateGlobal";     // the entry walked after the current one
-inline constexpr std::string_view kStatePrevious = "StatePrevious"; // reaction: back to the previous state
-inline constexpr std::string_view kStateDefault = "StateDefault";   // reaction: the agent's default state
-inline constexpr std::string_view kDoNothing = "DoNothing";         // reaction: no change, but the entry ends
+inline constexpr std::string_view kSenseDefault = "Default"; // a sense that is always true
+inline constexpr std::string_view kNegationPrefix = "not_";  // not_SenseSeePlayer
+inline constexpr std::string_view kStateGlobal =
+    "StateGlobal"; // the entry walked after the current one
+inline constexpr std::string_view kStatePrevious =
+    "StatePrevious"; // reaction: back to the previous state
+inline constexpr std::string_view kStateDefault =
+    "StateDefault"; // reaction: the agent's default state
+inline constexpr std::string_view kDoNothing =
+    "DoNothing"; // reaction: no change, but the entry ends
 
 /**
  * One sense: a yes/no question an agent asks about the world once per think tick
@@ -31,7 +35,8 @@ struct SenseDesc {
     std::function<bool(AgentContext&)> check;
 };
 
-/** One state an agent can be in (StatePatrol) with what happens on entering, each tick, and on leaving. */
+/** One state an agent can be in (StatePatrol) with what happens on entering, each tick, and on
+ * leaving. */
 struct StateDesc {
     std::string name;
     std::string doc;
@@ -46,10 +51,10 @@ struct StateDesc {
  * against a library: sense and state names become indices into it, so the think tick
  * compares integers, never strings. Registering one more sense is one call:
  * \code
- * library.addSense({"SenseAgentHurt", "True when the agent has lost health.", {"health", "agent: health"},
- *                   [](AgentContext& c) { return c.body && c.body->health() < c.properties->health; }});
- * \endcode
- * The built-in library (builtin()) holds everything the thesis's chapter 5 names.
+ * library.addSense({"SenseAgentHurt", "True when the agent has lost health.", {"health", "agent:
+ * health"},
+ *                   [](AgentContext& c) { return c.body && c.body->health() < c.properties->health;
+ * }}); \endcode The built-in library (builtin()) holds everything the thesis's chapter 5 names.
  */
 class Library {
 public:
@@ -69,7 +74,8 @@ public:
     std::vector<std::string> senseNames() const;
     std::vector<std::string> stateNames() const;
 
-    /** The senses and states of the thesis's guard behaviour (table 5.2 and chapter 5), built once. */
+    /** The senses and states of the thesis's guard behaviour (table 5.2 and chapter 5), built once.
+     */
     static const Library& builtin();
 
 private:

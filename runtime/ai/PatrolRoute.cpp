@@ -31,7 +31,8 @@ int PatrolRoute::next(int index, int& direction) const {
 }
 
 int nextWaypoint(RouteType type, int count, int index, int& direction) {
-    if (count < 2 || type == RouteType::Static) return count == 0 ? 0 : std::clamp(index, 0, count - 1);
+    if (count < 2 || type == RouteType::Static)
+        return count == 0 ? 0 : std::clamp(index, 0, count - 1);
     index = std::clamp(index, 0, count - 1);
     if (direction != 1 && direction != -1) direction = 1;
     if (type == RouteType::Circular) return (index + 1) % count;
@@ -43,7 +44,8 @@ int nextWaypoint(RouteType type, int count, int index, int& direction) {
     return std::clamp(following, 0, count - 1);
 }
 
-void PatrolRoute::load(scene::Component& component, const io::XmlElement& element, core::Diagnostics& diagnostics) {
+void PatrolRoute::load(scene::Component& component, const io::XmlElement& element,
+                       core::Diagnostics& diagnostics) {
     auto* route = dynamic_cast<PatrolRoute*>(&component);
     if (!route) return;
     route->waypoints.clear();
@@ -55,7 +57,8 @@ void PatrolRoute::load(scene::Component& component, const io::XmlElement& elemen
                 waypoint.position = *v;
             else
                 diagnostics.error({"", position->line, position->column},
-                                  "waypoint position `" + position->value + "` is not three numbers");
+                                  "waypoint position `" + position->value +
+                                      "` is not three numbers");
         } else {
             diagnostics.error(where, "<waypoint> needs a `position`");
         }
@@ -65,7 +68,8 @@ void PatrolRoute::load(scene::Component& component, const io::XmlElement& elemen
                 waypoint.wait = float(*seconds);
             else
                 diagnostics.error({"", wait->line, wait->column},
-                                  "waypoint wait `" + wait->value + "` is not a number of seconds (0..3600)");
+                                  "waypoint wait `" + wait->value +
+                                      "` is not a number of seconds (0..3600)");
         }
         if (const io::XmlAttribute* facing = child->attribute("facing")) {
             if (auto v = parseVec3(facing->value))
@@ -85,7 +89,8 @@ void PatrolRoute::save(const scene::Component& component, io::XmlElement& elemen
         io::XmlElement& child = element.addChild("waypoint");
         child.set("position", core::formatValue(waypoint.position));
         child.set("wait", core::formatFloat(waypoint.wait));
-        if (waypoint.facing != glm::vec3(0.0f)) child.set("facing", core::formatValue(waypoint.facing));
+        if (waypoint.facing != glm::vec3(0.0f))
+            child.set("facing", core::formatValue(waypoint.facing));
     }
 }
 

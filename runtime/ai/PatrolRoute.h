@@ -11,8 +11,8 @@ namespace kage::ai {
 /** One stop of a patrol route. */
 struct Waypoint {
     glm::vec3 position{0.0f};
-    float wait = 0.0f;           // seconds to stand here
-    glm::vec3 facing{0.0f};      // direction to face while waiting; zero keeps the walking direction
+    float wait = 0.0f;      // seconds to stand here
+    glm::vec3 facing{0.0f}; // direction to face while waiting; zero keeps the walking direction
 };
 
 enum class RouteType { Static, Circular, Oscillating };
@@ -45,11 +45,13 @@ public:
     RouteType routeType() const;
     /**
      * The waypoint after `index` when walking in `direction` (+1 or -1, which oscillating
-     * routes flip at the ends). Returns `index` itself for static routes or fewer than two waypoints.
+     * routes flip at the ends). Returns `index` itself for static routes or fewer than two
+     * waypoints.
      */
     int next(int index, int& direction) const;
 
-    static void load(scene::Component& component, const io::XmlElement& element, core::Diagnostics& diagnostics);
+    static void load(scene::Component& component, const io::XmlElement& element,
+                     core::Diagnostics& diagnostics);
     static void save(const scene::Component& component, io::XmlElement& element);
 };
 

@@ -16,10 +16,12 @@ bool checkAttributes(const io::XmlDocument& document, const io::XmlElement& elem
     bool ok = true;
     for (const io::XmlAttribute& attribute : element.attributes) {
         bool known = false;
-        for (const std::string& name : allowed) known = known || name == attribute.name;
+        for (const std::string& name : allowed)
+            known = known || name == attribute.name;
         if (!known) {
-            diagnostics.error(document.locate(attribute), "<" + element.name + "> has no attribute `" + attribute.name +
-                                                              "`" + didYouMean(attribute.name, allowed));
+            diagnostics.error(document.locate(attribute),
+                              "<" + element.name + "> has no attribute `" + attribute.name + "`" +
+                                  didYouMean(attribute.name, allowed));
             ok = false;
         }
     }
@@ -27,8 +29,9 @@ bool checkAttributes(const io::XmlDocument& document, const io::XmlElement& elem
 }
 
 /** A required attribute, non-empty; reports at the element when it is missing. */
-const io::XmlAttribute* requireAttribute(const io::XmlDocument& document, const io::XmlElement& element,
-                                         std::string_view name, core::Diagnostics& diagnostics) {
+const io::XmlAttribute* requireAttribute(const io::XmlDocument& document,
+                                         const io::XmlElement& element, std::string_view name,
+                                         core::Diagnostics& diagnostics) {
     const io::XmlAttribute* attribute = element.attribute(name);
     if (!attribute) {
         diagnostics.error(document.locate(element),
@@ -68,15 +71,16 @@ std::string tableNameFromPath(std::string_view path) {
     return std::string(dot == std::string_view::npos ? file : file.substr(0, dot));
 }
 
-std::optional<SenseReactTable> readTable(const io::XmlDocument& document, core::Diagnostics& diagnostics) {
+std::optional<SenseReactTable> readTable(const io::XmlDocument& document,
+                                         core::Diagnostics& diagnostics) {
     const int errorsBefore = diagnostics.errorCount();
     const io::XmlElement& root = document.root;
     SenseReactTable table;
     table.path = document.path;
     table.where = document.locate(root);
     if (root.name != "SSMap") {
-        diagnostics.error(document.locate(root), "expected an <SSMap> file, found <" + root.name + ">" +
-                                                     didYouMean(root.name, {"SSMap"}));
+        diagnostics.error(document.locate(root), "expected an <SSMap> file, found <" + root.name +
+                                                     ">" + didYouMean(root.name, {"SSMap"}));
         return std::nullopt;
     }
     checkAttributes(document, root, {"name", "defaults", "doc"}, diagnostics);
@@ -84,23 +88,27 @@ std::optional<SenseReactTable> readTable(const io::XmlDocument& document, core::
     table.doc = root.get("doc", "");
     if (const io::XmlAttribute* defaults = root.attribute("defaults")) {
         table.defaultsWhere = document.locate(*defaults);
-        for (std::string_view token : core::splitTokens(defaults->value)) table.defaults.emplace_back(token);
-        if (table.defaults.empty()) diagnostics.error(table.defaultsWhere, "`defaults` names no state");
+        for (std::string_view token : core::splitTokens(defaults->value))
+            table.defaults.emplace_back(token);
+        if (table.defaults.empty())
+            diagnostics.error(table.defaultsWhere, "`defaults` names no state");
     }
-    if (!root.text.empty()) diagnostics.error(document.locate(root), "<SSMap> holds <state> elements, not text");
+    if (!root.text.empty())
+        diagnostics.error(document.locate(root), "<SSMap> holds <state> elements, not text");
 
     for (const io::XmlElement& stateElement : root.children) {
         if (stateElement.isComment) continue;
         if (stateElement.name != "state") {
-            diagnostics.error(document.locate(stateElement), "<SSMap> holds <state> elements, not <" +
-                                                                 stateElement.name + ">" +
-                                                                 didYouMean(stateElement.name, {"state"}));
+            diagnostics.error(document.locate(stateElement),
+                              "<SSMap> holds <state> elements, not <" + stateElement.name + ">" +
+                                  didYouMean(stateElement.name, {"state"}));
             continue;
         }
         checkAttributes(document, stateElement, {"name", "table", "doc"}, diagnostics);
         TableEntry entry;
         entry.where = document.locate(stateElement);
-        if (const io::XmlAttribute* name = requireAttribute(document, stateElement, "name", diagnostics))
+        if (const io::XmlAttribute* name =
+                requireAttribute(document, stateElement, "name", diagnostics))
             entry.state = std::string(core::trim(name->value));
         if (const io::XmlAttribute* target = stateElement.attribute("table")) {
             entry.switchWhere = document.locate(*target);
@@ -113,20 +121,22 @@ std::optional<SenseReactTable> readTable(const io::XmlDocument& document, core::
         for (const io::XmlElement& pairElement : stateElement.children) {
             if (pairElement.isComment) continue;
             if (pairElement.name != "pair") {
-                diagnostics.error(document.locate(pairElement), "<state> holds <pair> elements, not <" +
-                                                                    pairElement.name + ">" +
-                                                                    didYouMean(pairElement.name, {"pair"}));
+                diagnostics.error(document.locate(pairElement),
+                                  "<state> holds <pair> elements, not <" + pairElement.name + ">" +
+                                      didYouMean(pairElement.name, {"pair"}));
                 continue;
             }
             checkAttributes(document, pairElement, {"sense", "react", "doc"}, diagnostics);
             SenseReactPair pair;
             pair.where = document.locate(pairElement);
             pair.doc = pairElement.get("doc", "");
-            if (const io::XmlAttribute* sense = requireAttribute(document, pairElement, "sense", diagnostics)) {
+            if (const io::XmlAttribute* sense =
+                    requireAttribute(document, pairElement, "sense", diagnostics)) {
                 pair.sense = std::string(core::trim(sense->value));
                 pair.senseWhere = document.locate(*sense);
             }
-            if (const io::XmlAttribute* react = requireAttribute(document, pairElement, "react", diagnostics)) {
+            if (const io::XmlAttribute* react =
+                    requireAttribute(document, pairElement, "react", diagnostics)) {
                 pair.react = std::string(core::trim(react->value));
                 pair.reactWhere = document.locate(*react);
             }
@@ -156,7 +166,8 @@ std::optional<SenseReactTable> loadTableText(std::string_view text, const std::s
     return table;
 }
 
-std::optional<SenseReactTable> loadTableFile(const std::string& path, core::Diagnostics& diagnostics) {
+std::optional<SenseReactTable> loadTableFile(const std::string& path,
+                                             core::Diagnostics& diagnostics) {
     std::string error;
     auto text = io::readTextFile(path, io::XmlLimits{}.maxBytes, &error);
     if (!text) {

@@ -26,7 +26,8 @@ struct SenseReactPair {
 /**
  * One `<state>` element: the logic followed while an agent is in that state (the thesis's
  * StateLogic), or, when it has a `table` attribute, a table switch: a name that reactions may
- * use to move the agent into another table (`<state name="StateDesperateSM" table="GuardDesperate"/>`).
+ * use to move the agent into another table (`<state name="StateDesperateSM"
+ * table="GuardDesperate"/>`).
  */
 struct TableEntry {
     std::string state;
@@ -63,17 +64,20 @@ struct SenseReactTable {
     const TableEntry* switchEntry(std::string_view state) const;
 };
 
-/** The table name a file gets when it has no `name` attribute: the file name without folder or extension. */
+/** The table name a file gets when it has no `name` attribute: the file name without folder or
+ * extension. */
 std::string tableNameFromPath(std::string_view path);
 
 /**
  * Reads a parsed <SSMap> document. Structural problems (elements or attributes the format
  * does not have, missing names) are reported located; nullopt when there are errors.
  */
-std::optional<SenseReactTable> readTable(const io::XmlDocument& document, core::Diagnostics& diagnostics);
+std::optional<SenseReactTable> readTable(const io::XmlDocument& document,
+                                         core::Diagnostics& diagnostics);
 
 /** Loads an .ssmap file: size cap, well-formedness, schemas/ssmap.xsd, then readTable(). */
-std::optional<SenseReactTable> loadTableFile(const std::string& path, core::Diagnostics& diagnostics);
+std::optional<SenseReactTable> loadTableFile(const std::string& path,
+                                             core::Diagnostics& diagnostics);
 /** The same from text (tests, the fuzz target, the studio's unsaved buffer). */
 std::optional<SenseReactTable> loadTableText(std::string_view text, const std::string& path,
                                              core::Diagnostics& diagnostics);

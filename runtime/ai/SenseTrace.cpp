@@ -20,10 +20,12 @@ std::vector<Field> splitFields(std::string_view line) {
     std::size_t start = 0;
     while (true) {
         std::size_t comma = line.find(',', start);
-        std::string_view raw = line.substr(start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
+        std::string_view raw = line.substr(
+            start, comma == std::string_view::npos ? std::string_view::npos : comma - start);
         // Spaces around a field are layout, not part of the value.
         std::size_t lead = 0;
-        while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t')) ++lead;
+        while (lead < raw.size() && (raw[lead] == ' ' || raw[lead] == '\t'))
+            ++lead;
         fields.push_back({core::trim(raw), int(start + lead) + 1});
         if (comma == std::string_view::npos) break;
         start = comma + 1;
@@ -33,14 +35,15 @@ std::vector<Field> splitFields(std::string_view line) {
 
 std::string shown(std::string_view text) {
     std::string out;
-    for (char c : text.substr(0, 40)) out += (unsigned char)c < 0x20 ? '?' : c;
+    for (char c : text.substr(0, 40))
+        out += (unsigned char)c < 0x20 ? '?' : c;
     return out;
 }
 
 } // namespace
 
-std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::string& path, const Library& library,
-                                         core::Diagnostics& diagnostics) {
+std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::string& path,
+                                         const Library& library, core::Diagnostics& diagnostics) {
     SenseTrace trace;
     trace.path = path;
     trace.slotCount = int(library.senses().size()) + 1;
@@ -52,8 +55,9 @@ std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::strin
     std::size_t position = 0;
     while (position <= text.size()) {
         std::size_t newline = text.find('\n', position);
-        std::string_view line = text.substr(position, newline == std::string_view::npos ? std::string_view::npos
-                                                                                        : newline - position);
+        std::string_view line =
+            text.substr(position, newline == std::string_view::npos ? std::string_view::npos
+                                                                    : newline - position);
         position = newline == std::string_view::npos ? text.size() + 1 : newline + 1;
         ++lineNumber;
         if (!line.empty() && line.back() == '\r') line.remove_suffix(1);
@@ -70,16 +74,19 @@ std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::strin
                 if (field.text.empty()) {
                     diagnostics.error(where, "empty sense name in the header");
                 } else if (field.text == kSenseDefault) {
-                    diagnostics.error(where, "`Default` is always true; it has no column in a trace");
+                    diagnostics.error(where,
+                                      "`Default` is always true; it has no column in a trace");
                 } else if (field.text.substr(0, kNegationPrefix.size()) == kNegationPrefix &&
                            library.senseIndex(field.text.substr(kNegationPrefix.size())) >= 0) {
-                    diagnostics.error(where, "a trace gives senses, not their negations: use `" +
-                                                 std::string(field.text.substr(kNegationPrefix.size())) + "`");
+                    diagnostics.error(
+                        where, "a trace gives senses, not their negations: use `" +
+                                   std::string(field.text.substr(kNegationPrefix.size())) + "`");
                 } else if (index < 0) {
                     diagnostics.error(where, "unknown sense `" + shown(field.text) + "`" +
                                                  core::didYouMean(field.text, names));
                 } else if (!seen.insert(field.text).second) {
-                    diagnostics.error(where, "sense `" + std::string(field.text) + "` has two columns");
+                    diagnostics.error(where,
+                                      "sense `" + std::string(field.text) + "` has two columns");
                 }
                 slots.push_back(index + 1);
                 trace.columns.emplace_back(field.text);
@@ -87,10 +94,12 @@ std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::strin
             continue;
         }
         if (fields.size() != slots.size()) {
-            int column = fields.size() > slots.size() ? fields[slots.size()].column : int(line.size()) + 1;
-            diagnostics.error({path, lineNumber, column}, "this row has " + std::to_string(fields.size()) +
-                                                              " values; the header names " +
-                                                              std::to_string(slots.size()) + " senses");
+            int column =
+                fields.size() > slots.size() ? fields[slots.size()].column : int(line.size()) + 1;
+            diagnostics.error({path, lineNumber, column},
+                              "this row has " + std::to_string(fields.size()) +
+                                  " values; the header names " + std::to_string(slots.size()) +
+                                  " senses");
             continue;
         }
         std::vector<std::uint8_t> values(std::size_t(trace.slotCount), 0);
@@ -101,12 +110,14 @@ std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::strin
                 if (slots[i] > 0) values[std::size_t(slots[i])] = field.text == "1";
             } else {
                 diagnostics.error({path, lineNumber, field.column},
-                                  "`" + shown(field.text) + "` for `" + trace.columns[i] + "`: a sense is 0 or 1");
+                                  "`" + shown(field.text) + "` for `" + trace.columns[i] +
+                                      "`: a sense is 0 or 1");
             }
         }
         trace.ticks.push_back(std::move(values));
     }
-    if (!haveHeader) diagnostics.error({path, 1, 1}, "the trace is empty: its first line names the senses");
+    if (!haveHeader)
+        diagnostics.error({path, 1, 1}, "the trace is empty: its first line names the senses");
     if (diagnostics.errorCount() > errorsBefore) return std::nullopt;
     return trace;
 }
@@ -131,8 +142,10 @@ public:
     int tick = 0;
 
     void transition(const Transition& t) override {
-        std::string entry = t.entryState < 0 ? std::string(kStateGlobal) : m_tables.stateName(t.entryState);
-        m_out << "{\"tick\":" << tick << ",\"from\":" << core::jsonQuote(m_tables.stateName(t.fromState))
+        std::string entry =
+            t.entryState < 0 ? std::string(kStateGlobal) : m_tables.stateName(t.entryState);
+        m_out << "{\"tick\":" << tick
+              << ",\"from\":" << core::jsonQuote(m_tables.stateName(t.fromState))
               << ",\"to\":" << core::jsonQuote(m_tables.stateName(t.toState))
               << ",\"table\":" << core::jsonQuote(m_tables.table(t.toTable).name)
               << ",\"entry\":" << core::jsonQuote(entry)
@@ -157,7 +170,8 @@ void runTrace(const TableSet& tables, int defaultState, const SenseTrace& trace,
         const std::uint8_t* values = trace.ticks[i].data();
         json.tick = int(i) + 1;
         machine.think([values](int slot) { return values[slot] != 0; }, hooks);
-        if (format == TraceFormat::Csv) out << (i + 1) << ',' << tables.stateName(machine.currentState()) << '\n';
+        if (format == TraceFormat::Csv)
+            out << (i + 1) << ',' << tables.stateName(machine.currentState()) << '\n';
     }
 }
 

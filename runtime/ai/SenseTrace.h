@@ -31,8 +31,8 @@ struct SenseTrace {
     std::vector<std::vector<std::uint8_t>> ticks;
 };
 
-std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::string& path, const Library& library,
-                                         core::Diagnostics& diagnostics);
+std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::string& path,
+                                         const Library& library, core::Diagnostics& diagnostics);
 std::optional<SenseTrace> readSenseTraceFile(const std::string& path, const Library& library,
                                              core::Diagnostics& diagnostics);
 

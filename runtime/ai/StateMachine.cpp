@@ -2,7 +2,8 @@
 
 namespace kage::ai {
 
-StateMachine::StateMachine(const TableSet& tables, int startTable, int defaultState, int globalState)
+StateMachine::StateMachine(const TableSet& tables, int startTable, int defaultState,
+                           int globalState)
     : m_tables(&tables), m_startTable(startTable), m_default(defaultState), m_global(globalState),
       m_table(startTable), m_current(defaultState) {}
 
@@ -14,7 +15,8 @@ void StateMachine::start(StateHooks* hooks) {
     if (hooks && m_current >= 0) hooks->enter(m_current, m_table);
 }
 
-void StateMachine::goTo(int state, int table, const CompiledPair& pair, int entryState, StateHooks* hooks) {
+void StateMachine::goTo(int state, int table, const CompiledPair& pair, int entryState,
+                        StateHooks* hooks) {
     if (state < 0 || (state == m_current && table == m_table)) return;
     Transition transition{m_current, m_table, state, table, entryState, &pair};
     m_previous = m_current;
@@ -30,12 +32,17 @@ void StateMachine::goTo(int state, int table, const CompiledPair& pair, int entr
 
 void StateMachine::react(const CompiledPair& pair, int entryState, StateHooks* hooks) {
     switch (pair.kind) {
-    case ReactKind::DoNothing: return;
-    case ReactKind::State: goTo(pair.target, m_table, pair, entryState, hooks); return;
+    case ReactKind::DoNothing:
+        return;
+    case ReactKind::State:
+        goTo(pair.target, m_table, pair, entryState, hooks);
+        return;
     case ReactKind::Previous:
         if (m_previous >= 0) goTo(m_previous, m_previousTable, pair, entryState, hooks);
         return;
-    case ReactKind::Default: goTo(m_default, m_startTable, pair, entryState, hooks); return;
+    case ReactKind::Default:
+        goTo(m_default, m_startTable, pair, entryState, hooks);
+        return;
     case ReactKind::Switch: {
         const int start = m_tables->table(pair.target).startState;
         if (start < 0) return; // compile() refuses such sets; never reached

@@ -6,7 +6,8 @@
 
 namespace kage::ai {
 
-/** One change of state made by a think tick: which pair of which entry fired, from where to where. */
+/** One change of state made by a think tick: which pair of which entry fired, from where to where.
+ */
 struct Transition {
     int fromState = -1;
     int fromTable = -1;
@@ -79,7 +80,8 @@ public:
 
 private:
     template <class Senses>
-    int walk(const CompiledTable& table, PairRange range, int entryState, const Senses& senses, StateHooks* hooks);
+    int walk(const CompiledTable& table, PairRange range, int entryState, const Senses& senses,
+             StateHooks* hooks);
     void react(const CompiledPair& pair, int entryState, StateHooks* hooks);
     void goTo(int state, int table, const CompiledPair& pair, int entryState, StateHooks* hooks);
 
@@ -94,8 +96,8 @@ private:
 };
 
 template <class Senses>
-inline int StateMachine::walk(const CompiledTable& table, PairRange range, int entryState, const Senses& senses,
-                              StateHooks* hooks) {
+inline int StateMachine::walk(const CompiledTable& table, PairRange range, int entryState,
+                              const Senses& senses, StateHooks* hooks) {
     const CompiledPair* pairs = table.pairs.data();
     for (std::uint32_t i = range.begin; i < range.end; ++i) {
         const CompiledPair& pair = pairs[i];
@@ -116,7 +118,8 @@ template <class Senses> inline int StateMachine::think(const Senses& senses, Sta
     const CompiledTable& table = m_tables->table(m_table);
     const int state = m_current;
     int evaluated = 0;
-    if (state >= 0) evaluated += walk(table, table.entries[std::size_t(state)], state, senses, hooks);
+    if (state >= 0)
+        evaluated += walk(table, table.entries[std::size_t(state)], state, senses, hooks);
     evaluated += walk(table, table.global, -1, senses, hooks);
     return evaluated;
 }

@@ -10,7 +10,8 @@ namespace fs = std::filesystem;
 
 namespace kage::ai {
 
-TableCatalog::TableCatalog(std::map<std::string, std::string> explicitFiles) : m_explicit(std::move(explicitFiles)) {}
+TableCatalog::TableCatalog(std::map<std::string, std::string> explicitFiles)
+    : m_explicit(std::move(explicitFiles)) {}
 
 const TableCatalog::Loaded& TableCatalog::loadCached(const std::string& path) {
     // One load per file however it is spelled ("a/b.ssmap", "./a/b.ssmap"), so a switch back to
@@ -33,7 +34,8 @@ const SenseReactTable* TableCatalog::load(const std::string& path, core::Diagnos
     return loaded.table ? &*loaded.table : nullptr;
 }
 
-const SenseReactTable* TableCatalog::find(const std::string& name, const std::string& fromPath, std::string* whyNot) {
+const SenseReactTable* TableCatalog::find(const std::string& name, const std::string& fromPath,
+                                          std::string* whyNot) {
     auto fail = [&](std::string reason) -> const SenseReactTable* {
         if (whyNot) *whyNot = std::move(reason);
         return nullptr;
@@ -48,7 +50,8 @@ const SenseReactTable* TableCatalog::find(const std::string& name, const std::st
     if (files == m_folderFiles.end()) {
         std::vector<std::string> found;
         std::error_code ec;
-        for (fs::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end; it.increment(ec)) {
+        for (fs::directory_iterator it(folder.empty() ? "." : folder, ec), end; !ec && it != end;
+             it.increment(ec)) {
             std::error_code typeError;
             if (it->path().extension() == ".ssmap" && it->is_regular_file(typeError))
                 found.push_back(it->path().string());
@@ -71,11 +74,12 @@ const SenseReactTable* TableCatalog::find(const std::string& name, const std::st
         }
     }
     if (!brokenCandidate.empty()) return fail(brokenCandidate + " does not load");
-    return fail("no .ssmap file in " + (folder.empty() ? std::string(".") : folder) + " has name=\"" + name + "\"");
+    return fail("no .ssmap file in " + (folder.empty() ? std::string(".") : folder) +
+                " has name=\"" + name + "\"");
 }
 
-std::optional<TableSet> TableSet::compile(const std::string& path, TableCatalog& catalog, const Library& library,
-                                          core::Diagnostics& diagnostics) {
+std::optional<TableSet> TableSet::compile(const std::string& path, TableCatalog& catalog,
+                                          const Library& library, core::Diagnostics& diagnostics) {
     const SenseReactTable* first = catalog.load(path, diagnostics);
     if (!first) return std::nullopt;
 
@@ -86,9 +90,12 @@ std::optional<TableSet> TableSet::compile(const std::string& path, TableCatalog&
     for (std::size_t i = 0; i < sources.size(); ++i) {
         const SenseReactTable& table = *sources[i];
         core::Diagnostics findings;
-        validateTable(table, library,
-                      [&](const std::string& name, std::string* whyNot) { return catalog.find(name, table.path, whyNot); },
-                      findings);
+        validateTable(
+            table, library,
+            [&](const std::string& name, std::string* whyNot) {
+                return catalog.find(name, table.path, whyNot);
+            },
+            findings);
         diagnostics.append(findings);
         if (findings.hasErrors()) ok = false;
         std::map<std::string, int> targets;
@@ -112,7 +119,8 @@ std::optional<TableSet> TableSet::compile(const std::string& path, TableCatalog&
         CompiledTable table;
         table.name = source.name;
         table.path = source.path;
-        for (const std::string& name : source.defaults) table.defaults.push_back(library.stateIndex(name));
+        for (const std::string& name : source.defaults)
+            table.defaults.push_back(library.stateIndex(name));
         if (!table.defaults.empty()) table.startState = table.defaults.front();
         table.entries.assign(std::size_t(stateCount), PairRange{});
         for (const TableEntry& entry : source.entries) {
@@ -126,14 +134,16 @@ std::optional<TableSet> TableSet::compile(const std::string& path, TableCatalog&
                     compiled.negate = 1;
                     sense.remove_prefix(kNegationPrefix.size());
                 }
-                compiled.senseSlot = std::uint16_t(sense == kSenseDefault ? 0 : library.senseIndex(sense) + 1);
+                compiled.senseSlot =
+                    std::uint16_t(sense == kSenseDefault ? 0 : library.senseIndex(sense) + 1);
                 if (pair.react == kDoNothing) {
                     compiled.kind = ReactKind::DoNothing;
                 } else if (pair.react == kStatePrevious) {
                     compiled.kind = ReactKind::Previous;
                 } else if (pair.react == kStateDefault) {
                     compiled.kind = ReactKind::Default;
-                } else if (auto target = switchTargets[i].find(pair.react); target != switchTargets[i].end()) {
+                } else if (auto target = switchTargets[i].find(pair.react);
+                           target != switchTargets[i].end()) {
                     compiled.kind = ReactKind::Switch;
                     compiled.target = target->second;
                 } else {
@@ -160,7 +170,8 @@ int TableSet::findTable(std::string_view name) const {
 }
 
 std::string TableSet::senseText(const CompiledPair& pair) const {
-    std::string base = pair.senseSlot == 0 ? std::string(kSenseDefault) : m_library->sense(pair.senseSlot - 1).name;
+    std::string base = pair.senseSlot == 0 ? std::string(kSenseDefault)
+                                           : m_library->sense(pair.senseSlot - 1).name;
     return pair.negate ? std::string(kNegationPrefix) + base : base;
 }
 

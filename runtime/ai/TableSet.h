@@ -22,13 +22,15 @@ class TableCatalog {
 public:
     explicit TableCatalog(std::map<std::string, std::string> explicitFiles = {});
 
-    /** Loads (once) the table in `path`; null when it does not load, with the reasons in `diagnostics`. */
+    /** Loads (once) the table in `path`; null when it does not load, with the reasons in
+     * `diagnostics`. */
     const SenseReactTable* load(const std::string& path, core::Diagnostics& diagnostics);
     /**
      * The table called `name` as seen from the table file `fromPath`; null with a reason in
      * `whyNot` when there is none or it does not load.
      */
-    const SenseReactTable* find(const std::string& name, const std::string& fromPath, std::string* whyNot = nullptr);
+    const SenseReactTable* find(const std::string& name, const std::string& fromPath,
+                                std::string* whyNot = nullptr);
 
 private:
     struct Loaded {
@@ -81,13 +83,13 @@ struct CompiledTable {
  * \code
  * core::Diagnostics diagnostics;
  * TableCatalog catalog;
- * auto tables = TableSet::compile("Base/behaviours/Guard.ssmap", catalog, Library::builtin(), diagnostics);
- * \endcode
+ * auto tables = TableSet::compile("Base/behaviours/Guard.ssmap", catalog, Library::builtin(),
+ * diagnostics); \endcode
  */
 class TableSet {
 public:
-    static std::optional<TableSet> compile(const std::string& path, TableCatalog& catalog, const Library& library,
-                                           core::Diagnostics& diagnostics);
+    static std::optional<TableSet> compile(const std::string& path, TableCatalog& catalog,
+                                           const Library& library, core::Diagnostics& diagnostics);
 
     const Library& library() const { return *m_library; }
     int tableCount() const { return int(m_tables.size()); }

@@ -10,7 +10,8 @@
 namespace kage::ai {
 
 /** Finds the table a switch names; null (with a reason in `whyNot`) when there is none. */
-using TableLookup = std::function<const SenseReactTable*(const std::string& tableName, std::string* whyNot)>;
+using TableLookup =
+    std::function<const SenseReactTable*(const std::string& tableName, std::string* whyNot)>;
 
 /**
  * The static checks of one table, each finding located at the attribute it is about:

@@ -19,16 +19,17 @@ struct AgentProperties {
     float sightRadius = 15.0f;         // sees the player up to here (0..200)
     float loseSightRadius = 20.0f;     // keeps seeing an already-seen player up to here (0..300)
     float peripheralHalfAngle = 60.0f; // half the field of view (0..180)
-    float lightThreshold = 0.25f;      // the player is visible where the light is at least this (0..1)
-    float hearingThreshold = 0.2f;     // noises at least this loud where the agent stands are heard (0..1)
-    float nearDistance = 2.0f;         // SensePlayerNear (0..50)
-    float farDistance = 12.0f;         // SensePlayerFar (0..500)
-    float astrayThreshold = 25.0f;     // SenseAgentAstray: distance from home (0..1000)
-    float timedAlertDuration = 6.0f;   // SenseTimedAlertTooLong (0..600)
-    float health = 100.0f;             // hit points at start (0..10000)
-    float lowHealthLevel = 25.0f;      // SenseAgentLowHealth at or below this (0..10000)
-    float faintDuration = 8.0f;        // SenseFaintTooLong (0..600)
-    float fellowRadius = 10.0f;        // SenseFellowAgents: how near an alarmed fellow must be (0..200)
+    float lightThreshold = 0.25f; // the player is visible where the light is at least this (0..1)
+    float hearingThreshold =
+        0.2f;                  // noises at least this loud where the agent stands are heard (0..1)
+    float nearDistance = 2.0f; // SensePlayerNear (0..50)
+    float farDistance = 12.0f; // SensePlayerFar (0..500)
+    float astrayThreshold = 25.0f;   // SenseAgentAstray: distance from home (0..1000)
+    float timedAlertDuration = 6.0f; // SenseTimedAlertTooLong (0..600)
+    float health = 100.0f;           // hit points at start (0..10000)
+    float lowHealthLevel = 25.0f;    // SenseAgentLowHealth at or below this (0..10000)
+    float faintDuration = 8.0f;      // SenseFaintTooLong (0..600)
+    float fellowRadius = 10.0f; // SenseFellowAgents: how near an alarmed fellow must be (0..200)
 };
 
 /**
@@ -99,14 +100,15 @@ class Navigation {
 public:
     virtual ~Navigation() = default;
     /** An obstacle within `distance` along `direction` from `from`. */
-    virtual bool obstacleAhead(const glm::vec3& from, const glm::vec3& direction, float distance) const = 0;
+    virtual bool obstacleAhead(const glm::vec3& from, const glm::vec3& direction,
+                               float distance) const = 0;
 };
 
 /** What an agent knows about another agent (from the AIManager). */
 struct FellowInfo {
     const void* identity = nullptr; // tells the asking agent apart
     glm::vec3 position{0.0f};
-    std::string_view state;         // its current state's name
+    std::string_view state; // its current state's name
     bool isPlayer = false;
 };
 
@@ -151,9 +153,9 @@ struct AgentContext {
     const Navigation* navigation = nullptr;
     const FellowAgents* fellows = nullptr;
     GameServices* services = nullptr;
-    const void* identity = nullptr;    // this agent, as FellowInfo::identity
-    double timeInState = 0.0;          // seconds since the current state was entered
-    bool seenPlayerLastTick = false;   // for the lose-sight radius
+    const void* identity = nullptr;  // this agent, as FellowInfo::identity
+    double timeInState = 0.0;        // seconds since the current state was entered
+    bool seenPlayerLastTick = false; // for the lose-sight radius
     /** The value of another sense this tick (sampled once); false when it is unknown. */
     std::function<bool(std::string_view senseName)> sense;
 };

@@ -11,8 +11,9 @@ std::vector<CommandInfo>& commandRegistry() {
 }
 
 bool Arguments::helpRequested() const {
-    return std::find_if(m_words.begin(), m_words.end(),
-                        [](const std::string& w) { return w == "--help" || w == "-h"; }) != m_words.end();
+    return std::find_if(m_words.begin(), m_words.end(), [](const std::string& w) {
+               return w == "--help" || w == "-h";
+           }) != m_words.end();
 }
 
 bool Arguments::flag(const std::string& name) {
@@ -74,9 +75,10 @@ std::vector<std::string> expandPaths(const std::vector<std::string>& paths,
             continue;
         }
         std::vector<std::string> found;
-        for (auto it = fs::recursive_directory_iterator(path, ec); !ec && it != fs::recursive_directory_iterator();
-             it.increment(ec))
-            if (it->is_regular_file(ec) && accept(it->path().string())) found.push_back(it->path().string());
+        for (auto it = fs::recursive_directory_iterator(path, ec);
+             !ec && it != fs::recursive_directory_iterator(); it.increment(ec))
+            if (it->is_regular_file(ec) && accept(it->path().string()))
+                found.push_back(it->path().string());
         std::sort(found.begin(), found.end());
         files.insert(files.end(), found.begin(), found.end());
     }

@@ -31,7 +31,8 @@ public:
     bool helpRequested() const;
     /** Removes `--name` and returns whether it was there. */
     bool flag(const std::string& name);
-    /** Removes `--name VALUE` (or `--name=VALUE`) and returns VALUE; usage error when VALUE is missing. */
+    /** Removes `--name VALUE` (or `--name=VALUE`) and returns VALUE; usage error when VALUE is
+     * missing. */
     std::optional<std::string> value(const std::string& name);
     /** Every occurrence of `--name VALUE`, in order. */
     std::vector<std::string> values(const std::string& name);
@@ -65,8 +66,10 @@ struct CommandRegistrar {
 
 #define KAGE_COMMAND_CONCAT2(a, b) a##b
 #define KAGE_COMMAND_CONCAT(a, b) KAGE_COMMAND_CONCAT2(a, b)
-/** KAGE_COMMAND({"name", "summary", "usage", runFunction}); at namespace scope in a commands/ file. */
-#define KAGE_COMMAND(...) \
-    static ::kage::app::CommandRegistrar KAGE_COMMAND_CONCAT(kageCommand_, __LINE__)(::kage::app::CommandInfo __VA_ARGS__)
+/** KAGE_COMMAND({"name", "summary", "usage", runFunction}); at namespace scope in a commands/ file.
+ */
+#define KAGE_COMMAND(...)                                                                          \
+    static ::kage::app::CommandRegistrar KAGE_COMMAND_CONCAT(kageCommand_, __LINE__)(              \
+        ::kage::app::CommandInfo __VA_ARGS__)
 
 } // namespace kage::app

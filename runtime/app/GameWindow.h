@@ -29,8 +29,10 @@ struct GameWindowOptions {
  */
 class GameWindow {
 public:
-    /** Runs until the window closes or the frames are done. False (with reasons) when no window or GL 3.3 context can be made. */
-    bool run(engine::Engine& engine, const GameWindowOptions& options, core::Diagnostics& diagnostics);
+    /** Runs until the window closes or the frames are done. False (with reasons) when no window or
+     * GL 3.3 context can be made. */
+    bool run(engine::Engine& engine, const GameWindowOptions& options,
+             core::Diagnostics& diagnostics);
 };
 
 } // namespace kage::app

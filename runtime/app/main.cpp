@@ -10,7 +10,8 @@ using namespace kage::app;
 static void printOverview() {
     std::cout << "usage: kage COMMAND [ARGS...]\n\nKage's command-line tool. Commands:\n";
     for (const CommandInfo& c : commandRegistry()) {
-        std::cout << "  " << c.name << std::string(c.name.size() < 10 ? 10 - c.name.size() : 1, ' ') << c.summary << "\n";
+        std::cout << "  " << c.name << std::string(c.name.size() < 10 ? 10 - c.name.size() : 1, ' ')
+                  << c.summary << "\n";
     }
     std::cout << "\n`kage COMMAND --help` describes one command.\n";
 }
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
             return kExitBadInput;
         }
     }
-    std::cerr << "kage: unknown command `" << name << "`" << kage::core::didYouMean(name, names) << "\n";
+    std::cerr << "kage: unknown command `" << name << "`" << kage::core::didYouMean(name, names)
+              << "\n";
     return kExitUsage;
 }

@@ -7,21 +7,27 @@ namespace kage::audio {
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Audio", [](scene::Registries& r) {
-        r.component("SoundSource", "A sound placed in the world. Played through OpenAL by the audio work; its "
-                                   "noise level is what guards' hearing compares with their threshold.")
+        r.component("SoundSource",
+                    "A sound placed in the world. Played through OpenAL by the audio work; its "
+                    "noise level is what guards' hearing compares with their threshold.")
             .property("sound", "asset", "", "Sound file (WAV or OGG).")
-            .property("volume", "float", "1", "Playback gain.").range(0, 10)
-            .property("radius", "float", "10", "Distance in metres at which the sound fades out.").range(0, 10000)
+            .property("volume", "float", "1", "Playback gain.")
+            .range(0, 10)
+            .property("radius", "float", "10", "Distance in metres at which the sound fades out.")
+            .range(0, 10000)
             .property("loop", "bool", "false", "Whether the sound repeats.")
             .property("autoplay", "bool", "false", "Whether the sound starts with the level.")
-            .property("noise", "float", "0", "How loud the sound is to guards (0 silent, 1 a footstep on wood).")
+            .property("noise", "float", "0",
+                      "How loud the sound is to guards (0 silent, 1 a footstep on wood).")
             .range(0, 100)
             .done();
-        r.component("AmbientMusic", "Primary entity: the music manager that fades between calm and tension layers "
-                                    "when guards are alerted (audio work).")
+        r.component("AmbientMusic",
+                    "Primary entity: the music manager that fades between calm and tension layers "
+                    "when guards are alerted (audio work).")
             .property("calm", "asset", "", "Music played while no guard is alerted.")
             .property("tension", "asset", "", "Layer brought in while a guard is alerted.")
-            .property("fadeSeconds", "float", "2", "Cross-fade time in seconds.").range(0, 60)
+            .property("fadeSeconds", "float", "2", "Cross-fade time in seconds.")
+            .range(0, 60)
             .done();
     });
 }

@@ -13,9 +13,12 @@ std::string SourceLocation::toString() const {
 
 const char* severityName(Severity severity) {
     switch (severity) {
-    case Severity::Note: return "note";
-    case Severity::Warning: return "warning";
-    case Severity::Error: return "error";
+    case Severity::Note:
+        return "note";
+    case Severity::Warning:
+        return "warning";
+    case Severity::Error:
+        return "error";
     }
     return "error";
 }
@@ -43,12 +46,14 @@ void Diagnostics::note(SourceLocation where, std::string message) {
 }
 
 void Diagnostics::append(const Diagnostics& other) {
-    for (const Diagnostic& d : other.items()) add(d);
+    for (const Diagnostic& d : other.items())
+        add(d);
 }
 
 std::string Diagnostics::toString() const {
     std::string text;
-    for (const Diagnostic& d : m_items) text += d.toString() + '\n';
+    for (const Diagnostic& d : m_items)
+        text += d.toString() + '\n';
     return text;
 }
 

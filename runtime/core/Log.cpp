@@ -7,17 +7,23 @@ namespace kage::core {
 
 const char* logLevelName(LogLevel level) {
     switch (level) {
-    case LogLevel::Debug: return "debug";
-    case LogLevel::Info: return "info";
-    case LogLevel::Warning: return "warning";
-    case LogLevel::Error: return "error";
-    case LogLevel::Off: return "off";
+    case LogLevel::Debug:
+        return "debug";
+    case LogLevel::Info:
+        return "info";
+    case LogLevel::Warning:
+        return "warning";
+    case LogLevel::Error:
+        return "error";
+    case LogLevel::Off:
+        return "off";
     }
     return "info";
 }
 
 static std::string formatRecord(const LogRecord& record) {
-    return std::string(logLevelName(record.level)) + " [" + record.channel + "] " + record.message + "\n";
+    return std::string(logLevelName(record.level)) + " [" + record.channel + "] " + record.message +
+           "\n";
 }
 
 void ConsoleSink::write(const LogRecord& record) {
@@ -38,7 +44,9 @@ void FileSink::write(const LogRecord& record) {
     std::fflush(m_file);
 }
 
-Logger::Logger() { m_sinks.push_back(std::make_shared<ConsoleSink>()); }
+Logger::Logger() {
+    m_sinks.push_back(std::make_shared<ConsoleSink>());
+}
 
 Logger& Logger::instance() {
     static Logger logger;
@@ -64,7 +72,8 @@ void Logger::write(LogLevel level, std::string_view channel, std::string_view me
     if (level < m_level || level == LogLevel::Off) return;
     LogRecord record{level, std::string(channel), std::string(message)};
     std::lock_guard lock(m_mutex);
-    for (const auto& sink : m_sinks) sink->write(record);
+    for (const auto& sink : m_sinks)
+        sink->write(record);
 }
 
 } // namespace kage::core

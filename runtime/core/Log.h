@@ -47,7 +47,8 @@ private:
 /** Calls a function for every record (tests, the studio's log dock). */
 class CallbackSink : public LogSink {
 public:
-    explicit CallbackSink(std::function<void(const LogRecord&)> callback) : m_callback(std::move(callback)) {}
+    explicit CallbackSink(std::function<void(const LogRecord&)> callback)
+        : m_callback(std::move(callback)) {}
     void write(const LogRecord& record) override { m_callback(record); }
 
 private:

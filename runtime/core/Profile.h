@@ -48,7 +48,8 @@ private:
 class ScopedTimer {
 public:
     explicit ScopedTimer(std::string name, Profiler& profiler = Profiler::instance())
-        : m_name(std::move(name)), m_profiler(profiler), m_start(std::chrono::steady_clock::now()) {}
+        : m_name(std::move(name)), m_profiler(profiler), m_start(std::chrono::steady_clock::now()) {
+    }
     ~ScopedTimer() {
         auto elapsed = std::chrono::steady_clock::now() - m_start;
         m_profiler.record(m_name, std::chrono::duration<double, std::milli>(elapsed).count());

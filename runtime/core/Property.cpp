@@ -6,23 +6,38 @@
 
 namespace kage::core {
 
-PropertyKind kindOf(const PropertyValue& value) { return static_cast<PropertyKind>(value.index()); }
+PropertyKind kindOf(const PropertyValue& value) {
+    return static_cast<PropertyKind>(value.index());
+}
 
 const char* kindName(PropertyKind kind) {
     switch (kind) {
-    case PropertyKind::Bool: return "bool";
-    case PropertyKind::Int: return "int";
-    case PropertyKind::Float: return "float";
-    case PropertyKind::String: return "string";
-    case PropertyKind::Vec2: return "vec2";
-    case PropertyKind::Vec3: return "vec3";
-    case PropertyKind::Vec4: return "vec4";
-    case PropertyKind::Quat: return "quat";
-    case PropertyKind::Colour: return "colour";
-    case PropertyKind::Enum: return "enum";
-    case PropertyKind::AssetPath: return "asset";
-    case PropertyKind::Reference: return "reference";
-    case PropertyKind::Custom: return "custom";
+    case PropertyKind::Bool:
+        return "bool";
+    case PropertyKind::Int:
+        return "int";
+    case PropertyKind::Float:
+        return "float";
+    case PropertyKind::String:
+        return "string";
+    case PropertyKind::Vec2:
+        return "vec2";
+    case PropertyKind::Vec3:
+        return "vec3";
+    case PropertyKind::Vec4:
+        return "vec4";
+    case PropertyKind::Quat:
+        return "quat";
+    case PropertyKind::Colour:
+        return "colour";
+    case PropertyKind::Enum:
+        return "enum";
+    case PropertyKind::AssetPath:
+        return "asset";
+    case PropertyKind::Reference:
+        return "reference";
+    case PropertyKind::Custom:
+        return "custom";
     }
     return "custom";
 }
@@ -50,7 +65,9 @@ bool readFloats(std::string_view text, float* out, std::size_t n, std::string* e
     }
     auto tokens = splitTokens(body, " ,\t\r\n");
     if (tokens.size() != n) {
-        if (error) *error = "expected " + std::to_string(n) + " numbers, found " + std::to_string(tokens.size());
+        if (error)
+            *error = "expected " + std::to_string(n) + " numbers, found " +
+                     std::to_string(tokens.size());
         return false;
     }
     for (std::size_t i = 0; i < n; ++i) {
@@ -89,12 +106,18 @@ std::string formatValue(const PropertyValue& value) {
         std::string operator()(const std::string& v) const { return v; }
         std::string operator()(const glm::vec2& v) const { return joinNumbers({v.x, v.y}); }
         std::string operator()(const glm::vec3& v) const { return joinNumbers({v.x, v.y, v.z}); }
-        std::string operator()(const glm::vec4& v) const { return joinNumbers({v.x, v.y, v.z, v.w}); }
-        std::string operator()(const glm::quat& q) const { return joinNumbers({q.w, q.x, q.y, q.z}); }
+        std::string operator()(const glm::vec4& v) const {
+            return joinNumbers({v.x, v.y, v.z, v.w});
+        }
+        std::string operator()(const glm::quat& q) const {
+            return joinNumbers({q.w, q.x, q.y, q.z});
+        }
         std::string operator()(const Colour& c) const { return joinNumbers({c.r, c.g, c.b, c.a}); }
         std::string operator()(const EnumValue& e) const { return e.name; }
         std::string operator()(const AssetPath& a) const { return a.path; }
-        std::string operator()(const ComponentRef& r) const { return "@" + r.entity + "." + r.component; }
+        std::string operator()(const ComponentRef& r) const {
+            return "@" + r.entity + "." + r.component;
+        }
         std::string operator()(const CustomValue& c) const { return c.text; }
     };
     return std::visit(Formatter{}, value);
@@ -112,7 +135,8 @@ std::optional<ComponentRef> parseReference(std::string_view text) {
     return ComponentRef{std::string(entity), std::string(component)};
 }
 
-std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text, std::string* error) {
+std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text,
+                                        std::string* error) {
     auto fail = [&](std::string message) -> std::optional<PropertyValue> {
         if (error) *error = std::move(message);
         return std::nullopt;
@@ -133,39 +157,46 @@ std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text
         if (!v) return fail("`" + std::string(t) + "` is not a number");
         return PropertyValue(*v);
     }
-    case PropertyKind::String: return PropertyValue(std::string(text));
+    case PropertyKind::String:
+        return PropertyValue(std::string(text));
     case PropertyKind::Vec2: {
         float f[2];
         std::string why;
-        if (!readFloats(t, f, 2, &why)) return fail("`" + std::string(t) + "` is not a vec2: " + why);
+        if (!readFloats(t, f, 2, &why))
+            return fail("`" + std::string(t) + "` is not a vec2: " + why);
         return PropertyValue(glm::vec2(f[0], f[1]));
     }
     case PropertyKind::Vec3: {
         float f[3];
         std::string why;
-        if (!readFloats(t, f, 3, &why)) return fail("`" + std::string(t) + "` is not a vec3: " + why);
+        if (!readFloats(t, f, 3, &why))
+            return fail("`" + std::string(t) + "` is not a vec3: " + why);
         return PropertyValue(glm::vec3(f[0], f[1], f[2]));
     }
     case PropertyKind::Vec4: {
         float f[4];
         std::string why;
-        if (!readFloats(t, f, 4, &why)) return fail("`" + std::string(t) + "` is not a vec4: " + why);
+        if (!readFloats(t, f, 4, &why))
+            return fail("`" + std::string(t) + "` is not a vec4: " + why);
         return PropertyValue(glm::vec4(f[0], f[1], f[2], f[3]));
     }
     case PropertyKind::Quat: {
         float f[4];
         std::string why;
-        if (!readFloats(t, f, 4, &why)) return fail("`" + std::string(t) + "` is not a quaternion (w x y z): " + why);
+        if (!readFloats(t, f, 4, &why))
+            return fail("`" + std::string(t) + "` is not a quaternion (w x y z): " + why);
         return PropertyValue(glm::quat(f[0], f[1], f[2], f[3]));
     }
     case PropertyKind::Colour: {
         if (!t.empty() && t.front() == '#') {
             std::string_view hex = t.substr(1);
-            if (hex.size() != 6 && hex.size() != 8) return fail("`" + std::string(t) + "` is not #rrggbb or #rrggbbaa");
+            if (hex.size() != 6 && hex.size() != 8)
+                return fail("`" + std::string(t) + "` is not #rrggbb or #rrggbbaa");
             float c[4] = {1, 1, 1, 1};
             for (std::size_t i = 0; i < hex.size() / 2; ++i) {
                 int hi = hexDigit(hex[2 * i]), lo = hexDigit(hex[2 * i + 1]);
-                if (hi < 0 || lo < 0) return fail("`" + std::string(t) + "` has a character that is not hexadecimal");
+                if (hi < 0 || lo < 0)
+                    return fail("`" + std::string(t) + "` has a character that is not hexadecimal");
                 c[i] = float(hi * 16 + lo) / 255.0f;
             }
             return PropertyValue(Colour{c[0], c[1], c[2], c[3]});
@@ -174,7 +205,8 @@ std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text
         auto tokens = splitTokens(t, " ,()\t");
         std::string why;
         if (tokens.size() == 3) {
-            if (!readFloats(t, f, 3, &why)) return fail("`" + std::string(t) + "` is not a colour: " + why);
+            if (!readFloats(t, f, 3, &why))
+                return fail("`" + std::string(t) + "` is not a colour: " + why);
         } else if (!readFloats(t, f, 4, &why)) {
             return fail("`" + std::string(t) + "` is not a colour (r g b [a] or #rrggbb): " + why);
         }
@@ -191,29 +223,45 @@ std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text
     case PropertyKind::Reference: {
         if (t.empty()) return PropertyValue(ComponentRef{});
         auto ref = parseReference(t);
-        if (!ref) return fail("`" + std::string(t) + "` is not a component reference (@Entity.Component or @this.Component)");
+        if (!ref)
+            return fail("`" + std::string(t) +
+                        "` is not a component reference (@Entity.Component or @this.Component)");
         return PropertyValue(*ref);
     }
-    case PropertyKind::Custom: return PropertyValue(CustomValue{"", std::string(t)});
+    case PropertyKind::Custom:
+        return PropertyValue(CustomValue{"", std::string(t)});
     }
     return fail("unknown property kind");
 }
 
 PropertyValue defaultValueOf(PropertyKind kind) {
     switch (kind) {
-    case PropertyKind::Bool: return false;
-    case PropertyKind::Int: return 0LL;
-    case PropertyKind::Float: return 0.0;
-    case PropertyKind::String: return std::string();
-    case PropertyKind::Vec2: return glm::vec2(0);
-    case PropertyKind::Vec3: return glm::vec3(0);
-    case PropertyKind::Vec4: return glm::vec4(0);
-    case PropertyKind::Quat: return glm::quat(1, 0, 0, 0);
-    case PropertyKind::Colour: return Colour{};
-    case PropertyKind::Enum: return EnumValue{};
-    case PropertyKind::AssetPath: return AssetPath{};
-    case PropertyKind::Reference: return ComponentRef{};
-    case PropertyKind::Custom: return CustomValue{};
+    case PropertyKind::Bool:
+        return false;
+    case PropertyKind::Int:
+        return 0LL;
+    case PropertyKind::Float:
+        return 0.0;
+    case PropertyKind::String:
+        return std::string();
+    case PropertyKind::Vec2:
+        return glm::vec2(0);
+    case PropertyKind::Vec3:
+        return glm::vec3(0);
+    case PropertyKind::Vec4:
+        return glm::vec4(0);
+    case PropertyKind::Quat:
+        return glm::quat(1, 0, 0, 0);
+    case PropertyKind::Colour:
+        return Colour{};
+    case PropertyKind::Enum:
+        return EnumValue{};
+    case PropertyKind::AssetPath:
+        return AssetPath{};
+    case PropertyKind::Reference:
+        return ComponentRef{};
+    case PropertyKind::Custom:
+        return CustomValue{};
     }
     return false;
 }

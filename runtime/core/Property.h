@@ -49,8 +49,9 @@ struct CustomValue {
     bool operator==(const CustomValue&) const = default;
 };
 
-using PropertyValue = std::variant<bool, long long, double, std::string, glm::vec2, glm::vec3, glm::vec4,
-                                   glm::quat, Colour, EnumValue, AssetPath, ComponentRef, CustomValue>;
+using PropertyValue =
+    std::variant<bool, long long, double, std::string, glm::vec2, glm::vec3, glm::vec4, glm::quat,
+                 Colour, EnumValue, AssetPath, ComponentRef, CustomValue>;
 
 /** The built-in kinds of value, in the order of PropertyValue's alternatives. */
 enum class PropertyKind {
@@ -70,7 +71,8 @@ enum class PropertyKind {
 };
 
 PropertyKind kindOf(const PropertyValue& value);
-/** "bool", "int", "float", "string", "vec2", "vec3", "vec4", "quat", "colour", "enum", "asset", "reference". */
+/** "bool", "int", "float", "string", "vec2", "vec3", "vec4", "quat", "colour", "enum", "asset",
+ * "reference". */
 const char* kindName(PropertyKind kind);
 
 /**
@@ -83,7 +85,8 @@ const char* kindName(PropertyKind kind);
 std::string formatValue(const PropertyValue& value);
 
 /** Parses text as a value of the given kind; nullopt with `error` filled when it does not fit. */
-std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text, std::string* error = nullptr);
+std::optional<PropertyValue> parseValue(PropertyKind kind, std::string_view text,
+                                        std::string* error = nullptr);
 
 /** Parses `@Entity.Component` / `@this.Component`. */
 std::optional<ComponentRef> parseReference(std::string_view text);

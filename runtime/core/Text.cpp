@@ -22,9 +22,13 @@ template <class T> std::string shortest(T value) {
 
 } // namespace
 
-std::string formatNumber(double value) { return shortest(value); }
+std::string formatNumber(double value) {
+    return shortest(value);
+}
 
-std::string formatFloat(float value) { return shortest(value); }
+std::string formatFloat(float value) {
+    return shortest(value);
+}
 
 std::optional<double> parseDouble(std::string_view text) {
     text = trim(text);
@@ -72,11 +76,13 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     // Optimal string alignment: insertions, deletions, substitutions and adjacent swaps
     // ("Bsae" is one edit from "Base"), case-insensitive.
     auto same = [](char x, char y) {
-        return std::tolower(static_cast<unsigned char>(x)) == std::tolower(static_cast<unsigned char>(y));
+        return std::tolower(static_cast<unsigned char>(x)) ==
+               std::tolower(static_cast<unsigned char>(y));
     };
     std::size_t n = a.size(), m = b.size();
     std::vector<std::size_t> previous2(m + 1), previous(m + 1), current(m + 1);
-    for (std::size_t j = 0; j <= m; ++j) previous[j] = j;
+    for (std::size_t j = 0; j <= m; ++j)
+        previous[j] = j;
     for (std::size_t i = 1; i <= n; ++i) {
         current[0] = i;
         for (std::size_t j = 1; j <= m; ++j) {
@@ -91,7 +97,8 @@ std::size_t editDistance(std::string_view a, std::string_view b) {
     return previous[m];
 }
 
-std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates) {
+std::optional<std::string> closestMatch(std::string_view word,
+                                        const std::vector<std::string>& candidates) {
     std::size_t best = std::string::npos;
     const std::string* bestName = nullptr;
     for (const std::string& candidate : candidates) {
@@ -117,11 +124,21 @@ std::string jsonQuote(std::string_view text) {
     std::string out = "\"";
     for (unsigned char c : text) {
         switch (c) {
-        case '"': out += "\\\""; break;
-        case '\\': out += "\\\\"; break;
-        case '\n': out += "\\n"; break;
-        case '\r': out += "\\r"; break;
-        case '\t': out += "\\t"; break;
+        case '"':
+            out += "\\\"";
+            break;
+        case '\\':
+            out += "\\\\";
+            break;
+        case '\n':
+            out += "\\n";
+            break;
+        case '\r':
+            out += "\\r";
+            break;
+        case '\t':
+            out += "\\t";
+            break;
         default:
             if (c < 0x20) {
                 char buffer[8];

@@ -17,7 +17,8 @@ std::optional<double> parseDouble(std::string_view text);
 std::optional<long long> parseInteger(std::string_view text);
 
 /** Splits on runs of any of the separator characters; empty pieces are dropped. */
-std::vector<std::string_view> splitTokens(std::string_view text, std::string_view separators = " \t\r\n");
+std::vector<std::string_view> splitTokens(std::string_view text,
+                                          std::string_view separators = " \t\r\n");
 
 std::string_view trim(std::string_view text);
 
@@ -28,7 +29,8 @@ std::size_t editDistance(std::string_view a, std::string_view b);
  * The candidate closest to `word`, if it is close enough to be a plausible typo
  * (distance at most a third of the word's length, and at least 1, case-insensitive).
  */
-std::optional<std::string> closestMatch(std::string_view word, const std::vector<std::string>& candidates);
+std::optional<std::string> closestMatch(std::string_view word,
+                                        const std::vector<std::string>& candidates);
 
 /** " — did you mean `X`?" or "" when nothing is close. */
 std::string didYouMean(std::string_view word, const std::vector<std::string>& candidates);

@@ -44,7 +44,8 @@ public:
     CapTriangulator(CapTriangulator&&) noexcept;
     CapTriangulator& operator=(CapTriangulator&&) noexcept;
 
-    void triangulate(std::span<const glm::dvec2> points, std::span<const glm::uvec2> segments, Result& result);
+    void triangulate(std::span<const glm::dvec2> points, std::span<const glm::uvec2> segments,
+                     Result& result);
 
 private:
     struct Impl;

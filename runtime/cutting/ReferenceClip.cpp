@@ -24,12 +24,14 @@ double volumeOf(const SurfaceMesh& m) {
     double sum = 0;
     for (auto f : m.faces()) {
         std::vector<Kernel::Point_3> p;
-        for (auto v : m.vertices_around_face(m.halfedge(f))) p.push_back(m.point(v));
+        for (auto v : m.vertices_around_face(m.halfedge(f)))
+            p.push_back(m.point(v));
         for (std::size_t i = 1; i + 1 < p.size(); ++i) {
             const auto& a = p[0];
             const auto& b = p[i];
             const auto& c = p[i + 1];
-            sum += a.x() * (b.y() * c.z() - b.z() * c.y()) - a.y() * (b.x() * c.z() - b.z() * c.x()) +
+            sum += a.x() * (b.y() * c.z() - b.z() * c.y()) -
+                   a.y() * (b.x() * c.z() - b.z() * c.x()) +
                    a.z() * (b.x() * c.y() - b.y() * c.x());
         }
     }
@@ -60,7 +62,8 @@ ReferenceClipper::ReferenceClipper(const geometry::Mesh& mesh) : m_impl(std::mak
     for (std::size_t t = 0; t < topology.triangleCount(); ++t) {
         glm::uvec3 f = topology.trianglePoints(t);
         if (f.x == f.y || f.y == f.z || f.z == f.x) continue;
-        if (m_impl->mesh.add_face(vertices[f.x], vertices[f.y], vertices[f.z]) == SurfaceMesh::null_face())
+        if (m_impl->mesh.add_face(vertices[f.x], vertices[f.y], vertices[f.z]) ==
+            SurfaceMesh::null_face())
             m_impl->valid = false;
     }
     m_impl->inputVolume = volumeOf(m_impl->mesh);
@@ -68,7 +71,9 @@ ReferenceClipper::ReferenceClipper(const geometry::Mesh& mesh) : m_impl(std::mak
 
 ReferenceClipper::~ReferenceClipper() = default;
 
-bool ReferenceClipper::valid() const { return m_impl->valid; }
+bool ReferenceClipper::valid() const {
+    return m_impl->valid;
+}
 
 ClipCounts ReferenceClipper::pieceCounts(const CutPlane& plane) const {
     ClipCounts counts;
@@ -111,7 +116,8 @@ double ReferenceClipper::timedClipBothSides(const CutPlane& plane) const {
     auto start = std::chrono::steady_clock::now();
     PMP::clip(above, toPlane(plane, true), CGAL::parameters::clip_volume(true));
     PMP::clip(below, toPlane(plane, false), CGAL::parameters::clip_volume(true));
-    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start)
+        .count();
 }
 
 ClipCounts cgalClipPieceCounts(const geometry::Mesh& mesh, const CutPlane& plane) {

@@ -42,7 +42,8 @@ public:
 
     bool valid() const;
     ClipCounts pieceCounts(const CutPlane& plane) const;
-    /** Milliseconds for the two clips (the copies they work on are made before the clock starts). */
+    /** Milliseconds for the two clips (the copies they work on are made before the clock starts).
+     */
     double timedClipBothSides(const CutPlane& plane) const;
 
 private:

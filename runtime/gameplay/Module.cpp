@@ -11,7 +11,8 @@ namespace kage::gameplay {
 
 namespace {
 
-scene::CommandResult takeDamage(scene::Component& health, const std::vector<core::PropertyValue>& args) {
+scene::CommandResult takeDamage(scene::Component& health,
+                                const std::vector<core::PropertyValue>& args) {
     double amount = std::get<double>(args.at(0));
     double current = health.value<double>("health");
     double left = std::max(0.0, current - amount);
@@ -21,7 +22,8 @@ scene::CommandResult takeDamage(scene::Component& health, const std::vector<core
 
 scene::CommandResult heal(scene::Component& health, const std::vector<core::PropertyValue>& args) {
     double amount = std::get<double>(args.at(0));
-    double left = std::min(health.value<double>("maxHealth"), health.value<double>("health") + amount);
+    double left =
+        std::min(health.value<double>("maxHealth"), health.value<double>("health") + amount);
     health.set("health", left);
     return scene::CommandResult::success(core::formatNumber(left));
 }
@@ -30,26 +32,40 @@ scene::CommandResult heal(scene::Component& health, const std::vector<core::Prop
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Gameplay", [](scene::Registries& r) {
-        r.component("PlayerStart", "Where the player appears when the level starts (character control work).")
+        r.component("PlayerStart",
+                    "Where the player appears when the level starts (character control work).")
             .property("facing", "vec3", "0 0 1", "Direction the player looks at the start.")
             .done();
-        r.component("Health", "Hit points of the player or a guard. TakeDamage and Heal work today; death and "
-                              "the HUD bar arrive with the gameplay work.")
-            .property("maxHealth", "float", "100", "Hit points when full.").range(0, 100000)
-            .property("health", "float", "100", "Current hit points.").range(0, 100000)
-            .command("TakeDamage", {{"amount", "float"}}, "Removes hit points (not below 0); prints what is left.",
-                     takeDamage)
-            .command("Heal", {{"amount", "float"}}, "Adds hit points (not above maxHealth); prints what is left.", heal)
+        r.component(
+             "Health",
+             "Hit points of the player or a guard. TakeDamage and Heal work today; death and "
+             "the HUD bar arrive with the gameplay work.")
+            .property("maxHealth", "float", "100", "Hit points when full.")
+            .range(0, 100000)
+            .property("health", "float", "100", "Current hit points.")
+            .range(0, 100000)
+            .command("TakeDamage", {{"amount", "float"}},
+                     "Removes hit points (not below 0); prints what is left.", takeDamage)
+            .command("Heal", {{"amount", "float"}},
+                     "Adds hit points (not above maxHealth); prints what is left.", heal)
             .done();
-        r.component("Pickup", "An item the player collects (scroll, key, health). Collected by the gameplay work.")
+        r.component(
+             "Pickup",
+             "An item the player collects (scroll, key, health). Collected by the gameplay work.")
             .property("kind", "enum", "scroll", "What the item is.")
             .values({"scroll", "key", "health", "shuriken"})
-            .property("amount", "int", "1", "How many, or how much health.").range(0, 1000)
-            .property("score", "int", "100", "Points for collecting it.").range(-100000, 100000)
+            .property("amount", "int", "1", "How many, or how much health.")
+            .range(0, 1000)
+            .property("score", "int", "100", "Points for collecting it.")
+            .range(-100000, 100000)
             .done();
-        r.component("Score", "Primary entity: points, alerted guards and pickups of the session (gameplay work).")
-            .property("alertPenalty", "int", "50", "Points lost each time a guard is alerted.").range(0, 100000)
-            .property("target", "string", "", "Name of the entity the player must reach to finish the level.")
+        r.component(
+             "Score",
+             "Primary entity: points, alerted guards and pickups of the session (gameplay work).")
+            .property("alertPenalty", "int", "50", "Points lost each time a guard is alerted.")
+            .range(0, 100000)
+            .property("target", "string", "",
+                      "Name of the entity the player must reach to finish the level.")
             .done();
     });
 }

@@ -6,8 +6,7 @@ namespace kage::geometry {
 
 namespace {
 
-template <class F>
-void forEachUsedVertex(const Mesh& mesh, F f) {
+template <class F> void forEachUsedVertex(const Mesh& mesh, F f) {
     std::vector<char> used(mesh.vertexCount(), 0);
     for (std::uint32_t i : mesh.indices)
         if (i < used.size()) used[i] = 1;
@@ -53,7 +52,8 @@ BoundingSphere computeBoundingSphere(const Mesh& mesh) {
     // Float rounding of the centre must not leave a vertex outside.
     s.center = glm::vec3(center);
     double r = 0;
-    for (const glm::vec3& p : points) r = std::max(r, glm::length(glm::dvec3(p) - glm::dvec3(s.center)));
+    for (const glm::vec3& p : points)
+        r = std::max(r, glm::length(glm::dvec3(p) - glm::dvec3(s.center)));
     s.radius = std::nextafter(static_cast<float>(r), std::numeric_limits<float>::infinity());
     return s;
 }

@@ -26,8 +26,12 @@ struct Aabb {
         glm::vec3 s = size();
         return 2.0f * (s.x * s.y + s.y * s.z + s.z * s.x);
     }
-    bool contains(const glm::vec3& p) const { return glm::all(glm::lessThanEqual(min, p)) && glm::all(glm::lessThanEqual(p, max)); }
-    bool overlaps(const Aabb& b) const { return glm::all(glm::lessThanEqual(min, b.max)) && glm::all(glm::lessThanEqual(b.min, max)); }
+    bool contains(const glm::vec3& p) const {
+        return glm::all(glm::lessThanEqual(min, p)) && glm::all(glm::lessThanEqual(p, max));
+    }
+    bool overlaps(const Aabb& b) const {
+        return glm::all(glm::lessThanEqual(min, b.max)) && glm::all(glm::lessThanEqual(b.min, max));
+    }
 };
 
 /** A sphere containing every vertex (not the minimal one, but within a few percent of it). */

@@ -11,7 +11,8 @@ constexpr int kBins = 12;
 constexpr std::uint32_t kLeafSize = 4;
 // Ize's robust traversal: growing the far slab distance by 2 * gamma(3) keeps rounding from
 // culling a box the ray does touch.
-constexpr float kFarScale = 1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon() / (1.0f - 3.0f * std::numeric_limits<float>::epsilon());
+constexpr float kFarScale = 1.0f + 2.0f * 3.0f * std::numeric_limits<float>::epsilon() /
+                                       (1.0f - 3.0f * std::numeric_limits<float>::epsilon());
 
 struct BuildItem {
     Aabb box;
@@ -20,12 +21,14 @@ struct BuildItem {
 };
 
 /** Entry and exit distances of a ray through a box, or false. */
-bool slab(const Aabb& box, const glm::vec3& origin, const glm::vec3& inverse, float tMin, float tMax, float& tNear) {
+bool slab(const Aabb& box, const glm::vec3& origin, const glm::vec3& inverse, float tMin,
+          float tMax, float& tNear) {
     float lo = tMin, hi = tMax;
     for (int k = 0; k < 3; ++k) {
         float t0 = (box.min[k] - origin[k]) * inverse[k];
         float t1 = (box.max[k] - origin[k]) * inverse[k];
-        if (std::isnan(t0) || std::isnan(t1)) continue; // ray in the slab's plane, parallel to it: no constraint
+        if (std::isnan(t0) || std::isnan(t1))
+            continue; // ray in the slab's plane, parallel to it: no constraint
         if (t0 > t1) std::swap(t0, t1);
         lo = std::max(lo, t0);
         hi = std::min(hi, t1 * kFarScale);
@@ -41,7 +44,8 @@ float boxDistanceSquared(const Aabb& box, const glm::vec3& p) {
 }
 
 /** Closest point on triangle abc to p (Ericson, Real-Time Collision Detection 5.1.5). */
-glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::vec3& b,
+                            const glm::vec3& c) {
     glm::vec3 ab = b - a, ac = c - a, ap = p - a;
     float d1 = glm::dot(ab, ap), d2 = glm::dot(ac, ap);
     if (d1 <= 0 && d2 <= 0) return a;
@@ -56,7 +60,8 @@ glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::v
     float vb = d5 * d2 - d1 * d6;
     if (vb <= 0 && d2 >= 0 && d6 <= 0) return a + ac * (d2 / (d2 - d6));
     float va = d3 * d6 - d5 * d4;
-    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0) return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
+    if (va <= 0 && (d4 - d3) >= 0 && (d5 - d6) >= 0)
+        return b + (c - b) * ((d4 - d3) / ((d4 - d3) + (d5 - d6)));
     float denom = va + vb + vc;
     if (!(std::abs(denom) > 0)) return a; // degenerate triangle
     float v = vb / denom, w = vc / denom;
@@ -65,7 +70,8 @@ glm::vec3 closestOnTriangle(const glm::vec3& p, const glm::vec3& a, const glm::v
 
 } // namespace
 
-std::optional<RayHit> Bvh::intersect(const Ray& ray, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+std::optional<RayHit> Bvh::intersect(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
+                                     const glm::vec3& c) {
     glm::vec3 e1 = b - a, e2 = c - a;
     glm::vec3 p = glm::cross(ray.direction, e2);
     float det = glm::dot(e1, p);
@@ -126,7 +132,8 @@ Bvh Bvh::build(const Mesh& mesh) {
         }
         // Binned SAH over the axis of widest centroid spread.
         glm::vec3 extent = centroids.size();
-        int axis = extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
+        int axis =
+            extent.x >= extent.y && extent.x >= extent.z ? 0 : (extent.y >= extent.z ? 1 : 2);
         std::uint32_t mid = task.begin;
         if (extent[axis] > 0) {
             struct Bin {
@@ -165,16 +172,19 @@ Bvh Bvh::build(const Mesh& mesh) {
                 if (cost < bestCost) bestCost = cost, bestSplit = b;
             }
             if (bestSplit >= 0) {
-                auto it = std::partition(items.begin() + task.begin, items.begin() + task.end,
-                                         [&](const BuildItem& item) { return binOf(item) <= bestSplit; });
+                auto it =
+                    std::partition(items.begin() + task.begin, items.begin() + task.end,
+                                   [&](const BuildItem& item) { return binOf(item) <= bestSplit; });
                 mid = static_cast<std::uint32_t>(it - items.begin());
             }
         }
         if (mid == task.begin || mid == task.end) {
             // All centroids in one place (or one bin): split the range in half by order.
             mid = task.begin + count / 2;
-            std::nth_element(items.begin() + task.begin, items.begin() + mid, items.begin() + task.end,
-                             [&](const BuildItem& a, const BuildItem& b) { return a.centroid[axis] < b.centroid[axis]; });
+            std::nth_element(items.begin() + task.begin, items.begin() + mid,
+                             items.begin() + task.end, [&](const BuildItem& a, const BuildItem& b) {
+                                 return a.centroid[axis] < b.centroid[axis];
+                             });
         }
         std::uint32_t left = static_cast<std::uint32_t>(bvh.m_nodes.size());
         bvh.m_nodes.push_back({});
@@ -214,10 +224,12 @@ std::optional<RayHit> Bvh::raycast(const Ray& ray) const {
             Ray bounded = ray;
             bounded.tMax = tMax;
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                std::optional<RayHit> hit = intersect(bounded, m_corners[3 * i], m_corners[3 * i + 1], m_corners[3 * i + 2]);
+                std::optional<RayHit> hit = intersect(bounded, m_corners[3 * i],
+                                                      m_corners[3 * i + 1], m_corners[3 * i + 2]);
                 if (!hit) continue;
                 hit->triangle = m_order[i];
-                if (!best || hit->t < best->t || (hit->t == best->t && hit->triangle < best->triangle)) {
+                if (!best || hit->t < best->t ||
+                    (hit->t == best->t && hit->triangle < best->triangle)) {
                     best = hit;
                     tMax = hit->t;
                 }
@@ -225,8 +237,10 @@ std::optional<RayHit> Bvh::raycast(const Ray& ray) const {
         } else {
             // Visit the nearer child first so the far one is usually culled.
             float nearLeft = 0, nearRight = 0;
-            bool hitLeft = slab(m_nodes[node.first].bounds, ray.origin, inverse, ray.tMin, tMax, nearLeft);
-            bool hitRight = slab(m_nodes[node.first + 1].bounds, ray.origin, inverse, ray.tMin, tMax, nearRight);
+            bool hitLeft =
+                slab(m_nodes[node.first].bounds, ray.origin, inverse, ray.tMin, tMax, nearLeft);
+            bool hitRight = slab(m_nodes[node.first + 1].bounds, ray.origin, inverse, ray.tMin,
+                                 tMax, nearRight);
             if (hitLeft && hitRight) {
                 bool leftFirst = nearLeft <= nearRight;
                 stack.push_back(leftFirst ? node.first + 1 : node.first);
@@ -252,7 +266,8 @@ bool Bvh::occluded(const Ray& ray) const {
         if (!slab(node.bounds, ray.origin, inverse, ray.tMin, ray.tMax, tNear)) continue;
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i)
-                if (intersect(ray, m_corners[3 * i], m_corners[3 * i + 1], m_corners[3 * i + 2])) return true;
+                if (intersect(ray, m_corners[3 * i], m_corners[3 * i + 1], m_corners[3 * i + 2]))
+                    return true;
         } else {
             stack.push_back(node.first);
             stack.push_back(node.first + 1);
@@ -269,13 +284,16 @@ std::vector<std::uint32_t> Bvh::trianglesOnPlane(const Plane& plane) const {
         const Node& node = m_nodes[stack.back()];
         stack.pop_back();
         glm::vec3 c = node.bounds.center(), h = node.bounds.size() * 0.5f;
-        float reach = std::abs(plane.normal.x) * h.x + std::abs(plane.normal.y) * h.y + std::abs(plane.normal.z) * h.z;
-        // Box test padded by a relative epsilon so a rounding error never drops a touching triangle.
+        float reach = std::abs(plane.normal.x) * h.x + std::abs(plane.normal.y) * h.y +
+                      std::abs(plane.normal.z) * h.z;
+        // Box test padded by a relative epsilon so a rounding error never drops a touching
+        // triangle.
         float d = plane.signedDistance(c);
         if (std::abs(d) > reach * (1.0f + 1e-5f) + 1e-30f) continue;
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                float d0 = plane.signedDistance(m_corners[3 * i]), d1 = plane.signedDistance(m_corners[3 * i + 1]),
+                float d0 = plane.signedDistance(m_corners[3 * i]),
+                      d1 = plane.signedDistance(m_corners[3 * i + 1]),
                       d2 = plane.signedDistance(m_corners[3 * i + 2]);
                 bool allAbove = d0 > 0 && d1 > 0 && d2 > 0, allBelow = d0 < 0 && d1 < 0 && d2 < 0;
                 if (!allAbove && !allBelow) out.push_back(m_order[i]);
@@ -327,7 +345,8 @@ ClosestPoint Bvh::closestPoint(const glm::vec3& p, float maxDistance) const {
         if (boxDistanceSquared(node.bounds, p) > bestSquared) continue;
         if (node.count > 0) {
             for (std::uint32_t i = node.first; i < node.first + node.count; ++i) {
-                glm::vec3 q = closestOnTriangle(p, m_corners[3 * i], m_corners[3 * i + 1], m_corners[3 * i + 2]);
+                glm::vec3 q = closestOnTriangle(p, m_corners[3 * i], m_corners[3 * i + 1],
+                                                m_corners[3 * i + 2]);
                 float d = glm::dot(q - p, q - p);
                 if (d < bestSquared || (!found && d <= bestSquared)) {
                     bestSquared = d;
@@ -337,7 +356,8 @@ ClosestPoint Bvh::closestPoint(const glm::vec3& p, float maxDistance) const {
                 }
             }
         } else {
-            float dl = boxDistanceSquared(m_nodes[node.first].bounds, p), dr = boxDistanceSquared(m_nodes[node.first + 1].bounds, p);
+            float dl = boxDistanceSquared(m_nodes[node.first].bounds, p),
+                  dr = boxDistanceSquared(m_nodes[node.first + 1].bounds, p);
             // Push the farther child first so the nearer one is searched first.
             if (dl < dr) {
                 stack.push_back(node.first + 1);

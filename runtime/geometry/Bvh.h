@@ -27,7 +27,9 @@ struct Plane {
     glm::vec3 normal{0.0f, 1.0f, 0.0f};
     float offset = 0.0f;
 
-    static Plane through(const glm::vec3& point, const glm::vec3& normal) { return {normal, glm::dot(normal, point)}; }
+    static Plane through(const glm::vec3& point, const glm::vec3& normal) {
+        return {normal, glm::dot(normal, point)};
+    }
     float signedDistance(const glm::vec3& p) const { return glm::dot(normal, p) - offset; }
 };
 
@@ -56,8 +58,10 @@ class Bvh {
 public:
     struct Node {
         Aabb bounds;
-        std::uint32_t first = 0; // leaf: first entry in the triangle order; inner: index of the left child
-        std::uint32_t count = 0; // leaf: triangle count; 0 for an inner node (right child = left + 1)
+        std::uint32_t first =
+            0; // leaf: first entry in the triangle order; inner: index of the left child
+        std::uint32_t count =
+            0; // leaf: triangle count; 0 for an inner node (right child = left + 1)
     };
 
     static Bvh build(const Mesh& mesh);
@@ -69,19 +73,21 @@ public:
     /** Triangles whose bounding box overlaps `box`, ascending. */
     std::vector<std::uint32_t> trianglesInBox(const Aabb& box) const;
     /** Closest point on the surface within maxDistance (distance is infinite when none). */
-    ClosestPoint closestPoint(const glm::vec3& p, float maxDistance = std::numeric_limits<float>::infinity()) const;
+    ClosestPoint closestPoint(const glm::vec3& p,
+                              float maxDistance = std::numeric_limits<float>::infinity()) const;
 
     Aabb bounds() const { return m_nodes.empty() ? Aabb{} : m_nodes[0].bounds; }
     std::size_t triangleCount() const { return m_order.size(); }
     const std::vector<Node>& nodes() const { return m_nodes; }
 
     /** Möller-Trumbore against one triangle, the test the BVH uses (for brute-force checks). */
-    static std::optional<RayHit> intersect(const Ray& ray, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c);
+    static std::optional<RayHit> intersect(const Ray& ray, const glm::vec3& a, const glm::vec3& b,
+                                           const glm::vec3& c);
 
 private:
     std::vector<Node> m_nodes;
-    std::vector<std::uint32_t> m_order;  // triangle ids in leaf order
-    std::vector<glm::vec3> m_corners;    // 3 per entry of m_order
+    std::vector<std::uint32_t> m_order; // triangle ids in leaf order
+    std::vector<glm::vec3> m_corners;   // 3 per entry of m_order
 };
 
 } // namespace kage::geometry

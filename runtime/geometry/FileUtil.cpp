@@ -22,7 +22,8 @@ std::string readFileCapped(const std::string& path, std::string& out, std::size_
         if (out.size() + n > maxBytes) {
             std::fclose(file);
             out.clear();
-            return "file is larger than the " + std::to_string(maxBytes >> 20) + " MiB limit for meshes";
+            return "file is larger than the " + std::to_string(maxBytes >> 20) +
+                   " MiB limit for meshes";
         }
         out.append(buffer, n);
     }

@@ -11,7 +11,8 @@ namespace kage::geometry {
 constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;
 
 /** Reads a whole file into `out`; "" on success, else a message for a diagnostic. */
-std::string readFileCapped(const std::string& path, std::string& out, std::size_t maxBytes = kMaxMeshFileBytes);
+std::string readFileCapped(const std::string& path, std::string& out,
+                           std::size_t maxBytes = kMaxMeshFileBytes);
 /** Writes via a temporary file in the same folder, then renames; "" on success. */
 std::string writeFileAtomically(const std::string& path, const std::string& contents);
 

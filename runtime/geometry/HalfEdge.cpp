@@ -19,10 +19,18 @@ HalfEdgeMesh::~HalfEdgeMesh() = default;
 HalfEdgeMesh::HalfEdgeMesh(HalfEdgeMesh&&) noexcept = default;
 HalfEdgeMesh& HalfEdgeMesh::operator=(HalfEdgeMesh&&) noexcept = default;
 
-std::size_t HalfEdgeMesh::vertexCount() const { return m_impl->mesh.n_vertices(); }
-std::size_t HalfEdgeMesh::faceCount() const { return m_impl->mesh.n_faces(); }
-std::size_t HalfEdgeMesh::edgeCount() const { return m_impl->mesh.n_edges(); }
-std::size_t HalfEdgeMesh::separatedFaceCount() const { return m_impl->separatedFaces; }
+std::size_t HalfEdgeMesh::vertexCount() const {
+    return m_impl->mesh.n_vertices();
+}
+std::size_t HalfEdgeMesh::faceCount() const {
+    return m_impl->mesh.n_faces();
+}
+std::size_t HalfEdgeMesh::edgeCount() const {
+    return m_impl->mesh.n_edges();
+}
+std::size_t HalfEdgeMesh::separatedFaceCount() const {
+    return m_impl->separatedFaces;
+}
 std::size_t HalfEdgeMesh::boundaryEdgeCount() const {
     std::size_t n = 0;
     for (auto e : m_impl->mesh.edges())
@@ -60,11 +68,14 @@ HalfEdgeMesh toHalfEdge(const Mesh& mesh) {
             continue;
         }
         OMesh::VertexHandle v[3];
-        for (int k = 0; k < 3; ++k) v[k] = pointVertex[topology.pointOfVertex(corners[k])];
+        for (int k = 0; k < 3; ++k)
+            v[k] = pointVertex[topology.pointOfVertex(corners[k])];
         OMesh::FaceHandle f = om.add_face(v[0], v[1], v[2]);
         if (!f.is_valid()) {
-            // Non-manifold here: give the face its own copies of the points, as OpenMesh's importer does.
-            for (int k = 0; k < 3; ++k) v[k] = om.add_vertex(OMesh::Point(om.point(v[k])));
+            // Non-manifold here: give the face its own copies of the points, as OpenMesh's importer
+            // does.
+            for (int k = 0; k < 3; ++k)
+                v[k] = om.add_vertex(OMesh::Point(om.point(v[k])));
             f = om.add_face(v[0], v[1], v[2]);
             ++he.separatedFaces;
         }
@@ -108,10 +119,12 @@ Mesh fromHalfEdge(const HalfEdgeMesh& halfEdge) {
     }
     for (const auto& d : he.degenerate) {
         Face face{d.origin, d.submesh, {d.vertices[0], d.vertices[1], d.vertices[2]}, {}};
-        for (int k = 0; k < 3; ++k) face.position[k] = source.positions[d.vertices[k]];
+        for (int k = 0; k < 3; ++k)
+            face.position[k] = source.positions[d.vertices[k]];
         faces.push_back(face);
     }
-    std::stable_sort(faces.begin(), faces.end(), [](const Face& a, const Face& b) { return a.origin < b.origin; });
+    std::stable_sort(faces.begin(), faces.end(),
+                     [](const Face& a, const Face& b) { return a.origin < b.origin; });
 
     // Output vertices: one per distinct (source vertex, position), ordered by source vertex so
     // an unchanged mesh comes back in its own order.
@@ -123,8 +136,11 @@ Mesh fromHalfEdge(const HalfEdgeMesh& halfEdge) {
     std::vector<Use> uses;
     uses.reserve(faces.size() * 3);
     for (const Face& f : faces)
-        for (int k = 0; k < 3; ++k) uses.push_back({f.vertex[k], f.position[k], static_cast<std::uint32_t>(uses.size())});
-    auto samePlace = [](const glm::vec3& a, const glm::vec3& b) { return std::memcmp(&a, &b, sizeof a) == 0 || a == b; };
+        for (int k = 0; k < 3; ++k)
+            uses.push_back({f.vertex[k], f.position[k], static_cast<std::uint32_t>(uses.size())});
+    auto samePlace = [](const glm::vec3& a, const glm::vec3& b) {
+        return std::memcmp(&a, &b, sizeof a) == 0 || a == b;
+    };
     std::vector<std::uint32_t> order(uses.size());
     std::iota(order.begin(), order.end(), 0u);
     std::sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
@@ -139,7 +155,8 @@ Mesh fromHalfEdge(const HalfEdgeMesh& halfEdge) {
     };
     for (std::size_t i = 0; i < order.size();) {
         std::size_t groupEnd = i;
-        while (groupEnd < order.size() && uses[order[groupEnd]].vertex == uses[order[i]].vertex) ++groupEnd;
+        while (groupEnd < order.size() && uses[order[groupEnd]].vertex == uses[order[i]].vertex)
+            ++groupEnd;
         // Within one source vertex, each distinct position (a moved copy) is its own vertex.
         std::vector<std::pair<glm::vec3, std::uint32_t>> made;
         for (std::size_t j = i; j < groupEnd; ++j) {
@@ -166,7 +183,8 @@ Mesh fromHalfEdge(const HalfEdgeMesh& halfEdge) {
     out.indices.resize(faces.size() * 3);
     out.triangleSubmesh.resize(faces.size());
     for (std::size_t f = 0; f < faces.size(); ++f) {
-        for (int k = 0; k < 3; ++k) out.indices[3 * f + k] = useVertex[3 * f + k];
+        for (int k = 0; k < 3; ++k)
+            out.indices[3 * f + k] = useVertex[3 * f + k];
         out.triangleSubmesh[f] = faces[f].submesh;
     }
     if (out.submeshes.empty() && !faces.empty()) out.submeshes.push_back({});

@@ -9,7 +9,8 @@
 
 namespace kage::geometry {
 
-std::size_t Mesh::addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t submesh) {
+std::size_t Mesh::addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                              std::uint32_t submesh) {
     indices.insert(indices.end(), {a, b, c});
     triangleSubmesh.push_back(submesh);
     return triangleCount() - 1;
@@ -17,7 +18,8 @@ std::size_t Mesh::addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
 
 std::uint32_t Mesh::submeshFor(const std::string& name, const std::string& material) {
     for (std::size_t i = 0; i < submeshes.size(); ++i)
-        if (submeshes[i].name == name && submeshes[i].material == material) return static_cast<std::uint32_t>(i);
+        if (submeshes[i].name == name && submeshes[i].material == material)
+            return static_cast<std::uint32_t>(i);
     submeshes.push_back({name, material});
     return static_cast<std::uint32_t>(submeshes.size() - 1);
 }
@@ -26,26 +28,32 @@ std::string Mesh::validate() const {
     const std::size_t n = positions.size();
     auto checkSize = [&](std::size_t size, const char* name) -> std::string {
         if (size != 0 && size != n)
-            return std::string(name) + " has " + std::to_string(size) + " entries for " + std::to_string(n) + " vertices";
+            return std::string(name) + " has " + std::to_string(size) + " entries for " +
+                   std::to_string(n) + " vertices";
         return {};
     };
-    for (auto [size, name] : {std::pair{normals.size(), "normals"}, {tangents.size(), "tangents"}, {uv0.size(), "uv0"},
-                              {uv1.size(), "uv1"}, {colors.size(), "colors"}, {skinWeights.size(), "skinWeights"},
+    for (auto [size, name] : {std::pair{normals.size(), "normals"},
+                              {tangents.size(), "tangents"},
+                              {uv0.size(), "uv0"},
+                              {uv1.size(), "uv1"},
+                              {colors.size(), "colors"},
+                              {skinWeights.size(), "skinWeights"},
                               {skinJoints.size(), "skinJoints"}}) {
         if (std::string e = checkSize(size, name); !e.empty()) return e;
     }
-    if (indices.size() % 3 != 0) return "index count " + std::to_string(indices.size()) + " is not a multiple of 3";
+    if (indices.size() % 3 != 0)
+        return "index count " + std::to_string(indices.size()) + " is not a multiple of 3";
     if (triangleSubmesh.size() != triangleCount())
         return "triangleSubmesh has " + std::to_string(triangleSubmesh.size()) + " entries for " +
                std::to_string(triangleCount()) + " triangles";
     for (std::size_t i = 0; i < indices.size(); ++i)
         if (indices[i] >= n)
-            return "index " + std::to_string(indices[i]) + " of triangle " + std::to_string(i / 3) + " is out of range (" +
-                   std::to_string(n) + " vertices)";
+            return "index " + std::to_string(indices[i]) + " of triangle " + std::to_string(i / 3) +
+                   " is out of range (" + std::to_string(n) + " vertices)";
     for (std::size_t t = 0; t < triangleSubmesh.size(); ++t)
         if (triangleSubmesh[t] >= submeshes.size())
-            return "triangle " + std::to_string(t) + " refers to submesh " + std::to_string(triangleSubmesh[t]) + " of " +
-                   std::to_string(submeshes.size());
+            return "triangle " + std::to_string(t) + " refers to submesh " +
+                   std::to_string(triangleSubmesh[t]) + " of " + std::to_string(submeshes.size());
     return {};
 }
 
@@ -56,8 +64,10 @@ void Mesh::append(const Mesh& other) {
     auto merge = [&](auto& mine, const auto& theirs, auto fillValue) {
         if (mine.empty() && theirs.empty()) return;
         mine.resize(base, fillValue);
-        if (theirs.empty()) mine.resize(base + otherCount, fillValue);
-        else mine.insert(mine.end(), theirs.begin(), theirs.end());
+        if (theirs.empty())
+            mine.resize(base + otherCount, fillValue);
+        else
+            mine.insert(mine.end(), theirs.begin(), theirs.end());
     };
     merge(normals, other.normals, glm::vec3(0, 0, 1));
     merge(tangents, other.tangents, glm::vec4(1, 0, 0, 1));
@@ -71,16 +81,19 @@ void Mesh::append(const Mesh& other) {
     for (std::size_t i = 0; i < other.submeshes.size(); ++i)
         submeshMap[i] = submeshFor(other.submeshes[i].name, other.submeshes[i].material);
     indices.reserve(indices.size() + other.indices.size());
-    for (std::uint32_t i : other.indices) indices.push_back(static_cast<std::uint32_t>(i + base));
-    for (std::uint32_t s : other.triangleSubmesh) triangleSubmesh.push_back(s < submeshMap.size() ? submeshMap[s] : 0);
+    for (std::uint32_t i : other.indices)
+        indices.push_back(static_cast<std::uint32_t>(i + base));
+    for (std::uint32_t s : other.triangleSubmesh)
+        triangleSubmesh.push_back(s < submeshMap.size() ? submeshMap[s] : 0);
 }
 
 std::vector<DrawRange> Mesh::sortTrianglesBySubmesh() {
     const std::size_t n = triangleCount();
     std::vector<std::uint32_t> order(n);
     std::iota(order.begin(), order.end(), 0u);
-    std::stable_sort(order.begin(), order.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return triangleSubmesh[a] < triangleSubmesh[b]; });
+    std::stable_sort(order.begin(), order.end(), [&](std::uint32_t a, std::uint32_t b) {
+        return triangleSubmesh[a] < triangleSubmesh[b];
+    });
     std::vector<std::uint32_t> sortedIndices(indices.size());
     std::vector<std::uint32_t> sortedSubmesh(n);
     for (std::size_t i = 0; i < n; ++i) {
@@ -146,7 +159,8 @@ void Mesh::computeNormals() {
 
 void Mesh::computeTangents() {
     if (normals.size() != positions.size() || uv0.size() != positions.size()) return;
-    std::vector<glm::vec3> tan(positions.size(), glm::vec3(0)), bitan(positions.size(), glm::vec3(0));
+    std::vector<glm::vec3> tan(positions.size(), glm::vec3(0)),
+        bitan(positions.size(), glm::vec3(0));
     for (std::size_t t = 0; t < triangleCount(); ++t) {
         glm::uvec3 f = triangle(t);
         if (f.x >= positions.size() || f.y >= positions.size() || f.z >= positions.size()) continue;
@@ -169,7 +183,8 @@ void Mesh::computeTangents() {
         float length = glm::length(tv);
         if (!(length > 1e-12f)) {
             // No usable UV gradient: any unit vector perpendicular to the normal.
-            tv = std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0)) : glm::cross(n, glm::vec3(0, 1, 0));
+            tv = std::abs(n.x) < 0.9f ? glm::cross(n, glm::vec3(1, 0, 0))
+                                      : glm::cross(n, glm::vec3(0, 1, 0));
             length = glm::length(tv);
             if (!(length > 0)) tv = glm::vec3(1, 0, 0), length = 1;
         }
@@ -181,7 +196,8 @@ void Mesh::computeTangents() {
 
 std::uint64_t geometryFingerprint(const Mesh& mesh) {
     // Word-wise multiply-xorshift; a few GB/s, so checking the cache costs far less than a rebuild.
-    std::uint64_t h = 0x243F6A8885A308D3ull ^ (mesh.positions.size() * 0x9E3779B97F4A7C15ull) ^ mesh.indices.size();
+    std::uint64_t h = 0x243F6A8885A308D3ull ^ (mesh.positions.size() * 0x9E3779B97F4A7C15ull) ^
+                      mesh.indices.size();
     auto mix = [&h](std::uint64_t w) {
         h ^= w;
         h *= 0xFF51AFD7ED558CCDull;
@@ -197,12 +213,15 @@ std::uint64_t geometryFingerprint(const Mesh& mesh) {
     }
     const std::size_t n = mesh.indices.size();
     std::size_t i = 0;
-    for (; i + 1 < n; i += 2) mix((std::uint64_t(mesh.indices[i]) << 32) | mesh.indices[i + 1]);
+    for (; i + 1 < n; i += 2)
+        mix((std::uint64_t(mesh.indices[i]) << 32) | mesh.indices[i + 1]);
     if (i < n) mix(mesh.indices[i]);
     return h;
 }
 
-const Topology& Mesh::topology() const { return *sharedTopology(); }
+const Topology& Mesh::topology() const {
+    return *sharedTopology();
+}
 
 std::shared_ptr<const Topology> Mesh::sharedTopology() const {
     std::uint64_t fingerprint = geometryFingerprint(*this);

@@ -12,7 +12,8 @@
 
 namespace kage::geometry {
 
-/** One part of a mesh drawn with one material. Triangles refer to it by index (Mesh::triangleSubmesh). */
+/** One part of a mesh drawn with one material. Triangles refer to it by index
+ * (Mesh::triangleSubmesh). */
 struct Submesh {
     std::string name;     // e.g. the OBJ group or glTF primitive ("" when the file has none)
     std::string material; // material name as the source file spells it ("" = default material)
@@ -20,7 +21,8 @@ struct Submesh {
     bool operator==(const Submesh&) const = default;
 };
 
-/** A contiguous run of the index buffer drawn with one submesh (see Mesh::sortTrianglesBySubmesh). */
+/** A contiguous run of the index buffer drawn with one submesh (see Mesh::sortTrianglesBySubmesh).
+ */
 struct DrawRange {
     std::uint32_t submesh = 0;
     std::uint32_t firstIndex = 0; // into Mesh::indices
@@ -57,14 +59,14 @@ struct DrawRange {
  */
 struct Mesh {
     std::vector<glm::vec3> positions;
-    std::vector<glm::vec3> normals;       // unit length
-    std::vector<glm::vec4> tangents;      // xyz unit tangent along +u, w = ±1 bitangent sign
-    std::vector<glm::vec2> uv0;           // first texture coordinate set
-    std::vector<glm::vec2> uv1;           // second set (light maps, decals)
-    std::vector<glm::vec4> colors;        // linear RGBA
-    std::vector<glm::vec4> skinWeights;   // up to four joint influences, summing to 1
-    std::vector<glm::u16vec4> skinJoints; // indices into the skin's joint list
-    std::vector<std::uint32_t> indices;   // 3 per triangle
+    std::vector<glm::vec3> normals;             // unit length
+    std::vector<glm::vec4> tangents;            // xyz unit tangent along +u, w = ±1 bitangent sign
+    std::vector<glm::vec2> uv0;                 // first texture coordinate set
+    std::vector<glm::vec2> uv1;                 // second set (light maps, decals)
+    std::vector<glm::vec4> colors;              // linear RGBA
+    std::vector<glm::vec4> skinWeights;         // up to four joint influences, summing to 1
+    std::vector<glm::u16vec4> skinJoints;       // indices into the skin's joint list
+    std::vector<std::uint32_t> indices;         // 3 per triangle
     std::vector<std::uint32_t> triangleSubmesh; // 1 per triangle
     std::vector<Submesh> submeshes;
 
@@ -72,16 +74,20 @@ struct Mesh {
     std::size_t triangleCount() const { return indices.size() / 3; }
     bool empty() const { return indices.empty(); }
 
-    glm::uvec3 triangle(std::size_t t) const { return {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]}; }
+    glm::uvec3 triangle(std::size_t t) const {
+        return {indices[3 * t], indices[3 * t + 1], indices[3 * t + 2]};
+    }
     /** Adds a triangle in submesh `submesh` (which must exist) and returns its index. */
-    std::size_t addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t submesh = 0);
+    std::size_t addTriangle(std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                            std::uint32_t submesh = 0);
     /** Index of the submesh with this name and material, added when missing. */
     std::uint32_t submeshFor(const std::string& name, const std::string& material);
 
     /** "" when the layout contract above holds, else what is wrong (for loaders and asserts). */
     std::string validate() const;
 
-    /** Appends `other`'s vertices, triangles and submeshes (submeshes with equal name and material merge). */
+    /** Appends `other`'s vertices, triangles and submeshes (submeshes with equal name and material
+     * merge). */
     void append(const Mesh& other);
 
     /** Reorders triangles (stably) so each submesh is one contiguous range; returns the ranges. */
@@ -98,7 +104,8 @@ struct Mesh {
     /** The adjacency index over welded positions, built on first use and cached. The cache is
      *  checked against a fingerprint of positions and indices on every call, so edits through
      *  the public arrays are picked up. The reference stays valid until the next call after an
-     *  edit (use sharedTopology() to keep one longer). Not safe to call concurrently on one Mesh. */
+     *  edit (use sharedTopology() to keep one longer). Not safe to call concurrently on one Mesh.
+     */
     const Topology& topology() const;
     /** The same index, shared: stays valid after the mesh changes or dies. */
     std::shared_ptr<const Topology> sharedTopology() const;
@@ -108,7 +115,8 @@ private:
     mutable std::uint64_t m_topologyFingerprint = 0;
 };
 
-/** 64-bit hash of positions (bit patterns, -0 == +0) and indices; what the topology cache keys on. */
+/** 64-bit hash of positions (bit patterns, -0 == +0) and indices; what the topology cache keys on.
+ */
 std::uint64_t geometryFingerprint(const Mesh& mesh);
 
 } // namespace kage::geometry

@@ -12,7 +12,8 @@
 
 namespace kage::geometry {
 
-/** A material as the source file describes it; textures are kept as names (URIs) for the renderer. */
+/** A material as the source file describes it; textures are kept as names (URIs) for the renderer.
+ */
 struct ImportedMaterial {
     std::string name;
     glm::vec4 baseColorFactor{1.0f};
@@ -105,31 +106,38 @@ MeshFormat meshFormatOf(const std::filesystem::path& path);
  * else std::cerr << d.toString();
  * \endcode
  */
-std::optional<ImportedModel> importModel(const std::filesystem::path& path, core::Diagnostics& diagnostics,
+std::optional<ImportedModel> importModel(const std::filesystem::path& path,
+                                         core::Diagnostics& diagnostics,
                                          const std::string& displayName = {});
 /** importModel on bytes already in memory (from a package archive, a fuzzer). `baseDir` resolves
  *  a glTF's external buffers ("" = none allowed outside the current folder). */
-std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format, const std::string& fileName,
-                                                  core::Diagnostics& diagnostics, const std::string& baseDir = {},
+std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format,
+                                                  const std::string& fileName,
+                                                  core::Diagnostics& diagnostics,
+                                                  const std::string& baseDir = {},
                                                   const std::string& meshName = "mesh");
 /** importModel(...)->flatten(). */
 std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnostics& diagnostics,
                                const std::string& displayName = {});
 
-/** Reads a glTF 2.0 document from memory (.glb when `binary`); `baseDir` resolves external buffers. */
-std::optional<ImportedModel> readGltf(const std::string& bytes, bool binary, const std::string& baseDir,
-                                      const std::string& fileName, core::Diagnostics& diagnostics);
+/** Reads a glTF 2.0 document from memory (.glb when `binary`); `baseDir` resolves external buffers.
+ */
+std::optional<ImportedModel> readGltf(const std::string& bytes, bool binary,
+                                      const std::string& baseDir, const std::string& fileName,
+                                      core::Diagnostics& diagnostics);
 
 /**
  * Resolves a package path (`Package/sub/path.obj`, as scenes reference meshes) against folders
  * that hold packages (e.g. `<project>/packages`). Rejects absolute paths and `..` steps that
  * would leave the package. Empty when not found (with a diagnostic).
  */
-std::optional<std::filesystem::path> resolvePackagePath(const std::string& packagePath,
-                                                        const std::vector<std::filesystem::path>& packageRoots,
-                                                        core::Diagnostics& diagnostics);
+std::optional<std::filesystem::path>
+resolvePackagePath(const std::string& packagePath,
+                   const std::vector<std::filesystem::path>& packageRoots,
+                   core::Diagnostics& diagnostics);
 /** resolvePackagePath + importMesh, with diagnostics naming the package path. */
-std::optional<Mesh> importPackageMesh(const std::string& packagePath, const std::vector<std::filesystem::path>& packageRoots,
+std::optional<Mesh> importPackageMesh(const std::string& packagePath,
+                                      const std::vector<std::filesystem::path>& packageRoots,
                                       core::Diagnostics& diagnostics);
 
 } // namespace kage::geometry

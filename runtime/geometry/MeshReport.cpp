@@ -7,11 +7,22 @@ namespace kage::geometry {
 
 namespace {
 
-std::string number(double v) { return core::formatNumber(v); }
-std::string vec(const glm::vec3& v) { return "[" + core::formatFloat(v.x) + "," + core::formatFloat(v.y) + "," + core::formatFloat(v.z) + "]"; }
-std::string vecText(const glm::vec3& v) { return core::formatFloat(v.x) + " " + core::formatFloat(v.y) + " " + core::formatFloat(v.z); }
-const char* yes(bool b) { return b ? "yes" : "no"; }
-const char* jsonBool(bool b) { return b ? "true" : "false"; }
+std::string number(double v) {
+    return core::formatNumber(v);
+}
+std::string vec(const glm::vec3& v) {
+    return "[" + core::formatFloat(v.x) + "," + core::formatFloat(v.y) + "," +
+           core::formatFloat(v.z) + "]";
+}
+std::string vecText(const glm::vec3& v) {
+    return core::formatFloat(v.x) + " " + core::formatFloat(v.y) + " " + core::formatFloat(v.z);
+}
+const char* yes(bool b) {
+    return b ? "yes" : "no";
+}
+const char* jsonBool(bool b) {
+    return b ? "true" : "false";
+}
 
 } // namespace
 
@@ -22,7 +33,8 @@ MeshReport reportMesh(const Mesh& mesh) {
     r.vertices = mesh.vertexCount();
     r.points = t.pointCount();
     r.edges = t.edgeCount();
-    for (const Submesh& s : mesh.submeshes) r.submeshes.push_back({s.name, s.material, 0});
+    for (const Submesh& s : mesh.submeshes)
+        r.submeshes.push_back({s.name, s.material, 0});
     for (std::uint32_t s : mesh.triangleSubmesh)
         if (s < r.submeshes.size()) r.submeshes[s].triangles++;
     r.bounds = computeBounds(mesh);
@@ -44,7 +56,9 @@ MeshReport reportMesh(const Mesh& mesh) {
     r.hasTangents = !mesh.tangents.empty();
     r.hasColors = !mesh.colors.empty();
     r.hasSkin = !mesh.skinJoints.empty();
-    auto edgeAt = [&](std::uint32_t e) { return MeshReport::EdgeLocation{t.pointPosition(t.edge(e).a), t.pointPosition(t.edge(e).b)}; };
+    auto edgeAt = [&](std::uint32_t e) {
+        return MeshReport::EdgeLocation{t.pointPosition(t.edge(e).a), t.pointPosition(t.edge(e).b)};
+    };
     for (std::size_t i = 0; i < t.boundaryEdges().size() && i < MeshReport::kMaxLocations; ++i)
         r.boundaryEdgeLocations.push_back(edgeAt(t.boundaryEdges()[i]));
     for (std::size_t i = 0; i < t.nonManifoldEdges().size() && i < MeshReport::kMaxLocations; ++i)
@@ -61,26 +75,34 @@ std::string MeshReport::toText() const {
     s += "submeshes: " + std::to_string(submeshes.size()) + "\n";
     for (const SubmeshInfo& m : submeshes)
         s += "  " + (m.name.empty() ? std::string("(unnamed)") : m.name) + "  material " +
-             (m.material.empty() ? std::string("(default)") : m.material) + "  " + std::to_string(m.triangles) + " triangles\n";
+             (m.material.empty() ? std::string("(default)") : m.material) + "  " +
+             std::to_string(m.triangles) + " triangles\n";
     if (bounds.empty()) {
         s += "bounds: empty\n";
     } else {
-        s += "bounds: min " + vecText(bounds.min) + "  max " + vecText(bounds.max) + "  size " + vecText(bounds.size()) + "\n";
-        s += "bounding sphere: centre " + vecText(sphere.center) + "  radius " + core::formatFloat(sphere.radius) + "\n";
+        s += "bounds: min " + vecText(bounds.min) + "  max " + vecText(bounds.max) + "  size " +
+             vecText(bounds.size()) + "\n";
+        s += "bounding sphere: centre " + vecText(sphere.center) + "  radius " +
+             core::formatFloat(sphere.radius) + "\n";
     }
     s += std::string("closed: ") + yes(closed) + "\n";
     s += std::string("manifold: ") + yes(manifold) + "\n";
     s += std::string("consistently oriented: ") + yes(consistentlyOriented) + "\n";
-    s += "boundary edges: " + std::to_string(boundaryEdges) + " (" + std::to_string(boundaryLoops) + " loops)\n";
+    s += "boundary edges: " + std::to_string(boundaryEdges) + " (" + std::to_string(boundaryLoops) +
+         " loops)\n";
     s += "non-manifold edges: " + std::to_string(nonManifoldEdges) + "\n";
     s += "non-manifold vertices: " + std::to_string(nonManifoldPoints) + "\n";
-    if (degenerateTriangles) s += "degenerate triangles: " + std::to_string(degenerateTriangles) + "\n";
+    if (degenerateTriangles)
+        s += "degenerate triangles: " + std::to_string(degenerateTriangles) + "\n";
     s += "components: " + std::to_string(components) + "\n";
     s += "surface area: " + number(surfaceArea) + "\n";
     s += "volume: " + (volume ? number(*volume) : std::string("n/a (not closed)")) + "\n";
-    for (const EdgeLocation& e : nonManifoldEdgeLocations) s += "  non-manifold edge " + vecText(e.a) + " - " + vecText(e.b) + "\n";
-    for (const glm::vec3& p : nonManifoldPointLocations) s += "  non-manifold vertex " + vecText(p) + "\n";
-    for (const EdgeLocation& e : boundaryEdgeLocations) s += "  boundary edge " + vecText(e.a) + " - " + vecText(e.b) + "\n";
+    for (const EdgeLocation& e : nonManifoldEdgeLocations)
+        s += "  non-manifold edge " + vecText(e.a) + " - " + vecText(e.b) + "\n";
+    for (const glm::vec3& p : nonManifoldPointLocations)
+        s += "  non-manifold vertex " + vecText(p) + "\n";
+    for (const EdgeLocation& e : boundaryEdgeLocations)
+        s += "  boundary edge " + vecText(e.a) + " - " + vecText(e.b) + "\n";
     return s;
 }
 
@@ -95,15 +117,18 @@ std::string MeshReport::toJson(const std::string& file) const {
     s += ",\"submeshes\":[";
     for (std::size_t i = 0; i < submeshes.size(); ++i) {
         if (i) s += ",";
-        s += "{\"name\":" + core::jsonQuote(submeshes[i].name) + ",\"material\":" + core::jsonQuote(submeshes[i].material) +
+        s += "{\"name\":" + core::jsonQuote(submeshes[i].name) +
+             ",\"material\":" + core::jsonQuote(submeshes[i].material) +
              ",\"triangles\":" + std::to_string(submeshes[i].triangles) + "}";
     }
     s += "]";
     if (bounds.empty()) {
         s += ",\"bounds\":null,\"boundingSphere\":null";
     } else {
-        s += ",\"bounds\":{\"min\":" + vec(bounds.min) + ",\"max\":" + vec(bounds.max) + ",\"size\":" + vec(bounds.size()) + "}";
-        s += ",\"boundingSphere\":{\"center\":" + vec(sphere.center) + ",\"radius\":" + core::formatFloat(sphere.radius) + "}";
+        s += ",\"bounds\":{\"min\":" + vec(bounds.min) + ",\"max\":" + vec(bounds.max) +
+             ",\"size\":" + vec(bounds.size()) + "}";
+        s += ",\"boundingSphere\":{\"center\":" + vec(sphere.center) +
+             ",\"radius\":" + core::formatFloat(sphere.radius) + "}";
     }
     s += std::string(",\"closed\":") + jsonBool(closed);
     s += std::string(",\"manifold\":") + jsonBool(manifold);
@@ -117,16 +142,19 @@ std::string MeshReport::toJson(const std::string& file) const {
     s += ",\"eulerCharacteristic\":" + std::to_string(eulerCharacteristic);
     s += ",\"surfaceArea\":" + number(surfaceArea);
     s += ",\"volume\":" + (volume ? number(*volume) : std::string("null"));
-    s += ",\"attributes\":{\"normals\":" + std::string(jsonBool(hasNormals)) + ",\"uvs\":" + jsonBool(hasUvs) + ",\"tangents\":" +
-         jsonBool(hasTangents) + ",\"colors\":" + jsonBool(hasColors) + ",\"skin\":" + jsonBool(hasSkin) + "}";
+    s += ",\"attributes\":{\"normals\":" + std::string(jsonBool(hasNormals)) +
+         ",\"uvs\":" + jsonBool(hasUvs) + ",\"tangents\":" + jsonBool(hasTangents) +
+         ",\"colors\":" + jsonBool(hasColors) + ",\"skin\":" + jsonBool(hasSkin) + "}";
     auto edges = [&](const std::vector<EdgeLocation>& list) {
         std::string out = "[";
-        for (std::size_t i = 0; i < list.size(); ++i) out += (i ? "," : "") + std::string("[") + vec(list[i].a) + "," + vec(list[i].b) + "]";
+        for (std::size_t i = 0; i < list.size(); ++i)
+            out += (i ? "," : "") + std::string("[") + vec(list[i].a) + "," + vec(list[i].b) + "]";
         return out + "]";
     };
-    s += ",\"locations\":{\"boundaryEdges\":" + edges(boundaryEdgeLocations) + ",\"nonManifoldEdges\":" + edges(nonManifoldEdgeLocations) +
-         ",\"nonManifoldVertices\":[";
-    for (std::size_t i = 0; i < nonManifoldPointLocations.size(); ++i) s += (i ? "," : "") + vec(nonManifoldPointLocations[i]);
+    s += ",\"locations\":{\"boundaryEdges\":" + edges(boundaryEdgeLocations) +
+         ",\"nonManifoldEdges\":" + edges(nonManifoldEdgeLocations) + ",\"nonManifoldVertices\":[";
+    for (std::size_t i = 0; i < nonManifoldPointLocations.size(); ++i)
+        s += (i ? "," : "") + vec(nonManifoldPointLocations[i]);
     s += "]}}";
     return s;
 }

@@ -32,7 +32,8 @@ struct MeshReport {
     long long eulerCharacteristic = 0;
     double surfaceArea = 0.0;
     std::optional<double> volume; // closed meshes only
-    bool hasNormals = false, hasUvs = false, hasTangents = false, hasColors = false, hasSkin = false;
+    bool hasNormals = false, hasUvs = false, hasTangents = false, hasColors = false,
+         hasSkin = false;
     /** The first few problem places (at most kMaxLocations of each kind). */
     std::vector<EdgeLocation> boundaryEdgeLocations, nonManifoldEdgeLocations;
     std::vector<glm::vec3> nonManifoldPointLocations;

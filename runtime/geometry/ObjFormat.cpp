@@ -15,7 +15,9 @@ namespace {
 constexpr std::uint32_t kNone = 0xffffffffu;
 constexpr int kMaxErrors = 20;
 
-bool isSpace(char c) { return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v'; }
+bool isSpace(char c) {
+    return c == ' ' || c == '\t' || c == '\r' || c == '\f' || c == '\v';
+}
 
 /** Cursor over one line, tracking the column of each token for diagnostics. */
 struct LineCursor {
@@ -24,7 +26,8 @@ struct LineCursor {
     const char* end;
 
     void skipSpace() {
-        while (pos < end && isSpace(*pos)) ++pos;
+        while (pos < end && isSpace(*pos))
+            ++pos;
     }
     bool atEnd() {
         skipSpace();
@@ -33,7 +36,8 @@ struct LineCursor {
     std::string_view token() {
         skipSpace();
         const char* start = pos;
-        while (pos < end && !isSpace(*pos)) ++pos;
+        while (pos < end && !isSpace(*pos))
+            ++pos;
         return {start, static_cast<std::size_t>(pos - start)};
     }
     int column() const { return static_cast<int>(pos - begin) + 1; }
@@ -61,7 +65,8 @@ public:
         const char* end = p + text.size();
         int line = 0;
         while (p < end && m_errors < kMaxErrors) {
-            const char* lineEnd = static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
+            const char* lineEnd =
+                static_cast<const char*>(std::memchr(p, '\n', static_cast<std::size_t>(end - p)));
             if (!lineEnd) lineEnd = end;
             ++line;
             parseLine(LineCursor{p, p, lineEnd}, line);
@@ -87,7 +92,9 @@ private:
             int n = readFloats(c, line, x, 7);
             if (n < 0) return;
             if (n != 3 && n != 4 && n != 6 && n != 7) {
-                error(line, keywordColumn, "`v` needs x y z (optionally w, or r g b), found " + std::to_string(n) + " numbers");
+                error(line, keywordColumn,
+                      "`v` needs x y z (optionally w, or r g b), found " + std::to_string(n) +
+                          " numbers");
                 return;
             }
             m_positions.push_back({x[0], x[1], x[2]});
@@ -109,19 +116,24 @@ private:
             int n = readFloats(c, line, x, 3);
             if (n < 0) return;
             if (n != 3) {
-                error(line, keywordColumn, "`vn` needs x y z, found " + std::to_string(n) + " numbers");
+                error(line, keywordColumn,
+                      "`vn` needs x y z, found " + std::to_string(n) + " numbers");
                 return;
             }
             m_normals.push_back({x[0], x[1], x[2]});
         } else if (keyword == "f") {
             parseFace(c, line, keywordColumn);
         } else if (keyword == "g" || keyword == "o") {
-            std::string_view rest = core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos)));
+            std::string_view rest =
+                core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos)));
             m_groupName = std::string(rest);
         } else if (keyword == "usemtl") {
-            m_material = std::string(core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos))));
+            m_material = std::string(
+                core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos))));
         } else if (keyword == "mtllib") {
-            if (m_side) m_side->materialLibraries.emplace_back(core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos))));
+            if (m_side)
+                m_side->materialLibraries.emplace_back(
+                    core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos))));
         }
         // s, l, p, vp, cstype and other free-form keywords carry nothing a triangle mesh keeps.
     }
@@ -137,7 +149,8 @@ private:
                 return -1;
             }
             if (!parseFloat(t, out[n])) {
-                error(line, column, "expected a finite number, found `" + std::string(t.substr(0, 40)) + "`");
+                error(line, column,
+                      "expected a finite number, found `" + std::string(t.substr(0, 40)) + "`");
                 return -1;
             }
             ++n;
@@ -146,19 +159,23 @@ private:
     }
 
     /** Resolves a 1-based (or negative, relative) OBJ index; kNone after reporting an error. */
-    std::uint32_t resolve(std::string_view s, std::size_t count, const char* what, int line, int column) {
+    std::uint32_t resolve(std::string_view s, std::size_t count, const char* what, int line,
+                          int column) {
         long long value = 0;
         const char* b = s.data();
         const char* e = b + s.size();
         auto r = std::from_chars(b, e, value);
         if (r.ec != std::errc() || r.ptr != e) {
-            error(line, column, std::string("expected a ") + what + " index, found `" + std::string(s.substr(0, 40)) + "`");
+            error(line, column,
+                  std::string("expected a ") + what + " index, found `" +
+                      std::string(s.substr(0, 40)) + "`");
             return kNone;
         }
         long long resolved = value > 0 ? value - 1 : static_cast<long long>(count) + value;
         if (value == 0 || resolved < 0 || resolved >= static_cast<long long>(count)) {
-            error(line, column, std::string(what) + " index " + std::to_string(value) + " is out of range (" +
-                                    std::to_string(count) + " defined so far)");
+            error(line, column,
+                  std::string(what) + " index " + std::to_string(value) + " is out of range (" +
+                      std::to_string(count) + " defined so far)");
             return kNone;
         }
         return static_cast<std::uint32_t>(resolved);
@@ -175,7 +192,9 @@ private:
             for (std::size_t i = 0; i <= t.size(); ++i) {
                 if (i == t.size() || t[i] == '/') {
                     if (partCount == 3) {
-                        error(line, column, "a face corner has at most three parts (v/vt/vn), found `" + std::string(t.substr(0, 40)) + "`");
+                        error(line, column,
+                              "a face corner has at most three parts (v/vt/vn), found `" +
+                                  std::string(t.substr(0, 40)) + "`");
                         return;
                     }
                     parts[partCount++] = t.substr(start, i - start);
@@ -199,10 +218,12 @@ private:
             m_corners.push_back(vertexFor(key));
         }
         if (m_corners.size() < 3) {
-            error(line, keywordColumn, "a face needs at least 3 corners, found " + std::to_string(m_corners.size()));
+            error(line, keywordColumn,
+                  "a face needs at least 3 corners, found " + std::to_string(m_corners.size()));
             return;
         }
-        if (m_currentSubmesh == kNone || m_submeshName != m_groupName || m_submeshMaterial != m_material) {
+        if (m_currentSubmesh == kNone || m_submeshName != m_groupName ||
+            m_submeshMaterial != m_material) {
             m_currentSubmesh = m_mesh.submeshFor(m_groupName, m_material);
             m_submeshName = m_groupName;
             m_submeshMaterial = m_material;
@@ -212,7 +233,8 @@ private:
     }
 
     std::uint32_t vertexFor(const CornerKey& key) {
-        if (m_firstVertexOfPosition.size() < m_positions.size()) m_firstVertexOfPosition.resize(m_positions.size(), kNone);
+        if (m_firstVertexOfPosition.size() < m_positions.size())
+            m_firstVertexOfPosition.resize(m_positions.size(), kNone);
         std::uint32_t v = m_firstVertexOfPosition[key.v];
         while (v != kNone) {
             const CornerKey& k = m_vertexKeys[v];
@@ -235,16 +257,19 @@ private:
             allNormals &= k.vn != kNone;
         }
         m_mesh.positions.resize(n);
-        for (std::size_t v = 0; v < n; ++v) m_mesh.positions[v] = m_positions[m_vertexKeys[v].v];
+        for (std::size_t v = 0; v < n; ++v)
+            m_mesh.positions[v] = m_positions[m_vertexKeys[v].v];
         if (!m_colors.empty()) {
             m_colors.resize(m_positions.size(), glm::vec4(1));
             m_mesh.colors.resize(n);
-            for (std::size_t v = 0; v < n; ++v) m_mesh.colors[v] = m_colors[m_vertexKeys[v].v];
+            for (std::size_t v = 0; v < n; ++v)
+                m_mesh.colors[v] = m_colors[m_vertexKeys[v].v];
         }
         if (anyUv) {
             m_mesh.uv0.resize(n);
             for (std::size_t v = 0; v < n; ++v)
-                m_mesh.uv0[v] = m_vertexKeys[v].vt != kNone ? m_uvs[m_vertexKeys[v].vt] : glm::vec2(0);
+                m_mesh.uv0[v] =
+                    m_vertexKeys[v].vt != kNone ? m_uvs[m_vertexKeys[v].vt] : glm::vec2(0);
         }
         if (anyNormal) {
             if (!allNormals) m_mesh.computeNormals();
@@ -273,8 +298,7 @@ private:
 };
 
 /** Dedupes attribute values by bit pattern, numbering them in first-use order. */
-template <class T>
-struct ValueTable {
+template <class T> struct ValueTable {
     std::vector<T> values;
     std::unordered_map<std::string, std::uint32_t> index;
     std::uint32_t add(const T& value) {
@@ -294,8 +318,8 @@ void appendFloat(std::string& out, float value) {
 
 } // namespace
 
-std::optional<Mesh> readObj(std::string_view text, const std::string& fileName, core::Diagnostics& diagnostics,
-                            ObjSideInfo* sideInfo) {
+std::optional<Mesh> readObj(std::string_view text, const std::string& fileName,
+                            core::Diagnostics& diagnostics, ObjSideInfo* sideInfo) {
     ObjParser parser(fileName, diagnostics, sideInfo);
     return parser.parse(text);
 }
@@ -339,7 +363,8 @@ std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options) {
     if (uvs) {
         ValueTable<glm::vec2> table;
         uvIndex.resize(n);
-        for (std::size_t v = 0; v < n; ++v) uvIndex[v] = table.add(mesh.uv0[v]);
+        for (std::size_t v = 0; v < n; ++v)
+            uvIndex[v] = table.add(mesh.uv0[v]);
         for (const glm::vec2& t : table.values) {
             out += "vt ";
             appendFloat(out, t.x);
@@ -351,7 +376,8 @@ std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options) {
     if (normals) {
         ValueTable<glm::vec3> table;
         normalIndex.resize(n);
-        for (std::size_t v = 0; v < n; ++v) normalIndex[v] = table.add(mesh.normals[v]);
+        for (std::size_t v = 0; v < n; ++v)
+            normalIndex[v] = table.add(mesh.normals[v]);
         for (const glm::vec3& t : table.values) {
             out += "vn ";
             appendFloat(out, t.x);
@@ -374,8 +400,11 @@ std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options) {
         if (s != currentSubmesh && s < mesh.submeshes.size()) {
             const Submesh& sub = mesh.submeshes[s];
             out += sub.name.empty() ? std::string("g\n") : "g " + sub.name + "\n";
-            // A bare `usemtl` resets the material, so an unnamed material does not inherit the last one.
-            if (!sub.material.empty() || !writtenMaterial.empty()) out += sub.material.empty() ? std::string("usemtl\n") : "usemtl " + sub.material + "\n";
+            // A bare `usemtl` resets the material, so an unnamed material does not inherit the last
+            // one.
+            if (!sub.material.empty() || !writtenMaterial.empty())
+                out += sub.material.empty() ? std::string("usemtl\n")
+                                            : "usemtl " + sub.material + "\n";
             writtenMaterial = sub.material;
             currentSubmesh = s;
         }
@@ -402,7 +431,8 @@ std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options) {
     return out;
 }
 
-bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics, const ObjWriteOptions& options) {
+bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics,
+             const ObjWriteOptions& options) {
     std::string error = writeFileAtomically(path, writeObj(mesh, options));
     if (!error.empty()) {
         diagnostics.error({path, 0, 0}, error);

@@ -25,8 +25,8 @@ struct ObjSideInfo {
  * Problems are reported as `file:line:col: error: ...` into `diagnostics`; on any error the
  * result is empty (nothing half-loaded).
  */
-std::optional<Mesh> readObj(std::string_view text, const std::string& fileName, core::Diagnostics& diagnostics,
-                            ObjSideInfo* sideInfo = nullptr);
+std::optional<Mesh> readObj(std::string_view text, const std::string& fileName,
+                            core::Diagnostics& diagnostics, ObjSideInfo* sideInfo = nullptr);
 
 struct ObjWriteOptions {
     std::string materialLibrary; // written as `mtllib NAME` when set
@@ -44,6 +44,7 @@ struct ObjWriteOptions {
  */
 std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options = {});
 /** writeObj to a file, atomically (temporary file, then rename). False + diagnostic on failure. */
-bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics, const ObjWriteOptions& options = {});
+bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics,
+             const ObjWriteOptions& options = {});
 
 } // namespace kage::geometry

@@ -51,7 +51,8 @@ void addGrid(Mesh& mesh, int cols, int rows, bool flip, std::uint32_t submesh, S
 
 /** k of n mapped to [-half, half]; sign-symmetric (value(n - k) == -value(k) bit for bit). */
 float symmetric(int k, int n, float half) {
-    return static_cast<float>(static_cast<double>(2 * k - n) / static_cast<double>(n) * static_cast<double>(half));
+    return static_cast<float>(static_cast<double>(2 * k - n) / static_cast<double>(n) *
+                              static_cast<double>(half));
 }
 
 /** k of n mapped to [a, b] with exact end points. */
@@ -80,7 +81,8 @@ Mesh finish(Mesh mesh, const PrimitiveOptions& options) {
 
 Mesh startMesh(const PrimitiveOptions& options, const char* defaultName) {
     Mesh mesh;
-    mesh.submeshes.push_back({options.submeshName.empty() ? defaultName : options.submeshName, options.material});
+    mesh.submeshes.push_back(
+        {options.submeshName.empty() ? defaultName : options.submeshName, options.material});
     return mesh;
 }
 
@@ -128,11 +130,13 @@ Mesh makeSphere(float radius, int segments, int rings, const PrimitiveOptions& o
         return SurfacePoint{glm::vec3(n * static_cast<double>(radius)), glm::vec3(n)};
     });
     // The sphere's v runs from the top down; flip it so v = 1 is the north pole like most tools.
-    for (glm::vec2& uv : mesh.uv0) uv.y = 1.0f - uv.y;
+    for (glm::vec2& uv : mesh.uv0)
+        uv.y = 1.0f - uv.y;
     return finish(std::move(mesh), options);
 }
 
-Mesh makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments, const PrimitiveOptions& options) {
+Mesh makeTorus(float majorRadius, float minorRadius, int majorSegments, int minorSegments,
+               const PrimitiveOptions& options) {
     majorSegments = std::max(3, majorSegments);
     minorSegments = std::max(3, minorSegments);
     Mesh mesh = startMesh(options, "torus");
@@ -164,10 +168,12 @@ Mesh makeTube(float outerRadius, float innerRadius, float height, int segments, 
         return glm::vec3(static_cast<float>(d.x), 0.0f, static_cast<float>(-d.y));
     };
     addGrid(mesh, segments, heightSegments, false, 0, [&](int i, int j) {
-        return SurfacePoint{ringPoint(outerRadius, i, spanValue(j, heightSegments, bottom, top)), radial(i)};
+        return SurfacePoint{ringPoint(outerRadius, i, spanValue(j, heightSegments, bottom, top)),
+                            radial(i)};
     });
     addGrid(mesh, segments, heightSegments, true, 0, [&](int i, int j) {
-        return SurfacePoint{ringPoint(innerRadius, i, spanValue(j, heightSegments, bottom, top)), -radial(i)};
+        return SurfacePoint{ringPoint(innerRadius, i, spanValue(j, heightSegments, bottom, top)),
+                            -radial(i)};
     });
     addGrid(mesh, segments, 1, true, 0, [&](int i, int j) {
         return SurfacePoint{ringPoint(j == 0 ? innerRadius : outerRadius, i, top), {0, 1, 0}};
@@ -183,10 +189,12 @@ void weldPositions(Mesh& mesh) {
     const std::size_t points = topology.pointCount();
     Mesh welded;
     welded.positions.resize(points);
-    for (std::uint32_t p = 0; p < points; ++p) welded.positions[p] = topology.pointPosition(p);
+    for (std::uint32_t p = 0; p < points; ++p)
+        welded.positions[p] = topology.pointPosition(p);
     if (mesh.normals.size() == mesh.positions.size()) {
         std::vector<glm::vec3> sum(points, glm::vec3(0));
-        for (std::size_t v = 0; v < mesh.positions.size(); ++v) sum[topology.pointOfVertex(static_cast<std::uint32_t>(v))] += mesh.normals[v];
+        for (std::size_t v = 0; v < mesh.positions.size(); ++v)
+            sum[topology.pointOfVertex(static_cast<std::uint32_t>(v))] += mesh.normals[v];
         for (glm::vec3& n : sum) {
             float length = glm::length(n);
             n = length > 0 ? n / length : glm::vec3(0, 0, 1);
@@ -208,7 +216,9 @@ void weldPositions(Mesh& mesh) {
     keepFirst(mesh.skinJoints, welded.skinJoints);
     welded.indices.resize(mesh.indices.size());
     for (std::size_t i = 0; i < mesh.indices.size(); ++i)
-        welded.indices[i] = mesh.indices[i] < mesh.positions.size() ? topology.pointOfVertex(mesh.indices[i]) : mesh.indices[i];
+        welded.indices[i] = mesh.indices[i] < mesh.positions.size()
+                                ? topology.pointOfVertex(mesh.indices[i])
+                                : mesh.indices[i];
     welded.triangleSubmesh = std::move(mesh.triangleSubmesh);
     welded.submeshes = std::move(mesh.submeshes);
     mesh = std::move(welded);

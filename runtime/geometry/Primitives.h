@@ -30,13 +30,16 @@ struct PrimitiveOptions {
 /** Axis-aligned box of full extents `size`, each face a segments x segments grid. */
 Mesh makeBox(glm::vec3 size = {1, 1, 1}, int segments = 1, const PrimitiveOptions& options = {});
 /** UV sphere: `segments` around y (>= 3), `rings` from pole to pole (>= 2). */
-Mesh makeSphere(float radius = 0.5f, int segments = 32, int rings = 16, const PrimitiveOptions& options = {});
-/** Torus around y: ring radius `majorRadius`, tube radius `minorRadius`. 2 * major * minor triangles. */
-Mesh makeTorus(float majorRadius = 1.0f, float minorRadius = 0.25f, int majorSegments = 48, int minorSegments = 24,
-               const PrimitiveOptions& options = {});
-/** Thick-walled pipe along y: outer and inner walls joined by two annular caps (closed, genus 1). */
-Mesh makeTube(float outerRadius = 0.5f, float innerRadius = 0.3f, float height = 1.0f, int segments = 32,
-              int heightSegments = 1, const PrimitiveOptions& options = {});
+Mesh makeSphere(float radius = 0.5f, int segments = 32, int rings = 16,
+                const PrimitiveOptions& options = {});
+/** Torus around y: ring radius `majorRadius`, tube radius `minorRadius`. 2 * major * minor
+ * triangles. */
+Mesh makeTorus(float majorRadius = 1.0f, float minorRadius = 0.25f, int majorSegments = 48,
+               int minorSegments = 24, const PrimitiveOptions& options = {});
+/** Thick-walled pipe along y: outer and inner walls joined by two annular caps (closed, genus 1).
+ */
+Mesh makeTube(float outerRadius = 0.5f, float innerRadius = 0.3f, float height = 1.0f,
+              int segments = 32, int heightSegments = 1, const PrimitiveOptions& options = {});
 
 /** Merges vertices with bit-identical positions into one (normals averaged and renormalised,
  *  per-corner attributes such as UVs and tangents dropped). Topology is unchanged. */

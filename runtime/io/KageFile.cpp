@@ -7,20 +7,23 @@
 
 namespace kage::io {
 
-std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path, std::string_view expectedRoot,
+std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path,
+                                        std::string_view expectedRoot,
                                         core::Diagnostics& diagnostics) {
     auto document = parseXml(text, path, diagnostics);
     if (!document) return std::nullopt;
     const SchemaSet& schemas = SchemaSet::shared();
     const std::string& root = document->root.name;
     if (!expectedRoot.empty() && root != expectedRoot) {
-        diagnostics.error(document->locate(document->root),
-                          "expected a <" + std::string(expectedRoot) + "> file, found <" + root + ">");
+        diagnostics.error(document->locate(document->root), "expected a <" +
+                                                                std::string(expectedRoot) +
+                                                                "> file, found <" + root + ">");
         return std::nullopt;
     }
     if (!schemas.knows(root)) {
         diagnostics.error(document->locate(document->root),
-                          "<" + root + "> is not a Kage file kind" + core::didYouMean(root, schemas.rootElements()));
+                          "<" + root + "> is not a Kage file kind" +
+                              core::didYouMean(root, schemas.rootElements()));
         return std::nullopt;
     }
     if (!schemas.validate(text, path, root, diagnostics)) return std::nullopt;
@@ -39,8 +42,8 @@ std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_vie
 }
 
 const std::vector<std::string>& kageFileExtensions() {
-    static const std::vector<std::string> extensions = {".kproject", ".kpackage", ".kscene",
-                                                        ".ktemplate", ".ssmap",   ".kmaterial"};
+    static const std::vector<std::string> extensions = {".kproject",  ".kpackage", ".kscene",
+                                                        ".ktemplate", ".ssmap",    ".kmaterial"};
     return extensions;
 }
 

@@ -17,10 +17,12 @@ namespace kage::io {
  */
 std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_view expectedRoot,
                                         core::Diagnostics& diagnostics);
-std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path, std::string_view expectedRoot,
+std::optional<XmlDocument> loadKageText(std::string_view text, const std::string& path,
+                                        std::string_view expectedRoot,
                                         core::Diagnostics& diagnostics);
 
-/** The extensions of Kage's XML file kinds: .kproject .kpackage .kscene .ktemplate .ssmap .kmaterial. */
+/** The extensions of Kage's XML file kinds: .kproject .kpackage .kscene .ktemplate .ssmap
+ * .kmaterial. */
 const std::vector<std::string>& kageFileExtensions();
 bool isKageFile(const std::string& path);
 

@@ -17,7 +17,8 @@ void PackageFileSystem::addRoot(const std::string& folder) {
 }
 
 std::optional<std::string> PackageFileSystem::packageFolder(std::string_view package) const {
-    if (package.empty() || package.find('/') != std::string_view::npos || package == "." || package == "..")
+    if (package.empty() || package.find('/') != std::string_view::npos || package == "." ||
+        package == "..")
         return std::nullopt;
     for (const std::string& root : m_roots) {
         std::error_code ec;
@@ -44,9 +45,12 @@ std::vector<std::string> PackageFileSystem::packages() const {
 
 std::optional<std::string> PackageFileSystem::checkPath(std::string_view packagePath) {
     if (packagePath.empty()) return "the path is empty";
-    if (packagePath.front() == '/') return "an absolute path is not a package path (write Package/dir/file)";
-    if (packagePath.find('\\') != std::string_view::npos) return "use `/` in package paths, not `\\`";
-    if (packagePath.find(':') != std::string_view::npos) return "a package path has no drive or scheme";
+    if (packagePath.front() == '/')
+        return "an absolute path is not a package path (write Package/dir/file)";
+    if (packagePath.find('\\') != std::string_view::npos)
+        return "use `/` in package paths, not `\\`";
+    if (packagePath.find(':') != std::string_view::npos)
+        return "a package path has no drive or scheme";
     for (std::string_view segment : core::splitTokens(packagePath, "/")) {
         if (segment == "..") return "`..` would leave the package";
         if (segment == ".") return "`.` segments are not allowed in package paths";
@@ -60,7 +64,8 @@ std::string PackageFileSystem::packageOf(std::string_view packagePath) {
     return std::string(packagePath.substr(0, packagePath.find('/')));
 }
 
-std::optional<std::string> PackageFileSystem::tryResolve(std::string_view packagePath, std::string* error) const {
+std::optional<std::string> PackageFileSystem::tryResolve(std::string_view packagePath,
+                                                         std::string* error) const {
     if (auto problem = checkPath(packagePath)) {
         if (error) *error = "`" + std::string(packagePath) + "`: " + *problem;
         return std::nullopt;
@@ -68,24 +73,29 @@ std::optional<std::string> PackageFileSystem::tryResolve(std::string_view packag
     std::string package = packageOf(packagePath);
     auto folder = packageFolder(package);
     if (!folder) {
-        if (error) *error = "unknown package `" + package + "` in `" + std::string(packagePath) + "`" +
-                            core::didYouMean(package, packages());
+        if (error)
+            *error = "unknown package `" + package + "` in `" + std::string(packagePath) + "`" +
+                     core::didYouMean(package, packages());
         return std::nullopt;
     }
     fs::path file = fs::path(*folder);
-    if (packagePath.size() > package.size()) file /= std::string(packagePath.substr(package.size() + 1));
+    if (packagePath.size() > package.size())
+        file /= std::string(packagePath.substr(package.size() + 1));
     std::error_code ec;
     fs::path real = fs::weakly_canonical(file, ec);
     fs::path realFolder = fs::weakly_canonical(*folder, ec);
-    auto [end, ignored] = std::mismatch(realFolder.begin(), realFolder.end(), real.begin(), real.end());
+    auto [end, ignored] =
+        std::mismatch(realFolder.begin(), realFolder.end(), real.begin(), real.end());
     if (end != realFolder.end()) {
-        if (error) *error = "`" + std::string(packagePath) + "` leads outside package `" + package + "`";
+        if (error)
+            *error = "`" + std::string(packagePath) + "` leads outside package `" + package + "`";
         return std::nullopt;
     }
     return file.string();
 }
 
-std::string PackageFileSystem::resolve(std::string_view packagePath, const core::SourceLocation& where) const {
+std::string PackageFileSystem::resolve(std::string_view packagePath,
+                                       const core::SourceLocation& where) const {
     std::string error;
     auto file = tryResolve(packagePath, &error);
     if (!file) throw core::Error(where, error);
@@ -103,7 +113,8 @@ std::optional<std::string> PackageFileSystem::packagePathOf(const std::string& f
     fs::path real = fs::weakly_canonical(fs::absolute(file, ec), ec);
     for (const std::string& root : m_roots) {
         fs::path rootPath(root);
-        auto [end, rest] = std::mismatch(rootPath.begin(), rootPath.end(), real.begin(), real.end());
+        auto [end, rest] =
+            std::mismatch(rootPath.begin(), rootPath.end(), real.begin(), real.end());
         if (end != rootPath.end() || rest == real.end()) continue;
         std::string result;
         for (auto it = rest; it != real.end(); ++it) {
@@ -121,11 +132,12 @@ std::vector<std::string> PackageFileSystem::list(std::string_view packageFolderP
     auto folder = tryResolve(packageFolderPath);
     std::error_code ec;
     if (!folder || !fs::is_directory(*folder, ec)) return result;
-    for (auto it = fs::recursive_directory_iterator(*folder, ec); !ec && it != fs::recursive_directory_iterator();
-         it.increment(ec)) {
+    for (auto it = fs::recursive_directory_iterator(*folder, ec);
+         !ec && it != fs::recursive_directory_iterator(); it.increment(ec)) {
         if (!it->is_regular_file(ec)) continue;
         std::string extension = it->path().extension().string();
-        if (!extensions.empty() && std::find(extensions.begin(), extensions.end(), extension) == extensions.end())
+        if (!extensions.empty() &&
+            std::find(extensions.begin(), extensions.end(), extension) == extensions.end())
             continue;
         if (auto path = packagePathOf(it->path().string())) result.push_back(*path);
     }

@@ -39,14 +39,17 @@ public:
      */
     std::string resolve(std::string_view packagePath, const core::SourceLocation& where = {}) const;
     /** Like resolve, but nullopt with `error` instead of throwing. */
-    std::optional<std::string> tryResolve(std::string_view packagePath, std::string* error = nullptr) const;
+    std::optional<std::string> tryResolve(std::string_view packagePath,
+                                          std::string* error = nullptr) const;
     bool exists(std::string_view packagePath) const;
 
     /** The package path of a file inside one of the packages, or nullopt. */
     std::optional<std::string> packagePathOf(const std::string& file) const;
 
-    /** Package paths of every file under `Package/folder` with one of the extensions (".kscene"). */
-    std::vector<std::string> list(std::string_view packageFolderPath, const std::vector<std::string>& extensions) const;
+    /** Package paths of every file under `Package/folder` with one of the extensions (".kscene").
+     */
+    std::vector<std::string> list(std::string_view packageFolderPath,
+                                  const std::vector<std::string>& extensions) const;
 
 private:
     std::vector<std::string> m_roots;

@@ -14,7 +14,8 @@ PackageFileSystem Project::fileSystem() const {
     PackageFileSystem files;
     std::string tree = findPackagesFolder(folder);
     if (!tree.empty()) files.addRoot(tree);
-    for (const std::string& extra : packageFolders) files.addRoot(extra);
+    for (const std::string& extra : packageFolders)
+        files.addRoot(extra);
     return files;
 }
 
@@ -48,7 +49,9 @@ std::optional<std::string> findProjectFile(const std::string& fileOrFolder, std:
     for (const auto& entry : fs::directory_iterator(path, ec))
         if (entry.path().extension() == ".kproject") found.push_back(entry.path());
     if (found.size() != 1) {
-        if (error) *error = found.empty() ? "the folder holds no .kproject file" : "the folder holds several .kproject files";
+        if (error)
+            *error = found.empty() ? "the folder holds no .kproject file"
+                                   : "the folder holds several .kproject files";
         return std::nullopt;
     }
     return found.front().string();
@@ -67,31 +70,39 @@ std::optional<Project> loadProject(const std::string& file, core::Diagnostics& d
     if (const XmlAttribute* rate = root.attribute("fixedStepRate")) {
         auto value = core::parseDouble(rate->value);
         if (!value || *value < 1 || *value > 1000)
-            diagnostics.error(document->locate(*rate), "fixedStepRate must be a number from 1 to 1000 (steps per second)");
+            diagnostics.error(document->locate(*rate),
+                              "fixedStepRate must be a number from 1 to 1000 (steps per second)");
         else
             project.fixedStepRate = *value;
     }
     for (const XmlElement& child : root.children) {
         if (child.isComment) continue;
-        if (child.name == "package") project.packages.push_back(child.get("name", ""));
+        if (child.name == "package")
+            project.packages.push_back(child.get("name", ""));
         else if (child.name == "packageFolder")
-            project.packageFolders.push_back((fs::path(project.folder) / child.get("path", "")).lexically_normal().string());
-        else if (child.name == "module") project.modules.push_back(child.get("name", ""));
-        else if (child.name == "setting") project.settings.emplace_back(child.get("name", ""), child.get("value", ""));
+            project.packageFolders.push_back(
+                (fs::path(project.folder) / child.get("path", "")).lexically_normal().string());
+        else if (child.name == "module")
+            project.modules.push_back(child.get("name", ""));
+        else if (child.name == "setting")
+            project.settings.emplace_back(child.get("name", ""), child.get("value", ""));
     }
     PackageFileSystem files = project.fileSystem();
     for (const XmlElement* child : root.childrenNamed("package")) {
         std::string name = child->get("name", "");
         if (!files.packageFolder(name))
             diagnostics.error(document->locate(*child->attribute("name")),
-                              "unknown package `" + name + "`" + core::didYouMean(name, files.packages()));
+                              "unknown package `" + name + "`" +
+                                  core::didYouMean(name, files.packages()));
     }
     if (const XmlAttribute* start = root.attribute("startScene")) {
         std::string error;
         auto scene = files.tryResolve(start->value, &error);
-        if (!scene) diagnostics.error(document->locate(*start), error);
+        if (!scene)
+            diagnostics.error(document->locate(*start), error);
         else if (!fs::is_regular_file(*scene, ec))
-            diagnostics.error(document->locate(*start), "start scene `" + start->value + "` does not exist");
+            diagnostics.error(document->locate(*start),
+                              "start scene `" + start->value + "` does not exist");
     }
     if (diagnostics.hasErrors()) return std::nullopt;
     return project;

@@ -15,10 +15,9 @@ namespace kage::io {
  * may use earlier ones), extra package folders, modules to load at start, the start scene, the
  * fixed simulation rate and free-form settings.
  * \code
- * <project name="SilenceOfNight" startScene="SilenceOfNight/scenes/Village.kscene" fixedStepRate="60">
- *     <package name="Base"/>
- *     <module name="ReferenceExample"/>
- *     <setting name="gravity" value="0 -9.81 0"/>
+ * <project name="SilenceOfNight" startScene="SilenceOfNight/scenes/Village.kscene"
+ * fixedStepRate="60"> <package name="Base"/> <module name="ReferenceExample"/> <setting
+ * name="gravity" value="0 -9.81 0"/>
  * </project>
  * \endcode
  */
@@ -39,7 +38,8 @@ struct Project {
 };
 
 /** Resolves a PROJECT argument: a .kproject file, or a folder holding exactly one. */
-std::optional<std::string> findProjectFile(const std::string& fileOrFolder, std::string* error = nullptr);
+std::optional<std::string> findProjectFile(const std::string& fileOrFolder,
+                                           std::string* error = nullptr);
 
 /** Loads and checks a project manifest (schema, packages exist, start scene resolves). */
 std::optional<Project> loadProject(const std::string& file, core::Diagnostics& diagnostics);

@@ -74,7 +74,8 @@ void collectError(void* context, xmlErrorPtr error) {
     auto* collector = static_cast<ErrorCollector*>(context);
     if (!error || !collector->diagnostics) return;
     std::string message = error->message ? error->message : "schema violation";
-    while (!message.empty() && (message.back() == '\n' || message.back() == ' ')) message.pop_back();
+    while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
+        message.pop_back();
     // libxml2 names elements "Element 'x': ..."; keep its words, they are precise.
     int column = error->int2 > 0 ? error->int2 : findColumn(collector->text, error->line, message);
     collector->diagnostics->error({*collector->path, error->line, column}, message);
@@ -122,11 +123,14 @@ SchemaSet& SchemaSet::shared() {
     return schemas;
 }
 
-bool SchemaSet::knows(std::string_view rootElement) const { return m_byRoot.find(rootElement) != m_byRoot.end(); }
+bool SchemaSet::knows(std::string_view rootElement) const {
+    return m_byRoot.find(rootElement) != m_byRoot.end();
+}
 
 std::vector<std::string> SchemaSet::rootElements() const {
     std::vector<std::string> names;
-    for (const auto& [name, compiled] : m_byRoot) names.push_back(name);
+    for (const auto& [name, compiled] : m_byRoot)
+        names.push_back(name);
     return names;
 }
 
@@ -135,17 +139,19 @@ std::string SchemaSet::schemaFile(std::string_view rootElement) const {
     return it == m_byRoot.end() ? std::string() : it->second->file;
 }
 
-bool SchemaSet::validate(std::string_view text, const std::string& path, std::string_view rootElement,
-                         core::Diagnostics& diagnostics) const {
+bool SchemaSet::validate(std::string_view text, const std::string& path,
+                         std::string_view rootElement, core::Diagnostics& diagnostics) const {
     auto it = m_byRoot.find(rootElement);
     if (it == m_byRoot.end()) {
-        diagnostics.error({path, 1, 1}, "no schema declares the root element <" + std::string(rootElement) + ">");
+        diagnostics.error({path, 1, 1},
+                          "no schema declares the root element <" + std::string(rootElement) + ">");
         return false;
     }
     xmlSetGenericErrorFunc(nullptr, ignoreGenericError);
     // NONET: never fetch anything; no NOENT: entities are not expanded (and were refused before).
-    xmlDocPtr document = xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr,
-                                       XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_HUGE);
+    xmlDocPtr document =
+        xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr,
+                      XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_HUGE);
     if (!document) {
         diagnostics.error({path, 1, 1}, "the file is not well-formed XML");
         return false;

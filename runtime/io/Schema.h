@@ -21,7 +21,8 @@ namespace kage::io {
  */
 class SchemaSet {
 public:
-    /** Loads every *.xsd in `directory`. Problems with the schemas themselves go to `diagnostics`. */
+    /** Loads every *.xsd in `directory`. Problems with the schemas themselves go to `diagnostics`.
+     */
     explicit SchemaSet(const std::string& directory, core::Diagnostics* diagnostics = nullptr);
     ~SchemaSet();
     SchemaSet(const SchemaSet&) = delete;

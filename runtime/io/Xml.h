@@ -25,10 +25,10 @@ struct XmlAttribute {
  * any Kage format and is rejected when parsing.
  */
 struct XmlElement {
-    std::string name;          // empty for a comment
+    std::string name; // empty for a comment
     std::vector<XmlAttribute> attributes;
     std::vector<XmlElement> children;
-    std::string text;          // leaf text (trimmed), or the comment's text
+    std::string text; // leaf text (trimmed), or the comment's text
     bool isComment = false;
     int line = 0;
     int column = 0;
@@ -53,8 +53,12 @@ struct XmlDocument {
     std::vector<XmlElement> prolog; // comments before the root
     XmlElement root;
 
-    core::SourceLocation locate(const XmlElement& element) const { return {path, element.line, element.column}; }
-    core::SourceLocation locate(const XmlAttribute& attribute) const { return {path, attribute.line, attribute.column}; }
+    core::SourceLocation locate(const XmlElement& element) const {
+        return {path, element.line, element.column};
+    }
+    core::SourceLocation locate(const XmlAttribute& attribute) const {
+        return {path, attribute.line, attribute.column};
+    }
 };
 
 /** Hard limits that keep hostile input from costing memory or stack. */
@@ -70,8 +74,8 @@ struct XmlLimits {
  * nesting deeper than the limit, mixed content, and anything tinyxml2 cannot parse.
  * Returns nullopt when there was an error; every problem is in `diagnostics`.
  */
-std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path, core::Diagnostics& diagnostics,
-                                    const XmlLimits& limits = {});
+std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path,
+                                    core::Diagnostics& diagnostics, const XmlLimits& limits = {});
 
 /** Reads a file (checking its size before reading it) and parses it. */
 std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostics& diagnostics,
@@ -86,13 +90,15 @@ std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostic
 std::string writeXml(const XmlDocument& document);
 
 /** Reads a whole file; nullopt (with `error`) when it cannot be read or is over `maxBytes`. */
-std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes, std::string* error = nullptr);
+std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes,
+                                        std::string* error = nullptr);
 
 /**
  * Replaces a file atomically: writes a temporary file beside it, flushes and fsyncs it, renames
  * it over the target and fsyncs the directory. Returns false with `error` on failure, leaving the
  * old file untouched.
  */
-bool writeFileAtomically(const std::string& path, std::string_view content, std::string* error = nullptr);
+bool writeFileAtomically(const std::string& path, std::string_view content,
+                         std::string* error = nullptr);
 
 } // namespace kage::io

@@ -5,7 +5,9 @@
 
 namespace kage::render {
 
-void Hud::notifyPickup() { m_notifications.push_back({}); }
+void Hud::notifyPickup() {
+    m_notifications.push_back({});
+}
 
 std::vector<OverlayQuad> Hud::build(double time, int width, int height) {
     std::vector<OverlayQuad> quads;
@@ -27,7 +29,8 @@ std::vector<OverlayQuad> Hud::build(double time, int width, int height) {
     panel.size = {barWidth + unit * 1.6f, 3 * barHeight + 2 * gap + unit * 1.6f};
     panel.material = "Base/materials/HudPanel.kmaterial";
     quads.push_back(panel);
-    const glm::vec4 colours[3] = {{0.85f, 0.12f, 0.1f, 1}, {0.95f, 0.85f, 0.35f, 1}, {0.35f, 0.65f, 1.0f, 1}};
+    const glm::vec4 colours[3] = {
+        {0.85f, 0.12f, 0.1f, 1}, {0.95f, 0.85f, 0.35f, 1}, {0.35f, 0.65f, 1.0f, 1}};
     const float values[3] = {m_values.health, m_values.light, m_values.sound};
     for (int i = 0; i < 3; ++i) {
         float v = std::clamp(values[i], 0.0f, 1.0f);
@@ -51,7 +54,8 @@ std::vector<OverlayQuad> Hud::build(double time, int width, int height) {
     if (!m_notifications.empty()) {
         Notification& n = m_notifications.front();
         if (!n.start) n.start = time;
-        int frame = std::min(kNotificationFrames - 1, int(std::floor((time - *n.start) * kNotificationFps)));
+        int frame = std::min(kNotificationFrames - 1,
+                             int(std::floor((time - *n.start) * kNotificationFps)));
         OverlayQuad notice;
         notice.size = {unit * 16, unit * 4};
         notice.position = {(w - notice.size.x) / 2, unit * 2};
@@ -65,7 +69,8 @@ std::vector<OverlayQuad> Hud::build(double time, int width, int height) {
 }
 
 void Hud::submit(Renderer& renderer, double time) {
-    for (const OverlayQuad& q : build(time, renderer.width(), renderer.height())) renderer.submit(q);
+    for (const OverlayQuad& q : build(time, renderer.width(), renderer.height()))
+        renderer.submit(q);
 }
 
 } // namespace kage::render

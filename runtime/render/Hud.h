@@ -42,7 +42,8 @@ public:
     void notifyPickup();
     int pendingNotifications() const { return int(m_notifications.size()); }
 
-    /** The quads of this frame for a `width` x `height` window; starts and retires notifications. */
+    /** The quads of this frame for a `width` x `height` window; starts and retires notifications.
+     */
     std::vector<OverlayQuad> build(double time, int width, int height);
     void submit(Renderer& renderer, double time);
 

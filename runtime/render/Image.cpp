@@ -19,7 +19,8 @@
 
 namespace kage::render {
 
-std::optional<Image> loadImage(const std::string& file, core::Diagnostics& diagnostics, const std::string& displayName) {
+std::optional<Image> loadImage(const std::string& file, core::Diagnostics& diagnostics,
+                               const std::string& displayName) {
     std::string name = displayName.empty() ? file : displayName;
     std::string error;
     auto bytes = io::readTextFile(file, 256u * 1024u * 1024u, &error);
@@ -28,10 +29,11 @@ std::optional<Image> loadImage(const std::string& file, core::Diagnostics& diagn
         return std::nullopt;
     }
     int width = 0, height = 0, channels = 0;
-    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes->data()), int(bytes->size()), &width,
-                                          &height, &channels, 4);
+    stbi_uc* data = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(bytes->data()),
+                                          int(bytes->size()), &width, &height, &channels, 4);
     if (!data) {
-        diagnostics.error({name}, std::string("cannot decode image (PNG, TGA or JPG expected): ") + stbi_failure_reason());
+        diagnostics.error({name}, std::string("cannot decode image (PNG, TGA or JPG expected): ") +
+                                      stbi_failure_reason());
         return std::nullopt;
     }
     Image image;
@@ -55,7 +57,8 @@ bool savePng(const Image& image, const std::string& file, std::string* error) {
         return false;
     }
     std::string bytes;
-    if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4, image.pixels.data(), image.width * 4)) {
+    if (!stbi_write_png_to_func(appendBytes, &bytes, image.width, image.height, 4,
+                                image.pixels.data(), image.width * 4)) {
         if (error) *error = "PNG encoding failed";
         return false;
     }
@@ -64,7 +67,8 @@ bool savePng(const Image& image, const std::string& file, std::string* error) {
 
 ImageDifference compareImages(const Image& a, const Image& b, int threshold) {
     ImageDifference result;
-    if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size()) return result;
+    if (a.width != b.width || a.height != b.height || a.pixels.size() != b.pixels.size())
+        return result;
     result.sizeMatches = true;
     std::size_t over = 0;
     double sum = 0;

@@ -16,12 +16,16 @@ namespace kage::render {
  * lod = selectLevelOfDetail(19.f, lod, {20, 40, 60}, 3, 0.1f);   // still 1 (needs < 18)
  * \endcode
  */
-inline int selectLevelOfDetail(float distance, int current, const std::array<float, 3>& switchDistances, int levels,
+inline int selectLevelOfDetail(float distance, int current,
+                               const std::array<float, 3>& switchDistances, int levels,
                                float hysteresis) {
     if (current > levels) current = levels;
     if (current < 0) current = 0;
-    while (current < levels && distance >= switchDistances[std::size_t(current)]) ++current;
-    while (current > 0 && distance < switchDistances[std::size_t(current - 1)] * (1.0f - hysteresis)) --current;
+    while (current < levels && distance >= switchDistances[std::size_t(current)])
+        ++current;
+    while (current > 0 &&
+           distance < switchDistances[std::size_t(current - 1)] * (1.0f - hysteresis))
+        --current;
     return current;
 }
 

@@ -21,25 +21,26 @@ namespace kage::render {
 struct ParticleSettings {
     enum class Shape { Point, Box };
     Shape shape = Shape::Point;
-    glm::vec3 extents{0, 0, 0};     // box: half size of the emitting volume
-    float rate = 20;                // particles per second while emitting
-    int burst = 0;                  // particles emitted at once when the system starts
-    float emitterDuration = -1;     // seconds the emitter runs; < 0: until stopped
-    float lifetime = 2;             // seconds a particle lives
-    float lifetimeJitter = 0.25f;   // fraction of the lifetime varied at random
-    glm::vec3 velocity{0, 1, 0};    // initial velocity, metres per second
+    glm::vec3 extents{0, 0, 0};   // box: half size of the emitting volume
+    float rate = 20;              // particles per second while emitting
+    int burst = 0;                // particles emitted at once when the system starts
+    float emitterDuration = -1;   // seconds the emitter runs; < 0: until stopped
+    float lifetime = 2;           // seconds a particle lives
+    float lifetimeJitter = 0.25f; // fraction of the lifetime varied at random
+    glm::vec3 velocity{0, 1, 0};  // initial velocity, metres per second
     glm::vec3 velocityJitter{0.2f, 0.2f, 0.2f};
-    glm::vec3 gravity{0, 0, 0};     // acceleration, m/s^2 (e.g. 0 -9.81 0)
-    glm::vec3 force{0, 0, 0};       // constant extra acceleration: wind, buoyancy
-    float drag = 0;                 // per second, fraction of velocity lost
+    glm::vec3 gravity{0, 0, 0}; // acceleration, m/s^2 (e.g. 0 -9.81 0)
+    glm::vec3 force{0, 0, 0};   // constant extra acceleration: wind, buoyancy
+    float drag = 0;             // per second, fraction of velocity lost
     glm::vec4 startColour{1, 1, 1, 1}, endColour{1, 1, 1, 0};
     float startSize = 0.2f, endSize = 0.2f; // billboard half size in metres, over life
-    bool additive = true;           // additive (fire, glow) or alpha (smoke, blood) blending
+    bool additive = true; // additive (fire, glow) or alpha (smoke, blood) blending
     int maxParticles = 2000;
 
     /** The material its billboards are drawn with. */
     std::string material() const {
-        return additive ? "Base/materials/ParticleAdditive.kmaterial" : "Base/materials/ParticleAlpha.kmaterial";
+        return additive ? "Base/materials/ParticleAdditive.kmaterial"
+                        : "Base/materials/ParticleAlpha.kmaterial";
     }
 };
 
@@ -86,7 +87,7 @@ private:
     glm::vec3 m_position;
     std::vector<Particle> m_particles;
     std::mt19937 m_random;
-    float m_carry = 0;   // fractional particles owed by the rate
+    float m_carry = 0; // fractional particles owed by the rate
     float m_elapsed = 0;
     bool m_emitting = true;
     bool m_started = false;
@@ -100,15 +101,18 @@ private:
 class ParticleWorld {
 public:
     /** The system of `owner`, created from `settings` when it has none. */
-    ParticleSystem& system(const std::string& owner, const ParticleSettings& settings, glm::vec3 position);
+    ParticleSystem& system(const std::string& owner, const ParticleSettings& settings,
+                           glm::vec3 position);
     /** Stops the emitters of owners not in `alive`. */
     void retireAllBut(const std::vector<std::string>& alive);
     void update(float dt);
     std::size_t size() const { return m_systems.size() + m_orphans.size(); }
     std::size_t particleCount() const;
     template <class F> void forEach(F&& f) const {
-        for (const auto& [name, s] : m_systems) f(*s);
-        for (const auto& s : m_orphans) f(*s);
+        for (const auto& [name, s] : m_systems)
+            f(*s);
+        for (const auto& s : m_orphans)
+            f(*s);
     }
 
 private:

@@ -45,13 +45,16 @@ struct Assembler {
                 std::string target = match[1].str();
                 core::SourceLocation where{name, number, int(line.find('#')) + 1};
                 if (std::find(chain.begin(), chain.end(), target) != chain.end()) {
-                    diagnostics->error(where, "shader include cycle: `" + target + "` includes itself");
+                    diagnostics->error(where,
+                                       "shader include cycle: `" + target + "` includes itself");
                     ok = false;
                 } else if (int(chain.size()) >= kMaxIncludeDepth) {
-                    diagnostics->error(where, "shader includes nested deeper than " + std::to_string(kMaxIncludeDepth));
+                    diagnostics->error(where, "shader includes nested deeper than " +
+                                                  std::to_string(kMaxIncludeDepth));
                     ok = false;
                 } else if (!files) {
-                    diagnostics->error(where, "cannot include `" + target + "`: no package file system");
+                    diagnostics->error(where,
+                                       "cannot include `" + target + "`: no package file system");
                     ok = false;
                 } else {
                     std::string error;
@@ -59,13 +62,15 @@ struct Assembler {
                     std::optional<std::string> text;
                     if (file) text = io::readTextFile(*file, kMaxShaderBytes, &error);
                     if (!text) {
-                        diagnostics->error(where, "cannot include shader `" + target + "`: " + error);
+                        diagnostics->error(where,
+                                           "cannot include shader `" + target + "`: " + error);
                         ok = false;
                     } else {
                         append(*text, target);
                     }
                 }
-                out.text += "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
+                out.text +=
+                    "#line " + std::to_string(number + 1) + " " + std::to_string(index) + "\n";
                 continue;
             }
             out.text += line;
@@ -77,14 +82,16 @@ struct Assembler {
 
 std::string header(const ShaderDefines& defines) {
     std::string text = "#version 330 core\n";
-    for (const auto& [name, value] : defines) text += "#define " + name + " " + (value.empty() ? "1" : value) + "\n";
+    for (const auto& [name, value] : defines)
+        text += "#define " + name + " " + (value.empty() ? "1" : value) + "\n";
     return text;
 }
 
 } // namespace
 
 std::optional<ShaderSource> assembleShaderSource(const std::string& text, const std::string& name,
-                                                 const ShaderDefines& defines, core::Diagnostics& diagnostics,
+                                                 const ShaderDefines& defines,
+                                                 core::Diagnostics& diagnostics,
                                                  const io::PackageFileSystem* files) {
     Assembler assembler;
     assembler.files = files;
@@ -95,15 +102,18 @@ std::optional<ShaderSource> assembleShaderSource(const std::string& text, const 
     return std::move(assembler.out);
 }
 
-std::optional<ShaderSource> loadShaderSource(const io::PackageFileSystem& files, const std::string& packagePath,
-                                             const ShaderDefines& defines, core::Diagnostics& diagnostics,
+std::optional<ShaderSource> loadShaderSource(const io::PackageFileSystem& files,
+                                             const std::string& packagePath,
+                                             const ShaderDefines& defines,
+                                             core::Diagnostics& diagnostics,
                                              const core::SourceLocation& includedFrom) {
     std::string error;
     auto file = files.tryResolve(packagePath, &error);
     std::optional<std::string> text;
     if (file) text = io::readTextFile(*file, kMaxShaderBytes, &error);
     if (!text) {
-        core::SourceLocation where = includedFrom.file.empty() ? core::SourceLocation{packagePath} : includedFrom;
+        core::SourceLocation where =
+            includedFrom.file.empty() ? core::SourceLocation{packagePath} : includedFrom;
         diagnostics.error(where, "cannot read shader `" + packagePath + "`: " + error);
         return std::nullopt;
     }
@@ -118,8 +128,9 @@ int reportShaderLog(const std::string& log, const ShaderSource& source, core::Se
     std::string line;
     int added = 0;
     auto fileName = [&](int index) {
-        return index >= 0 && index < int(source.files.size()) ? source.files[std::size_t(index)]
-                                                               : (source.files.empty() ? std::string("shader") : source.files[0]);
+        return index >= 0 && index < int(source.files.size())
+                   ? source.files[std::size_t(index)]
+                   : (source.files.empty() ? std::string("shader") : source.files[0]);
     };
     while (std::getline(lines, line)) {
         if (line.find_first_not_of(" \t\r") == std::string::npos) continue;
@@ -127,7 +138,8 @@ int reportShaderLog(const std::string& log, const ShaderSource& source, core::Se
         core::Diagnostic d;
         d.severity = severity;
         if (std::regex_match(line, m, mesa)) {
-            d.location = {fileName(std::stoi(m[1].str())), std::stoi(m[2].str()), std::stoi(m[3].str())};
+            d.location = {fileName(std::stoi(m[1].str())), std::stoi(m[2].str()),
+                          std::stoi(m[3].str())};
             if (m[4].str() == "warning") d.severity = core::Severity::Warning;
             d.message = m[5].str();
         } else if (std::regex_match(line, m, nvidia)) {
@@ -159,7 +171,8 @@ unsigned compile(GLenum stage, const ShaderSource& source, core::Diagnostics& di
         std::string log(std::size_t(std::max(length, 1)), '\0');
         glGetShaderInfoLog(shader, length, nullptr, log.data());
         if (reportShaderLog(log.c_str(), source, core::Severity::Error, diagnostics) == 0)
-            diagnostics.error({source.files.empty() ? "shader" : source.files[0]}, "shader failed to compile");
+            diagnostics.error({source.files.empty() ? "shader" : source.files[0]},
+                              "shader failed to compile");
         glDeleteShader(shader);
         return 0;
     }
@@ -168,7 +181,8 @@ unsigned compile(GLenum stage, const ShaderSource& source, core::Diagnostics& di
 
 } // namespace
 
-std::unique_ptr<ShaderProgram> ShaderProgram::build(const ShaderSource& vertex, const ShaderSource& fragment,
+std::unique_ptr<ShaderProgram> ShaderProgram::build(const ShaderSource& vertex,
+                                                    const ShaderSource& fragment,
                                                     core::Diagnostics& diagnostics) {
     GLuint vs = compile(GL_VERTEX_SHADER, vertex, diagnostics);
     GLuint fs = compile(GL_FRAGMENT_SHADER, fragment, diagnostics);
@@ -198,7 +212,8 @@ std::unique_ptr<ShaderProgram> ShaderProgram::build(const ShaderSource& vertex, 
         std::string where = (vertex.files.empty() ? "vertex" : vertex.files[0]) + " + " +
                             (fragment.files.empty() ? "fragment" : fragment.files[0]);
         diagnostics.error({fragment.files.empty() ? "shader" : fragment.files[0]},
-                          "shader program (" + where + ") failed to link: " + std::string(log.c_str()));
+                          "shader program (" + where +
+                              ") failed to link: " + std::string(log.c_str()));
         glDeleteProgram(program);
         return nullptr;
     }
@@ -211,7 +226,9 @@ ShaderProgram::~ShaderProgram() {
     if (m_id) glDeleteProgram(m_id);
 }
 
-void ShaderProgram::use() const { glUseProgram(m_id); }
+void ShaderProgram::use() const {
+    glUseProgram(m_id);
+}
 
 int ShaderProgram::uniform(const std::string& name) {
     auto it = m_uniforms.find(name);

@@ -34,12 +34,15 @@ struct ShaderSource {
  * chain; a cycle is an error) and puts `#version 330 core` and the defines first. A missing
  * file is reported at `includedFrom` (or at the include line).
  */
-std::optional<ShaderSource> loadShaderSource(const io::PackageFileSystem& files, const std::string& packagePath,
-                                             const ShaderDefines& defines, core::Diagnostics& diagnostics,
+std::optional<ShaderSource> loadShaderSource(const io::PackageFileSystem& files,
+                                             const std::string& packagePath,
+                                             const ShaderDefines& defines,
+                                             core::Diagnostics& diagnostics,
                                              const core::SourceLocation& includedFrom = {});
 /** The same from text already in memory (tests, generated shaders); `name` is its file name. */
 std::optional<ShaderSource> assembleShaderSource(const std::string& text, const std::string& name,
-                                                 const ShaderDefines& defines, core::Diagnostics& diagnostics,
+                                                 const ShaderDefines& defines,
+                                                 core::Diagnostics& diagnostics,
                                                  const io::PackageFileSystem* files = nullptr);
 
 /**
@@ -55,15 +58,13 @@ int reportShaderLog(const std::string& log, const ShaderSource& source, core::Se
  * are looked up once and cached.
  * \code
  * core::Diagnostics d;
- * auto program = ShaderProgram::build(vertexSource, fragmentSource, d); // null on error, d says where
- * program->use();
- * glUniform1f(program->uniform("uTime"), 1.5f);
- * \endcode
+ * auto program = ShaderProgram::build(vertexSource, fragmentSource, d); // null on error, d says
+ * where program->use(); glUniform1f(program->uniform("uTime"), 1.5f); \endcode
  */
 class ShaderProgram {
 public:
-    static std::unique_ptr<ShaderProgram> build(const ShaderSource& vertex, const ShaderSource& fragment,
-                                                core::Diagnostics& diagnostics);
+    static std::unique_ptr<ShaderProgram>
+    build(const ShaderSource& vertex, const ShaderSource& fragment, core::Diagnostics& diagnostics);
     ~ShaderProgram();
     ShaderProgram(const ShaderProgram&) = delete;
     ShaderProgram& operator=(const ShaderProgram&) = delete;

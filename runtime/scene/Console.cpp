@@ -38,14 +38,16 @@ bool tokenize(std::string_view line, std::vector<Token>& tokens, ConsoleResult& 
             }
             ++i;
         } else if (c == '(') {
-            while (i < line.size() && line[i] != ')') token.text += line[i++];
+            while (i < line.size() && line[i] != ')')
+                token.text += line[i++];
             if (i >= line.size()) {
                 result = {false, "", "missing `)`", token.column};
                 return false;
             }
             token.text += line[i++];
         } else {
-            while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' && line[i] != '\n')
+            while (i < line.size() && line[i] != ' ' && line[i] != '\t' && line[i] != '\r' &&
+                   line[i] != '\n')
                 token.text += line[i++];
         }
         tokens.push_back(std::move(token));
@@ -56,11 +58,15 @@ bool tokenize(std::string_view line, std::vector<Token>& tokens, ConsoleResult& 
 /** How many words a value of this kind takes when written unparenthesised. */
 std::size_t wordsFor(core::PropertyKind kind) {
     switch (kind) {
-    case core::PropertyKind::Vec2: return 2;
-    case core::PropertyKind::Vec3: return 3;
+    case core::PropertyKind::Vec2:
+        return 2;
+    case core::PropertyKind::Vec3:
+        return 3;
     case core::PropertyKind::Vec4:
-    case core::PropertyKind::Quat: return 4;
-    default: return 1;
+    case core::PropertyKind::Quat:
+        return 4;
+    default:
+        return 1;
     }
 }
 
@@ -74,8 +80,11 @@ ConsoleResult Console::execute(std::string_view line) {
 
     const Token& target = tokens.front();
     auto parts = core::splitTokens(target.text, ".");
-    if (parts.size() != 3 || target.text.find("..") != std::string::npos || target.text.back() == '.') {
-        return {false, "", "expected Entity.Component.Property or Entity.Component.Command, found `" + target.text + "`",
+    if (parts.size() != 3 || target.text.find("..") != std::string::npos ||
+        target.text.back() == '.') {
+        return {false, "",
+                "expected Entity.Component.Property or Entity.Component.Command, found `" +
+                    target.text + "`",
                 target.column};
     }
     int entityColumn = target.column;
@@ -84,7 +93,9 @@ ConsoleResult Console::execute(std::string_view line) {
 
     Entity* entity = m_entities.find(parts[0]);
     if (!entity)
-        return {false, "", "unknown entity `" + std::string(parts[0]) + "`" + core::didYouMean(parts[0], m_entities.names()),
+        return {false, "",
+                "unknown entity `" + std::string(parts[0]) + "`" +
+                    core::didYouMean(parts[0], m_entities.names()),
                 entityColumn};
     Component* component = entity->component(parts[1]);
     if (!component)
@@ -98,7 +109,8 @@ ConsoleResult Console::execute(std::string_view line) {
 
     if (int index = type.propertyIndex(member); index >= 0) {
         const PropertyDesc& desc = type.properties[std::size_t(index)];
-        if (tokens.size() == 1) return {true, types.format(desc.type, component->get(index)), "", 0};
+        if (tokens.size() == 1)
+            return {true, types.format(desc.type, component->get(index)), "", 0};
         // The value is the rest of the line as written (a quoted string loses its quotes).
         std::string text;
         if (tokens.size() == 2 && tokens[1].quoted) {
@@ -121,31 +133,38 @@ ConsoleResult Console::execute(std::string_view line) {
         std::size_t next = 1;
         for (const CommandArg& arg : command->args) {
             if (next >= tokens.size())
-                return {false, "", "`" + command->name + "` needs " + std::to_string(command->args.size()) +
-                                       " argument(s); `" + arg.name + "` (" + arg.type + ") is missing",
+                return {false, "",
+                        "`" + command->name + "` needs " + std::to_string(command->args.size()) +
+                            " argument(s); `" + arg.name + "` (" + arg.type + ") is missing",
                         int(line.size()) + 1};
             const PropertyType* argType = types.find(arg.type);
             std::size_t words = argType ? wordsFor(argType->kind) : 1;
             if (!tokens[next].text.empty() && tokens[next].text.front() == '(') words = 1;
             if (next + words > tokens.size()) words = tokens.size() - next;
             std::string text;
-            for (std::size_t k = 0; k < words; ++k) text += (k ? " " : "") + tokens[next + k].text;
+            for (std::size_t k = 0; k < words; ++k)
+                text += (k ? " " : "") + tokens[next + k].text;
             std::string error;
             auto value = types.parse(arg.type, text, &error);
-            if (!value) return {false, "", "argument `" + arg.name + "`: " + error, tokens[next].column};
+            if (!value)
+                return {false, "", "argument `" + arg.name + "`: " + error, tokens[next].column};
             args.push_back(std::move(*value));
             next += words;
         }
         if (next < tokens.size())
-            return {false, "", "`" + command->name + "` takes " + std::to_string(command->args.size()) + " argument(s)",
+            return {false, "",
+                    "`" + command->name + "` takes " + std::to_string(command->args.size()) +
+                        " argument(s)",
                     tokens[next].column};
-        CommandResult outcome = command->run ? command->run(*component, args) : CommandResult::failure("not runnable");
+        CommandResult outcome =
+            command->run ? command->run(*component, args) : CommandResult::failure("not runnable");
         if (!outcome.ok) return {false, "", outcome.output, target.column};
         return {true, outcome.output, "", 0};
     }
 
     std::vector<std::string> members = type.propertyNames();
-    for (const std::string& c : type.commandNames()) members.push_back(c);
+    for (const std::string& c : type.commandNames())
+        members.push_back(c);
     return {false, "",
             "component type `" + type.name + "` has no property or command `" + member + "`" +
                 core::didYouMean(member, members),

@@ -11,8 +11,8 @@ class EntityManager;
 /** The outcome of one line of the command language. `column` is 1-based, 0 when not applicable. */
 struct ConsoleResult {
     bool ok = true;
-    std::string output;  // a read value, or a command's output
-    std::string error;   // "unknown property `MaxHelth` — did you mean `MaxHealth`?"
+    std::string output; // a read value, or a command's output
+    std::string error;  // "unknown property `MaxHelth` — did you mean `MaxHealth`?"
     int column = 0;
 };
 

@@ -64,7 +64,8 @@ public:
         auto it = m_handlers.find(std::type_index(typeid(E)));
         if (it == m_handlers.end()) return 0;
         std::size_t n = 0;
-        for (const Handler& h : it->second) n += *h.alive ? 1 : 0;
+        for (const Handler& h : it->second)
+            n += *h.alive ? 1 : 0;
         return n;
     }
 

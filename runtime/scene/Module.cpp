@@ -13,8 +13,11 @@ namespace kage::scene {
 
 namespace fs = std::filesystem;
 
-void registerModule(Registries& registries, const std::string& name, ModuleRegisterFunction registerTypes) {
-    if (std::find(registries.modules.begin(), registries.modules.end(), name) != registries.modules.end()) return;
+void registerModule(Registries& registries, const std::string& name,
+                    ModuleRegisterFunction registerTypes) {
+    if (std::find(registries.modules.begin(), registries.modules.end(), name) !=
+        registries.modules.end())
+        return;
     registries.modules.push_back(name);
     registerTypes(registries);
 }
@@ -22,12 +25,14 @@ void registerModule(Registries& registries, const std::string& name, ModuleRegis
 std::vector<std::string> moduleSearchPath() {
     std::vector<std::string> folders;
     if (const char* path = std::getenv("KAGE_MODULE_PATH"))
-        for (std::string_view folder : core::splitTokens(path, ":")) folders.emplace_back(folder);
+        for (std::string_view folder : core::splitTokens(path, ":"))
+            folders.emplace_back(folder);
     std::error_code ec;
     fs::path executable = fs::read_symlink("/proc/self/exe", ec);
     if (!ec) {
         // bin/kage → modules/, and bin/bench/x or tests in the build folder → modules/ too.
-        for (fs::path at = executable.parent_path(); !at.empty() && at != at.parent_path(); at = at.parent_path()) {
+        for (fs::path at = executable.parent_path(); !at.empty() && at != at.parent_path();
+             at = at.parent_path()) {
             if (fs::is_directory(at / "modules", ec)) {
                 folders.push_back((at / "modules").string());
                 break;
@@ -39,12 +44,15 @@ std::vector<std::string> moduleSearchPath() {
 
 bool loadModule(Registries& registries, const std::string& name, core::Diagnostics& diagnostics,
                 const core::SourceLocation& where) {
-    if (std::find(registries.modules.begin(), registries.modules.end(), name) != registries.modules.end()) return true;
+    if (std::find(registries.modules.begin(), registries.modules.end(), name) !=
+        registries.modules.end())
+        return true;
     bool plain = !name.empty() && std::all_of(name.begin(), name.end(), [](char c) {
         return std::isalnum(static_cast<unsigned char>(c)) || c == '_';
     });
     if (!plain) {
-        diagnostics.error(where, "module name `" + name + "` may hold only letters, digits and `_`");
+        diagnostics.error(where,
+                          "module name `" + name + "` may hold only letters, digits and `_`");
         return false;
     }
     std::string library = "libkage_module_" + name + ".so";
@@ -57,9 +65,11 @@ bool loadModule(Registries& registries, const std::string& name, core::Diagnosti
             diagnostics.error(where, "module `" + name + "`: " + ::dlerror());
             return false;
         }
-        auto entry = reinterpret_cast<ModuleRegisterFunction>(::dlsym(handle, "kageRegisterModule"));
+        auto entry =
+            reinterpret_cast<ModuleRegisterFunction>(::dlsym(handle, "kageRegisterModule"));
         if (!entry) {
-            diagnostics.error(where, "module `" + name + "` (" + file.string() + ") has no kageRegisterModule function");
+            diagnostics.error(where, "module `" + name + "` (" + file.string() +
+                                         ") has no kageRegisterModule function");
             ::dlclose(handle);
             return false;
         }
@@ -73,7 +83,8 @@ bool loadModule(Registries& registries, const std::string& name, core::Diagnosti
         return true;
     }
     diagnostics.error(where, "module `" + name + "` not found (looked for " + library + " in " +
-                                 std::to_string(moduleSearchPath().size()) + " folder(s); set KAGE_MODULE_PATH)");
+                                 std::to_string(moduleSearchPath().size()) +
+                                 " folder(s); set KAGE_MODULE_PATH)");
     return false;
 }
 

@@ -22,7 +22,8 @@ class Registries;
 using ModuleRegisterFunction = void (*)(Registries&);
 
 /** Registers a compiled-in module once (a second call with the same name does nothing). */
-void registerModule(Registries& registries, const std::string& name, ModuleRegisterFunction registerTypes);
+void registerModule(Registries& registries, const std::string& name,
+                    ModuleRegisterFunction registerTypes);
 
 /** Folders searched for module libraries. */
 std::vector<std::string> moduleSearchPath();
@@ -31,7 +32,8 @@ std::vector<std::string> moduleSearchPath();
 bool loadModule(Registries& registries, const std::string& name, core::Diagnostics& diagnostics,
                 const core::SourceLocation& where = {});
 
-/** Loads every module library in the search path (the context of `kage validate` without a project). */
+/** Loads every module library in the search path (the context of `kage validate` without a
+ * project). */
 void loadAllModules(Registries& registries, core::Diagnostics& diagnostics);
 
 } // namespace kage::scene

@@ -32,13 +32,15 @@ const CommandDesc* ComponentType::command(std::string_view commandName) const {
 
 std::vector<std::string> ComponentType::propertyNames() const {
     std::vector<std::string> names;
-    for (const PropertyDesc& p : properties) names.push_back(p.name);
+    for (const PropertyDesc& p : properties)
+        names.push_back(p.name);
     return names;
 }
 
 std::vector<std::string> ComponentType::commandNames() const {
     std::vector<std::string> names;
-    for (const CommandDesc& c : commands) names.push_back(c.name);
+    for (const CommandDesc& c : commands)
+        names.push_back(c.name);
     return names;
 }
 
@@ -51,7 +53,9 @@ PropertyType builtin(const char* name, PropertyKind kind, const char* doc) {
     type.name = name;
     type.kind = kind;
     type.doc = doc;
-    type.parse = [kind](std::string_view text, std::string* error) { return core::parseValue(kind, text, error); };
+    type.parse = [kind](std::string_view text, std::string* error) {
+        return core::parseValue(kind, text, error);
+    };
     type.format = [](const PropertyValue& value) { return core::formatValue(value); };
     return type;
 }
@@ -80,7 +84,8 @@ PropertyTypeRegistry::PropertyTypeRegistry() {
     add(builtin("colour", PropertyKind::Colour, "linear RGBA: r g b a (or #rrggbb)"));
     add(builtin("enum", PropertyKind::Enum, "one of a fixed list of names"));
     add(builtin("asset", PropertyKind::AssetPath, "a file in a package: Package/dir/file"));
-    add(builtin("reference", PropertyKind::Reference, "a component: @Entity.Component or @this.Component"));
+    add(builtin("reference", PropertyKind::Reference,
+                "a component: @Entity.Component or @this.Component"));
 }
 
 void PropertyTypeRegistry::add(PropertyType type) {
@@ -95,15 +100,19 @@ const PropertyType* PropertyTypeRegistry::find(std::string_view name) const {
 
 std::vector<std::string> PropertyTypeRegistry::names() const {
     std::vector<std::string> names;
-    for (const auto& [name, type] : m_types) names.push_back(name);
+    for (const auto& [name, type] : m_types)
+        names.push_back(name);
     return names;
 }
 
-std::optional<PropertyValue> PropertyTypeRegistry::parse(std::string_view typeName, std::string_view text,
-                                                         std::string* error, const PropertyDesc* desc) const {
+std::optional<PropertyValue> PropertyTypeRegistry::parse(std::string_view typeName,
+                                                         std::string_view text, std::string* error,
+                                                         const PropertyDesc* desc) const {
     const PropertyType* type = find(typeName);
     if (!type) {
-        if (error) *error = "unknown property type `" + std::string(typeName) + "`" + core::didYouMean(typeName, names());
+        if (error)
+            *error = "unknown property type `" + std::string(typeName) + "`" +
+                     core::didYouMean(typeName, names());
         return std::nullopt;
     }
     auto value = type->parse(text, error);
@@ -113,12 +122,15 @@ std::optional<PropertyValue> PropertyTypeRegistry::parse(std::string_view typeNa
         if (type->kind == PropertyKind::Enum && !desc->enumValues.empty()) {
             const std::string& name = std::get<core::EnumValue>(*value).name;
             bool known = false;
-            for (const std::string& allowed : desc->enumValues) known = known || allowed == name;
+            for (const std::string& allowed : desc->enumValues)
+                known = known || allowed == name;
             if (!known) {
                 if (error) {
                     std::string list;
-                    for (const std::string& allowed : desc->enumValues) list += (list.empty() ? "" : ", ") + allowed;
-                    *error = "`" + name + "` is not one of " + list + core::didYouMean(name, desc->enumValues);
+                    for (const std::string& allowed : desc->enumValues)
+                        list += (list.empty() ? "" : ", ") + allowed;
+                    *error = "`" + name + "` is not one of " + list +
+                             core::didYouMean(name, desc->enumValues);
                 }
                 return std::nullopt;
             }
@@ -140,7 +152,8 @@ std::optional<PropertyValue> PropertyTypeRegistry::parse(std::string_view typeNa
     return value;
 }
 
-std::string PropertyTypeRegistry::format(std::string_view typeName, const PropertyValue& value) const {
+std::string PropertyTypeRegistry::format(std::string_view typeName,
+                                         const PropertyValue& value) const {
     const PropertyType* type = find(typeName);
     return type ? type->format(value) : core::formatValue(value);
 }
@@ -164,7 +177,8 @@ const ComponentType* ComponentTypeRegistry::find(std::string_view name) const {
 
 std::vector<std::string> ComponentTypeRegistry::names() const {
     std::vector<std::string> names;
-    for (const ComponentType* t : m_order) names.push_back(t->name);
+    for (const ComponentType* t : m_order)
+        names.push_back(t->name);
     return names;
 }
 
@@ -172,7 +186,8 @@ ComponentTypeBuilder Registries::component(std::string name, std::string doc) {
     return ComponentTypeBuilder(*this, std::move(name), std::move(doc));
 }
 
-ComponentTypeBuilder::ComponentTypeBuilder(Registries& registries, std::string name, std::string doc)
+ComponentTypeBuilder::ComponentTypeBuilder(Registries& registries, std::string name,
+                                           std::string doc)
     : m_registries(registries) {
     m_type.name = std::move(name);
     m_type.doc = std::move(doc);
@@ -184,7 +199,8 @@ ComponentTypeBuilder& ComponentTypeBuilder::module(std::string moduleName) {
     return *this;
 }
 
-ComponentTypeBuilder& ComponentTypeBuilder::property(std::string name, std::string type, std::string_view defaultText,
+ComponentTypeBuilder& ComponentTypeBuilder::property(std::string name, std::string type,
+                                                     std::string_view defaultText,
                                                      std::string doc) {
     PropertyDesc desc;
     desc.name = std::move(name);
@@ -196,14 +212,16 @@ ComponentTypeBuilder& ComponentTypeBuilder::property(std::string name, std::stri
 }
 
 ComponentTypeBuilder& ComponentTypeBuilder::range(double min, double max) {
-    if (m_type.properties.empty()) throw core::Error("range() before any property of `" + m_type.name + "`");
+    if (m_type.properties.empty())
+        throw core::Error("range() before any property of `" + m_type.name + "`");
     m_type.properties.back().min = min;
     m_type.properties.back().max = max;
     return *this;
 }
 
 ComponentTypeBuilder& ComponentTypeBuilder::values(std::vector<std::string> names) {
-    if (m_type.properties.empty()) throw core::Error("values() before any property of `" + m_type.name + "`");
+    if (m_type.properties.empty())
+        throw core::Error("values() before any property of `" + m_type.name + "`");
     m_type.properties.back().enumValues = std::move(names);
     return *this;
 }
@@ -215,7 +233,8 @@ ComponentTypeBuilder& ComponentTypeBuilder::command(
     return *this;
 }
 
-ComponentTypeBuilder& ComponentTypeBuilder::create(std::function<std::unique_ptr<Component>()> factory) {
+ComponentTypeBuilder&
+ComponentTypeBuilder::create(std::function<std::unique_ptr<Component>()> factory) {
     m_type.create = std::move(factory);
     return *this;
 }
@@ -240,8 +259,8 @@ void ComponentTypeBuilder::done() {
     for (const CommandDesc& command : m_type.commands) {
         for (const CommandArg& arg : command.args) {
             if (!m_registries.propertyTypes.find(arg.type))
-                throw core::Error("command `" + m_type.name + "." + command.name + "`: unknown argument type `" +
-                                  arg.type + "`");
+                throw core::Error("command `" + m_type.name + "." + command.name +
+                                  "`: unknown argument type `" + arg.type + "`");
         }
     }
     m_registries.componentTypes.add(std::move(m_type));

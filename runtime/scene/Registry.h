@@ -31,7 +31,8 @@ struct PropertyType {
     core::PropertyKind kind = core::PropertyKind::Custom;
     std::string doc;
     /** Text → value; nullopt with a message when the text does not fit. */
-    std::function<std::optional<core::PropertyValue>(std::string_view text, std::string* error)> parse;
+    std::function<std::optional<core::PropertyValue>(std::string_view text, std::string* error)>
+        parse;
     std::function<std::string(const core::PropertyValue&)> format;
 };
 
@@ -98,8 +99,10 @@ public:
     void add(PropertyType type);
     const PropertyType* find(std::string_view name) const;
     std::vector<std::string> names() const;
-    /** Parses text as a value of the named type; checks enum values and ranges of `desc` when given. */
-    std::optional<core::PropertyValue> parse(std::string_view typeName, std::string_view text, std::string* error,
+    /** Parses text as a value of the named type; checks enum values and ranges of `desc` when
+     * given. */
+    std::optional<core::PropertyValue> parse(std::string_view typeName, std::string_view text,
+                                             std::string* error,
                                              const PropertyDesc* desc = nullptr) const;
     std::string format(std::string_view typeName, const core::PropertyValue& value) const;
 
@@ -132,7 +135,8 @@ public:
     ComponentTypeRegistry componentTypes;
     std::vector<std::string> modules; // names of the modules registered so far
 
-    /** A registry owned by another layer, created on first use: `registries.extension<ai::Library>()`. */
+    /** A registry owned by another layer, created on first use:
+     * `registries.extension<ai::Library>()`. */
     template <class T> T& extension() {
         auto it = m_extensions.find(std::type_index(typeid(T)));
         if (it == m_extensions.end())
@@ -164,19 +168,22 @@ class ComponentTypeBuilder {
 public:
     ComponentTypeBuilder(Registries& registries, std::string name, std::string doc);
     ComponentTypeBuilder& module(std::string moduleName);
-    ComponentTypeBuilder& property(std::string name, std::string type, std::string_view defaultText, std::string doc);
+    ComponentTypeBuilder& property(std::string name, std::string type, std::string_view defaultText,
+                                   std::string doc);
     /** Range of the last property. */
     ComponentTypeBuilder& range(double min, double max);
     /** Allowed names of the last (enum) property. */
     ComponentTypeBuilder& values(std::vector<std::string> names);
-    ComponentTypeBuilder& command(std::string name, std::vector<CommandArg> args, std::string doc,
-                                  std::function<CommandResult(Component&, const std::vector<core::PropertyValue>&)> run);
+    ComponentTypeBuilder&
+    command(std::string name, std::vector<CommandArg> args, std::string doc,
+            std::function<CommandResult(Component&, const std::vector<core::PropertyValue>&)> run);
     ComponentTypeBuilder& create(std::function<std::unique_ptr<Component>()> factory);
     template <class T> ComponentTypeBuilder& instances() {
         return create([] { return std::unique_ptr<Component>(new T()); });
     }
-    ComponentTypeBuilder& serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,
-                                        std::function<void(const Component&, io::XmlElement&)> save);
+    ComponentTypeBuilder&
+    serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,
+                  std::function<void(const Component&, io::XmlElement&)> save);
     /** Registers the type (throws core::Error on a bad default or a duplicate name). */
     void done();
 

@@ -12,9 +12,12 @@ namespace kage::scene {
 
 std::string ValueOrigin::describe() const {
     switch (kind) {
-    case Kind::TypeDefault: return "component default";
-    case Kind::Template: return "template " + templateName;
-    case Kind::Override: return "override";
+    case Kind::TypeDefault:
+        return "component default";
+    case Kind::Template:
+        return "template " + templateName;
+    case Kind::Override:
+        return "override";
     }
     return "";
 }
@@ -37,8 +40,8 @@ std::string qualify(const std::string& name, const std::string& package) {
     return name.find('/') == std::string::npos ? package + "/" + name : name;
 }
 
-void readValues(const io::XmlDocument& document, const io::XmlElement& section, const std::string& component,
-                std::vector<ValueDecl>& values) {
+void readValues(const io::XmlDocument& document, const io::XmlElement& section,
+                const std::string& component, std::vector<ValueDecl>& values) {
     for (const io::XmlElement* property : section.childrenNamed("property")) {
         const io::XmlAttribute* value = property->attribute("value");
         values.push_back({component, property->get("name", ""), property->get("value", ""),
@@ -46,7 +49,8 @@ void readValues(const io::XmlDocument& document, const io::XmlElement& section, 
     }
 }
 
-void writeValues(io::XmlElement& section, const std::string& component, const std::vector<ValueDecl>& values) {
+void writeValues(io::XmlElement& section, const std::string& component,
+                 const std::vector<ValueDecl>& values) {
     for (const ValueDecl& v : values) {
         if (v.component != component) continue;
         io::XmlElement& property = section.addChild("property");
@@ -57,7 +61,8 @@ void writeValues(io::XmlElement& section, const std::string& component, const st
 
 } // namespace
 
-std::optional<EntityTemplate> templateFromXml(const io::XmlDocument& document, const std::string& package,
+std::optional<EntityTemplate> templateFromXml(const io::XmlDocument& document,
+                                              const std::string& package,
                                               core::Diagnostics& diagnostics) {
     const io::XmlElement& root = document.root;
     EntityTemplate t;
@@ -77,7 +82,8 @@ std::optional<EntityTemplate> templateFromXml(const io::XmlDocument& document, c
             std::string name = child.get("name", "");
             for (const ComponentDecl& existing : t.components) {
                 if (existing.name == name)
-                    diagnostics.error(document.locate(child), "component `" + name + "` appears twice in template `" +
+                    diagnostics.error(document.locate(child), "component `" + name +
+                                                                  "` appears twice in template `" +
                                                                   t.name + "`");
             }
             t.components.push_back({name, child.get("type", ""), document.locate(child)});
@@ -96,7 +102,8 @@ io::XmlDocument templateToXml(const EntityTemplate& t) {
     root.set("name", t.shortName());
     if (!t.complete) root.set("complete", "false");
     if (!t.description.empty()) root.addChild("description").text = t.description;
-    for (const std::string& parent : t.parents) root.addChild("parent").set("name", parent);
+    for (const std::string& parent : t.parents)
+        root.addChild("parent").set("name", parent);
     std::vector<std::string> written;
     for (const ComponentDecl& c : t.components) {
         io::XmlElement& section = root.addChild("component");
@@ -115,7 +122,8 @@ io::XmlDocument templateToXml(const EntityTemplate& t) {
     return document;
 }
 
-bool TemplateLibrary::loadFile(const std::string& file, const std::string& package, core::Diagnostics& diagnostics) {
+bool TemplateLibrary::loadFile(const std::string& file, const std::string& package,
+                               core::Diagnostics& diagnostics) {
     auto document = io::loadKageFile(file, "template", diagnostics);
     if (!document) return false;
     auto t = templateFromXml(*document, package, diagnostics);
@@ -129,7 +137,8 @@ bool TemplateLibrary::loadFile(const std::string& file, const std::string& packa
     return true;
 }
 
-void TemplateLibrary::loadPackages(const io::PackageFileSystem& files, const std::vector<std::string>& packages,
+void TemplateLibrary::loadPackages(const io::PackageFileSystem& files,
+                                   const std::vector<std::string>& packages,
                                    core::Diagnostics& diagnostics) {
     for (const std::string& package : packages) {
         for (const std::string& path : files.list(package + "/templates", {".ktemplate"})) {
@@ -160,7 +169,8 @@ const EntityTemplate* TemplateLibrary::find(std::string_view name) const {
 
 std::vector<std::string> TemplateLibrary::names() const {
     std::vector<std::string> names;
-    for (const auto& [name, t] : m_templates) names.push_back(name);
+    for (const auto& [name, t] : m_templates)
+        names.push_back(name);
     return names;
 }
 
@@ -173,12 +183,14 @@ std::vector<std::string> TemplateLibrary::children(std::string_view name) const 
     return result;
 }
 
-const ResolvedTemplate* TemplateLibrary::resolve(std::string_view name, core::Diagnostics& diagnostics) const {
+const ResolvedTemplate* TemplateLibrary::resolve(std::string_view name,
+                                                 core::Diagnostics& diagnostics) const {
     std::vector<std::string> chain;
     return resolveChain(name, chain, diagnostics);
 }
 
-const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name, std::vector<std::string>& chain,
+const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name,
+                                                      std::vector<std::string>& chain,
                                                       core::Diagnostics& diagnostics) const {
     if (auto it = m_resolved.find(name); it != m_resolved.end()) return it->second.get();
     const EntityTemplate* t = find(name);
@@ -186,7 +198,8 @@ const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name, std
     if (std::find(chain.begin(), chain.end(), name) != chain.end()) {
         std::string cycle;
         auto start = std::find(chain.begin(), chain.end(), name);
-        for (auto it = start; it != chain.end(); ++it) cycle += *it + " → ";
+        for (auto it = start; it != chain.end(); ++it)
+            cycle += *it + " → ";
         cycle += std::string(name);
         diagnostics.error(t->where, "template inheritance cycle: " + cycle);
         return nullptr;
@@ -203,14 +216,15 @@ const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name, std
         const ResolvedTemplate* parent = resolveChain(parentName, chain, diagnostics);
         if (!parent) {
             if (!find(parentName))
-                diagnostics.error(t->parentLocations[i], "unknown parent template `" + parentName + "`" +
+                diagnostics.error(t->parentLocations[i], "unknown parent template `" + parentName +
+                                                             "`" +
                                                              core::didYouMean(parentName, names()));
             ok = false;
             continue;
         }
         for (const std::string& ancestor : parent->linearization)
-            if (std::find(resolved->linearization.begin(), resolved->linearization.end(), ancestor) ==
-                resolved->linearization.end())
+            if (std::find(resolved->linearization.begin(), resolved->linearization.end(),
+                          ancestor) == resolved->linearization.end())
                 resolved->linearization.push_back(ancestor);
     }
     chain.pop_back();
@@ -222,14 +236,16 @@ const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name, std
             if (c.type.empty()) continue;
             const ComponentDecl* existing = resolved->component(c.name);
             if (existing && existing->type != c.type) {
-                diagnostics.error(c.where, "component `" + c.name + "` is a " + c.type + " here but a " +
-                                               existing->type + " in an ancestor of `" + t->name + "`");
+                diagnostics.error(c.where, "component `" + c.name + "` is a " + c.type +
+                                               " here but a " + existing->type +
+                                               " in an ancestor of `" + t->name + "`");
                 ok = false;
             } else if (!existing) {
                 resolved->components.push_back(c);
             }
         }
-        for (const ValueDecl& v : ancestor->values) resolved->values[v.key()] = {v, ancestor->name};
+        for (const ValueDecl& v : ancestor->values)
+            resolved->values[v.key()] = {v, ancestor->name};
     }
     if (!ok) return nullptr;
     const ResolvedTemplate* result = resolved.get();
@@ -245,13 +261,15 @@ void TemplateLibrary::check(core::Diagnostics& diagnostics) const {
         diagnostics.append(local);
         for (const ComponentDecl& c : t.components) {
             if (!c.type.empty() && !registries.componentTypes.find(c.type))
-                diagnostics.error(c.where, "unknown component type `" + c.type + "`" +
-                                               core::didYouMean(c.type, registries.componentTypes.names()));
+                diagnostics.error(c.where,
+                                  "unknown component type `" + c.type + "`" +
+                                      core::didYouMean(c.type, registries.componentTypes.names()));
         }
         if (!resolved) continue;
         for (const ComponentDecl& c : t.components) {
             if (c.type.empty() && !resolved->component(c.name))
-                diagnostics.error(c.where, "`" + c.name + "` is not a component of any parent of `" + name +
+                diagnostics.error(c.where, "`" + c.name +
+                                               "` is not a component of any parent of `" + name +
                                                "` (give it a type to add it)");
         }
         for (const ValueDecl& v : t.values) {
@@ -261,8 +279,9 @@ void TemplateLibrary::check(core::Diagnostics& diagnostics) const {
             if (!type) continue;
             const PropertyDesc* desc = type->property(v.property);
             if (!desc) {
-                diagnostics.error(v.where, "component type `" + type->name + "` has no property `" + v.property +
-                                               "`" + core::didYouMean(v.property, type->propertyNames()));
+                diagnostics.error(v.where, "component type `" + type->name + "` has no property `" +
+                                               v.property + "`" +
+                                               core::didYouMean(v.property, type->propertyNames()));
                 continue;
             }
             std::string error;

@@ -102,7 +102,8 @@ public:
     explicit TemplateLibrary(const Registries& registries) : m_registries(&registries) {}
 
     /** Reads one .ktemplate file; its template is named `package/name`. */
-    bool loadFile(const std::string& file, const std::string& package, core::Diagnostics& diagnostics);
+    bool loadFile(const std::string& file, const std::string& package,
+                  core::Diagnostics& diagnostics);
     /** Reads every .ktemplate under `Package/templates` for each package. */
     void loadPackages(const io::PackageFileSystem& files, const std::vector<std::string>& packages,
                       core::Diagnostics& diagnostics);
@@ -131,7 +132,8 @@ private:
 };
 
 /** Parses a template document already checked against its schema. */
-std::optional<EntityTemplate> templateFromXml(const io::XmlDocument& document, const std::string& package,
+std::optional<EntityTemplate> templateFromXml(const io::XmlDocument& document,
+                                              const std::string& package,
                                               core::Diagnostics& diagnostics);
 /** The canonical document of a template. */
 io::XmlDocument templateToXml(const EntityTemplate& entityTemplate);

@@ -39,7 +39,8 @@ private:
 
 /** `<SSMap ...>body</SSMap>` with the XML declaration. */
 inline std::string ssmap(const std::string& attributes, const std::string& body) {
-    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<SSMap " + attributes + ">\n" + body + "</SSMap>\n";
+    return "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<SSMap " + attributes + ">\n" + body +
+           "</SSMap>\n";
 }
 
 /** Result of running a table over a trace like `kage fsm` does. */
@@ -49,15 +50,16 @@ struct RunResult {
     core::Diagnostics diagnostics;
 };
 
-inline RunResult runTable(const std::string& tablePath, const std::string& traceText, TraceFormat format,
-                          const std::string& defaultState = "",
+inline RunResult runTable(const std::string& tablePath, const std::string& traceText,
+                          TraceFormat format, const std::string& defaultState = "",
                           std::map<std::string, std::string> tableFiles = {}) {
     RunResult result;
     const Library& library = Library::builtin();
     TableCatalog catalog(std::move(tableFiles));
     auto tables = TableSet::compile(tablePath, catalog, library, result.diagnostics);
     if (!tables) return result;
-    int state = defaultState.empty() ? tables->table(0).startState : library.stateIndex(defaultState);
+    int state =
+        defaultState.empty() ? tables->table(0).startState : library.stateIndex(defaultState);
     if (state < 0) return result;
     auto trace = readSenseTrace(traceText, "trace.csv", library, result.diagnostics);
     if (!trace) return result;

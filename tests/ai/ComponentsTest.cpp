@@ -14,10 +14,11 @@ TEST(AiModule, RegistersAgentAIManagerPatrolRouteAndTheLibrary) {
     ai::registerModule(registries);
     const scene::ComponentType* agent = registries.componentTypes.find("Agent");
     ASSERT_TRUE(agent);
-    for (const char* property : {"table", "defaultState", "globalState", "thinkInterval", "sightRadius",
-                                 "loseSightRadius", "peripheralHalfAngle", "lightThreshold", "hearingThreshold",
-                                 "nearDistance", "farDistance", "astrayThreshold", "timedAlertDuration", "health",
-                                 "lowHealthLevel", "faintDuration"}) {
+    for (const char* property :
+         {"table", "defaultState", "globalState", "thinkInterval", "sightRadius", "loseSightRadius",
+          "peripheralHalfAngle", "lightThreshold", "hearingThreshold", "nearDistance",
+          "farDistance", "astrayThreshold", "timedAlertDuration", "health", "lowHealthLevel",
+          "faintDuration"}) {
         const scene::PropertyDesc* desc = agent->property(property);
         ASSERT_TRUE(desc) << property;
         EXPECT_FALSE(desc->doc.empty()) << property;

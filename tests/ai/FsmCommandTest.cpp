@@ -22,13 +22,16 @@ CommandRun runKage(const std::string& arguments) {
     if (!pipe) return run;
     char buffer[4096];
     std::size_t n;
-    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0) run.out.append(buffer, n);
+    while ((n = fread(buffer, 1, sizeof buffer, pipe)) > 0)
+        run.out.append(buffer, n);
     int status = pclose(pipe);
     run.status = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
     return run;
 }
 
-std::string guard() { return sourceDir() + "/packages/Base/behaviours/Guard.ssmap"; }
+std::string guard() {
+    return sourceDir() + "/packages/Base/behaviours/Guard.ssmap";
+}
 
 } // namespace
 
@@ -38,23 +41,27 @@ TEST(FsmCommand, CsvAndJsonl) {
     CommandRun csv = runKage("fsm " + guard() + " --senses " + trace);
     EXPECT_EQ(csv.status, 0);
     EXPECT_EQ(csv.out, "tick,state\n1,StateAlert\n2,StateHunt\n");
-    CommandRun json = runKage("fsm " + guard() + " --senses " + trace + " --format jsonl --default StateIdle");
+    CommandRun json =
+        runKage("fsm " + guard() + " --senses " + trace + " --format jsonl --default StateIdle");
     EXPECT_EQ(json.status, 0);
-    EXPECT_EQ(json.out,
-              "{\"tick\":1,\"from\":\"StateIdle\",\"to\":\"StateAlert\",\"table\":\"Guard\",\"entry\":\"StateIdle\","
-              "\"sense\":\"SenseSeePlayer\"}\n"
-              "{\"tick\":2,\"from\":\"StateAlert\",\"to\":\"StateHunt\",\"table\":\"Guard\",\"entry\":\"StateAlert\","
-              "\"sense\":\"SenseSeePlayer\"}\n");
+    EXPECT_EQ(json.out, "{\"tick\":1,\"from\":\"StateIdle\",\"to\":\"StateAlert\",\"table\":"
+                        "\"Guard\",\"entry\":\"StateIdle\","
+                        "\"sense\":\"SenseSeePlayer\"}\n"
+                        "{\"tick\":2,\"from\":\"StateAlert\",\"to\":\"StateHunt\",\"table\":"
+                        "\"Guard\",\"entry\":\"StateAlert\","
+                        "\"sense\":\"SenseSeePlayer\"}\n");
 }
 
 TEST(FsmCommand, ExitCodes) {
     TableFolder folder;
     std::string trace = folder.write("t.csv", "SenseSeePlayer\n1\n");
     std::string badTrace = folder.write("bad.csv", "SenseSeePlayr\n1\n");
-    std::string badTable = folder.write("bad.ssmap", ssmap("defaults=\"StateIdle\"",
-                                                           "<state name=\"StateIdle\"><pair sense=\"SenseX\" "
-                                                           "react=\"StateAlert\"/></state>"));
-    std::string noDefaults = folder.write("nodefaults.ssmap", ssmap("", "<state name=\"StateIdle\"/>"));
+    std::string badTable =
+        folder.write("bad.ssmap", ssmap("defaults=\"StateIdle\"",
+                                        "<state name=\"StateIdle\"><pair sense=\"SenseX\" "
+                                        "react=\"StateAlert\"/></state>"));
+    std::string noDefaults =
+        folder.write("nodefaults.ssmap", ssmap("", "<state name=\"StateIdle\"/>"));
     EXPECT_EQ(runKage("fsm " + guard() + " --senses " + badTrace).status, 1);
     EXPECT_EQ(runKage("fsm " + badTable + " --senses " + trace).status, 1);
     EXPECT_EQ(runKage("fsm " + folder.path() + "/missing.ssmap --senses " + trace).status, 1);

@@ -1,6 +1,7 @@
-// The built-in senses and states: complete, documented, and reading the world through its interfaces.
-#include "runtime/ai/AgentBrain.h"
+// The built-in senses and states: complete, documented, and reading the world through its
+// interfaces.
 #include "AiTestSupport.h"
+#include "runtime/ai/AgentBrain.h"
 
 #include <gtest/gtest.h>
 
@@ -9,20 +10,23 @@ using namespace kage::ai::test;
 
 TEST(Library, HoldsEverySenseAndStateOfTheChapterWithDocs) {
     const Library& library = Library::builtin();
-    for (const char* sense :
-         {"SensePlayerDead", "SenseSeePlayer", "SenseHearPlayer", "SenseFellowAgents", "SensePlayerNear",
-          "SensePlayerFar", "SenseTimedAlertTooLong", "SenseAgentAstray", "SenseAgentLowHealth", "SenseAgentZeroHealth",
-          "SensePlayerIdle", "SenseAgentThreatened", "SenseObstacle", "SenseAttackDone", "SenseSecAttacked",
-          "SensePriAttacked", "SensePounced", "SenseFaintTooLong", "SensePlayerFacingAgent", "SenseInPlayerRange"}) {
+    for (const char* sense : {"SensePlayerDead",        "SenseSeePlayer",    "SenseHearPlayer",
+                              "SenseFellowAgents",      "SensePlayerNear",   "SensePlayerFar",
+                              "SenseTimedAlertTooLong", "SenseAgentAstray",  "SenseAgentLowHealth",
+                              "SenseAgentZeroHealth",   "SensePlayerIdle",   "SenseAgentThreatened",
+                              "SenseObstacle",          "SenseAttackDone",   "SenseSecAttacked",
+                              "SensePriAttacked",       "SensePounced",      "SenseFaintTooLong",
+                              "SensePlayerFacingAgent", "SenseInPlayerRange"}) {
         int index = library.senseIndex(sense);
         ASSERT_GE(index, 0) << sense;
         EXPECT_FALSE(library.sense(index).doc.empty()) << sense;
         EXPECT_FALSE(library.sense(index).reads.empty()) << sense;
         EXPECT_TRUE(library.sense(index).check) << sense;
     }
-    for (const char* state : {"StateIdle", "StatePatrol", "StateTimedAlert", "StateAlert", "StateHunt", "StateFight",
-                              "StateFlee", "StateAttack", "StateBlock", "StateRecoil", "StateFaint", "StateDead",
-                              "StateGotCut", "StateGlobal"}) {
+    for (const char* state :
+         {"StateIdle", "StatePatrol", "StateTimedAlert", "StateAlert", "StateHunt", "StateFight",
+          "StateFlee", "StateAttack", "StateBlock", "StateRecoil", "StateFaint", "StateDead",
+          "StateGotCut", "StateGlobal"}) {
         int index = library.stateIndex(state);
         ASSERT_GE(index, 0) << state;
         EXPECT_FALSE(library.state(index).doc.empty()) << state;
@@ -60,8 +64,12 @@ struct FakePlayer : PlayerView {
 
 struct FakeServices : GameServices {
     std::vector<std::string> log;
-    VocalLine chooseVocal(std::string_view category) override { return {"vocal", "Who goes there? (" + std::string(category) + ")"}; }
-    void showSubtitle(std::string_view text) override { log.push_back("subtitle " + std::string(text)); }
+    VocalLine chooseVocal(std::string_view category) override {
+        return {"vocal", "Who goes there? (" + std::string(category) + ")"};
+    }
+    void showSubtitle(std::string_view text) override {
+        log.push_back("subtitle " + std::string(text));
+    }
     void requestMusicLayer(std::string_view layer, bool on) override {
         log.push_back("music " + std::string(layer) + (on ? " on" : " off"));
     }
@@ -71,8 +79,9 @@ struct FakeServices : GameServices {
 std::shared_ptr<const TableSet> compile(const TableFolder& folder, const std::string& body) {
     kage::core::Diagnostics diagnostics;
     TableCatalog catalog;
-    auto tables = TableSet::compile(folder.write("t.ssmap", ssmap("defaults=\"StatePatrol\"", body)), catalog,
-                                    Library::builtin(), diagnostics);
+    auto tables =
+        TableSet::compile(folder.write("t.ssmap", ssmap("defaults=\"StatePatrol\"", body)), catalog,
+                          Library::builtin(), diagnostics);
     EXPECT_TRUE(tables) << diagnostics.toString();
     return tables ? std::make_shared<const TableSet>(std::move(*tables)) : nullptr;
 }
@@ -81,9 +90,10 @@ std::shared_ptr<const TableSet> compile(const TableFolder& folder, const std::st
 
 TEST(Library, SeePlayerUsesRadiusAngleAndLoseSightRadius) {
     TableFolder folder;
-    auto tables = compile(folder, "<state name=\"StatePatrol\"><pair sense=\"SenseSeePlayer\" react=\"StateAlert\"/>"
-                                  "</state><state name=\"StateAlert\"><pair sense=\"not_SenseSeePlayer\" "
-                                  "react=\"StatePatrol\"/></state>");
+    auto tables = compile(
+        folder, "<state name=\"StatePatrol\"><pair sense=\"SenseSeePlayer\" react=\"StateAlert\"/>"
+                "</state><state name=\"StateAlert\"><pair sense=\"not_SenseSeePlayer\" "
+                "react=\"StatePatrol\"/></state>");
     ASSERT_TRUE(tables);
     FakeBody body;
     FakePlayer player;
@@ -112,9 +122,11 @@ TEST(Library, SeePlayerUsesRadiusAngleAndLoseSightRadius) {
 
 TEST(Library, PriAttackedIsBuiltFromFacingAndRange) {
     TableFolder folder;
-    auto tables = compile(folder, "<state name=\"StatePatrol\"/><state name=\"StateRecoil\"/>"
-                                  "<state name=\"StateGlobal\"><pair sense=\"SensePriAttacked\" react=\"StateRecoil\"/>"
-                                  "</state>");
+    auto tables = compile(
+        folder,
+        "<state name=\"StatePatrol\"/><state name=\"StateRecoil\"/>"
+        "<state name=\"StateGlobal\"><pair sense=\"SensePriAttacked\" react=\"StateRecoil\"/>"
+        "</state>");
     ASSERT_TRUE(tables);
     FakeBody body;
     FakePlayer player;
@@ -137,9 +149,10 @@ TEST(Library, PriAttackedIsBuiltFromFacingAndRange) {
 
 TEST(Library, StateAlertEnterAndExitCarryListing8And10) {
     TableFolder folder;
-    auto tables = compile(folder, "<state name=\"StatePatrol\"><pair sense=\"SenseHearPlayer\" react=\"StateAlert\"/>"
-                                  "</state><state name=\"StateAlert\"><pair sense=\"Default\" react=\"StatePatrol\"/>"
-                                  "</state>");
+    auto tables = compile(
+        folder, "<state name=\"StatePatrol\"><pair sense=\"SenseHearPlayer\" react=\"StateAlert\"/>"
+                "</state><state name=\"StateAlert\"><pair sense=\"Default\" react=\"StatePatrol\"/>"
+                "</state>");
     ASSERT_TRUE(tables);
     struct Noise : Perception {
         float lightLevel(const glm::vec3&) const override { return 1; }
@@ -156,8 +169,8 @@ TEST(Library, StateAlertEnterAndExitCarryListing8And10) {
     brain.think(0.1);
     ASSERT_EQ(brain.currentStateName(), "StateAlert");
     EXPECT_TRUE(body.stance);
-    EXPECT_EQ(services.log, (std::vector<std::string>{"subtitle Who goes there? (alert)", "music tension on",
-                                                      "score alerted"}));
+    EXPECT_EQ(services.log, (std::vector<std::string>{"subtitle Who goes there? (alert)",
+                                                      "music tension on", "score alerted"}));
     EXPECT_EQ(brain.lastFiredSense(), "SenseHearPlayer");
     brain.think(0.1);
     EXPECT_EQ(brain.currentStateName(), "StatePatrol");
@@ -167,15 +180,17 @@ TEST(Library, StateAlertEnterAndExitCarryListing8And10) {
 
 TEST(Library, TimedAlertTooLongCountsTimeInState) {
     TableFolder folder;
-    auto tables = compile(folder, "<state name=\"StatePatrol\"><pair sense=\"Default\" react=\"StateTimedAlert\"/>"
-                                  "</state><state name=\"StateTimedAlert\"><pair sense=\"SenseTimedAlertTooLong\" "
-                                  "react=\"StateIdle\"/></state><state name=\"StateIdle\"/>");
+    auto tables = compile(
+        folder, "<state name=\"StatePatrol\"><pair sense=\"Default\" react=\"StateTimedAlert\"/>"
+                "</state><state name=\"StateTimedAlert\"><pair sense=\"SenseTimedAlertTooLong\" "
+                "react=\"StateIdle\"/></state><state name=\"StateIdle\"/>");
     ASSERT_TRUE(tables);
     AgentBrain brain(tables, Library::builtin().stateIndex("StatePatrol"));
     brain.properties().timedAlertDuration = 1.0f;
     brain.start();
     brain.think(0.5); // → TimedAlert (time in state restarts)
-    for (int i = 0; i < 3; ++i) brain.think(0.25);
+    for (int i = 0; i < 3; ++i)
+        brain.think(0.25);
     EXPECT_EQ(brain.currentStateName(), "StateTimedAlert");
     brain.think(0.25);
     EXPECT_EQ(brain.currentStateName(), "StateIdle");

@@ -12,7 +12,9 @@ std::optional<SenseTrace> read(const std::string& text, kage::core::Diagnostics&
     return readSenseTrace(text, "trace.csv", Library::builtin(), diagnostics);
 }
 
-int slot(const std::string& sense) { return Library::builtin().senseIndex(sense) + 1; }
+int slot(const std::string& sense) {
+    return Library::builtin().senseIndex(sense) + 1;
+}
 
 } // namespace
 
@@ -41,13 +43,17 @@ TEST(SenseTrace, UnknownSenseIsAnErrorWithDidYouMean) {
     EXPECT_FALSE(read("SenseSeePlayer,SenseHearPlyer\n1,0\n", diagnostics));
     ASSERT_EQ(diagnostics.errorCount(), 1);
     const auto& d = diagnostics.items()[0];
-    EXPECT_EQ(d.toString(), "trace.csv:1:16: error: unknown sense `SenseHearPlyer` — did you mean `SenseHearPlayer`?");
+    EXPECT_EQ(
+        d.toString(),
+        "trace.csv:1:16: error: unknown sense `SenseHearPlyer` — did you mean `SenseHearPlayer`?");
 }
 
 TEST(SenseTrace, OtherValuesAreLocatedErrors) {
     for (const char* bad : {"2", "yes", "", "1.0", "-1"}) {
         kage::core::Diagnostics diagnostics;
-        EXPECT_FALSE(read(std::string("SenseSeePlayer,SenseHearPlayer\n0,0\n1,") + bad + "\n", diagnostics)) << bad;
+        EXPECT_FALSE(
+            read(std::string("SenseSeePlayer,SenseHearPlayer\n0,0\n1,") + bad + "\n", diagnostics))
+            << bad;
         ASSERT_TRUE(diagnostics.hasErrors());
         EXPECT_EQ(diagnostics.items()[0].location.line, 3) << bad;
         EXPECT_EQ(diagnostics.items()[0].location.column, 3) << bad;

@@ -14,7 +14,9 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     kage::core::Diagnostics diagnostics;
     auto table = loadTableText(text, "fuzz.ssmap", diagnostics);
     if (!table) return 0;
-    validateTable(*table, Library::builtin(), [](const std::string&, std::string*) { return nullptr; }, diagnostics);
+    validateTable(
+        *table, Library::builtin(), [](const std::string&, std::string*) { return nullptr; },
+        diagnostics);
     for (const kage::core::Diagnostic& d : diagnostics.items())
         if (d.location.file.empty()) __builtin_trap(); // every finding is located
     return 0;

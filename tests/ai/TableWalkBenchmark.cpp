@@ -23,8 +23,8 @@ std::string root() {
 void BM_GuardTableWalk(benchmark::State& state) {
     kage::core::Diagnostics diagnostics;
     TableCatalog catalog;
-    auto tables = TableSet::compile(root() + "/packages/Base/behaviours/Guard.ssmap", catalog, Library::builtin(),
-                                    diagnostics);
+    auto tables = TableSet::compile(root() + "/packages/Base/behaviours/Guard.ssmap", catalog,
+                                    Library::builtin(), diagnostics);
     if (!tables) {
         state.SkipWithError(diagnostics.toString().c_str());
         return;
@@ -36,7 +36,8 @@ void BM_GuardTableWalk(benchmark::State& state) {
     std::bernoulli_distribution coin(0.3);
     // values[frame][agent][slot], slot 0 (Default) always 1.
     std::vector<std::uint8_t> values(std::size_t(kFrames) * kAgents * std::size_t(slots));
-    for (std::size_t i = 0; i < values.size(); ++i) values[i] = (i % std::size_t(slots)) == 0 ? 1 : coin(random);
+    for (std::size_t i = 0; i < values.size(); ++i)
+        values[i] = (i % std::size_t(slots)) == 0 ? 1 : coin(random);
     const int global = Library::builtin().stateIndex("StateGlobal");
     std::vector<StateMachine> agents;
     agents.reserve(kAgents);
@@ -47,7 +48,8 @@ void BM_GuardTableWalk(benchmark::State& state) {
     std::int64_t evaluated = 0;
     int frame = 0;
     for (auto _ : state) {
-        const std::uint8_t* base = values.data() + std::size_t(frame) * kAgents * std::size_t(slots);
+        const std::uint8_t* base =
+            values.data() + std::size_t(frame) * kAgents * std::size_t(slots);
         for (int i = 0; i < kAgents; ++i) {
             const std::uint8_t* v = base + std::size_t(i) * std::size_t(slots);
             evaluated += agents[std::size_t(i)].think([v](int slot) { return v[slot] != 0; });

@@ -56,12 +56,17 @@ TEST(Validation, UnknownSenseIsALocatedErrorWithDidYouMean) {
 
 TEST(Validation, UnknownStatesInEntriesReactionsAndDefaults) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StatePatroll\"",
-                                "<state name=\"StateIdel\"><pair sense=\"Default\" react=\"StateAlret\"/></state>\n"));
-    EXPECT_TRUE(finding(d, "unknown state `StateIdel` — did you mean `StateIdle`?")) << d.toString();
-    EXPECT_TRUE(finding(d, "unknown state `StateAlret` — did you mean `StateAlert`?")) << d.toString();
-    EXPECT_TRUE(finding(d, "unknown default state `StatePatroll` — did you mean `StatePatrol`?")) << d.toString();
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap(
+            "defaults=\"StatePatroll\"",
+            "<state name=\"StateIdel\"><pair sense=\"Default\" react=\"StateAlret\"/></state>\n"));
+    EXPECT_TRUE(finding(d, "unknown state `StateIdel` — did you mean `StateIdle`?"))
+        << d.toString();
+    EXPECT_TRUE(finding(d, "unknown state `StateAlret` — did you mean `StateAlert`?"))
+        << d.toString();
+    EXPECT_TRUE(finding(d, "unknown default state `StatePatroll` — did you mean `StatePatrol`?"))
+        << d.toString();
     EXPECT_EQ(d.errorCount(), 3);
 }
 
@@ -82,9 +87,10 @@ TEST(Validation, PairAfterDefaultCanNeverFire) {
 
 TEST(Validation, UnreachableStatesAreWarnedOrNotedWithoutDefaults) {
     TableFolder folder;
-    std::string body = "<state name=\"StateIdle\"><pair sense=\"SenseSeePlayer\" react=\"StateAlert\"/></state>\n"
-                       "<state name=\"StateAlert\"/>\n"
-                       "<state name=\"StateFlee\"><pair sense=\"SensePlayerFar\" react=\"StateIdle\"/></state>\n";
+    std::string body =
+        "<state name=\"StateIdle\"><pair sense=\"SenseSeePlayer\" react=\"StateAlert\"/></state>\n"
+        "<state name=\"StateAlert\"/>\n"
+        "<state name=\"StateFlee\"><pair sense=\"SensePlayerFar\" react=\"StateIdle\"/></state>\n";
     Diagnostics withDefaults = check(folder, "a.ssmap", ssmap("defaults=\"StateIdle\"", body));
     const Diagnostic* unreachable = finding(withDefaults, "`StateFlee` is unreachable");
     ASSERT_TRUE(unreachable) << withDefaults.toString();
@@ -100,47 +106,54 @@ TEST(Validation, UnreachableStatesAreWarnedOrNotedWithoutDefaults) {
 
 TEST(Validation, GlobalTargetsAreReachable) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateIdle\"",
-                                "<state name=\"StateIdle\"/>\n<state name=\"StateDead\"/>\n"
-                                "<state name=\"StateGlobal\"><pair sense=\"SenseAgentZeroHealth\" react=\"StateDead\"/>"
-                                "</state>\n"));
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap(
+            "defaults=\"StateIdle\"",
+            "<state name=\"StateIdle\"/>\n<state name=\"StateDead\"/>\n"
+            "<state name=\"StateGlobal\"><pair sense=\"SenseAgentZeroHealth\" react=\"StateDead\"/>"
+            "</state>\n"));
     EXPECT_TRUE(d.empty()) << d.toString();
 }
 
 TEST(Validation, StatePreviousWhereNoHistoryCanExist) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateIdle\"",
-                                "<state name=\"StateIdle\"><pair sense=\"SenseHearPlayer\" react=\"StatePrevious\"/>"
-                                "</state>\n"));
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap("defaults=\"StateIdle\"",
+              "<state name=\"StateIdle\"><pair sense=\"SenseHearPlayer\" react=\"StatePrevious\"/>"
+              "</state>\n"));
     const Diagnostic* previous = finding(d, "`StatePrevious` can never do anything here");
     ASSERT_TRUE(previous) << d.toString();
     EXPECT_EQ(previous->severity, Severity::Warning);
     // Once the state can be entered by a transition, there is history.
-    Diagnostics ok = check(folder, "u.ssmap",
-                           ssmap("defaults=\"StateIdle\"",
-                                 "<state name=\"StateIdle\"><pair sense=\"SenseSeePlayer\" react=\"StateAlert\"/></state>\n"
-                                 "<state name=\"StateAlert\"><pair sense=\"SenseHearPlayer\" react=\"StatePrevious\"/>"
-                                 "</state>\n"));
+    Diagnostics ok = check(
+        folder, "u.ssmap",
+        ssmap("defaults=\"StateIdle\"",
+              "<state name=\"StateIdle\"><pair sense=\"SenseSeePlayer\" "
+              "react=\"StateAlert\"/></state>\n"
+              "<state name=\"StateAlert\"><pair sense=\"SenseHearPlayer\" react=\"StatePrevious\"/>"
+              "</state>\n"));
     EXPECT_FALSE(finding(ok, "StatePrevious")) << ok.toString();
 }
 
 TEST(Validation, MissingSwitchTargetAndTargetWithoutDefaultsAreErrors) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateFlee\"",
-                                "<state name=\"StateFlee\"><pair sense=\"SenseObstacle\" react=\"StateDesperateSM\"/>"
-                                "</state>\n<state name=\"StateDesperateSM\" table=\"NoSuchTable\"/>\n"));
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap("defaults=\"StateFlee\"",
+              "<state name=\"StateFlee\"><pair sense=\"SenseObstacle\" react=\"StateDesperateSM\"/>"
+              "</state>\n<state name=\"StateDesperateSM\" table=\"NoSuchTable\"/>\n"));
     const Diagnostic* missing = finding(d, "names table `NoSuchTable`, which cannot be found");
     ASSERT_TRUE(missing) << d.toString();
     EXPECT_EQ(missing->severity, Severity::Error);
     EXPECT_EQ(missing->location.line, 4);
     folder.write("Bare.ssmap", ssmap("", "<state name=\"StateAlert\"/>\n"));
-    Diagnostics bare = check(folder, "u.ssmap",
-                             ssmap("defaults=\"StateFlee\"",
-                                   "<state name=\"StateFlee\"><pair sense=\"SenseObstacle\" react=\"StateBareSM\"/>"
-                                   "</state>\n<state name=\"StateBareSM\" table=\"Bare\"/>\n"));
+    Diagnostics bare = check(
+        folder, "u.ssmap",
+        ssmap("defaults=\"StateFlee\"",
+              "<state name=\"StateFlee\"><pair sense=\"SenseObstacle\" react=\"StateBareSM\"/>"
+              "</state>\n<state name=\"StateBareSM\" table=\"Bare\"/>\n"));
     EXPECT_TRUE(finding(bare, "declares no `defaults`")) << bare.toString();
     EXPECT_TRUE(bare.hasErrors());
 }
@@ -148,7 +161,8 @@ TEST(Validation, MissingSwitchTargetAndTargetWithoutDefaultsAreErrors) {
 TEST(Validation, DuplicateEntriesAreErrors) {
     TableFolder folder;
     Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateIdle\"", "<state name=\"StateIdle\"/>\n<state name=\"StateIdle\"/>\n"));
+                          ssmap("defaults=\"StateIdle\"",
+                                "<state name=\"StateIdle\"/>\n<state name=\"StateIdle\"/>\n"));
     const Diagnostic* duplicate = finding(d, "duplicate entry `StateIdle`");
     ASSERT_TRUE(duplicate) << d.toString();
     EXPECT_EQ(duplicate->severity, Severity::Error);
@@ -157,24 +171,27 @@ TEST(Validation, DuplicateEntriesAreErrors) {
 
 TEST(Validation, ReservedWordsAndStateGlobalAsReaction) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateIdle\"",
-                                "<state name=\"StateIdle\"><pair sense=\"Default\" react=\"StateGlobal\"/></state>\n"
-                                "<state name=\"DoNothing\"/>\n"));
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap("defaults=\"StateIdle\"",
+              "<state name=\"StateIdle\"><pair sense=\"Default\" react=\"StateGlobal\"/></state>\n"
+              "<state name=\"DoNothing\"/>\n"));
     EXPECT_TRUE(finding(d, "an agent cannot go to it")) << d.toString();
     EXPECT_TRUE(finding(d, "is a reaction, not a state")) << d.toString();
 }
 
 TEST(Validation, StructureErrorsAreLocatedWithDidYouMean) {
     TableFolder folder;
-    Diagnostics d = check(folder, "t.ssmap",
-                          ssmap("defaults=\"StateIdle\"",
-                                "<state name=\"StateIdle\"><pair sens=\"Default\" react=\"StateAlert\"/></state>\n"
-                                "<stat name=\"StateAlert\"/>\n"));
+    Diagnostics d = check(
+        folder, "t.ssmap",
+        ssmap("defaults=\"StateIdle\"",
+              "<state name=\"StateIdle\"><pair sens=\"Default\" react=\"StateAlert\"/></state>\n"
+              "<stat name=\"StateAlert\"/>\n"));
     const Diagnostic* attribute = finding(d, "no attribute `sens` — did you mean `sense`?");
     ASSERT_TRUE(attribute) << d.toString();
     EXPECT_EQ(attribute->location.line, 3);
     EXPECT_GT(attribute->location.column, 1);
     EXPECT_TRUE(finding(d, "not <stat> — did you mean `state`?")) << d.toString();
-    for (const Diagnostic& item : d.items()) EXPECT_GT(item.location.line, 0) << item.toString();
+    for (const Diagnostic& item : d.items())
+        EXPECT_GT(item.location.line, 0) << item.toString();
 }

@@ -50,7 +50,9 @@ double threadCpuSeconds() {
     return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
 }
 
-bool smoke() { return std::getenv("KAGE_BENCH_SMOKE") != nullptr; }
+bool smoke() {
+    return std::getenv("KAGE_BENCH_SMOKE") != nullptr;
+}
 
 std::vector<BenchMesh>& meshes() {
     static std::vector<BenchMesh> list = [] {
@@ -60,7 +62,8 @@ std::vector<BenchMesh>& meshes() {
             b.topology = b.mesh.sharedTopology();
             geometry::Aabb box = geometry::computeBounds(b.mesh);
             // Slightly off-centre and tilted, as a sword stroke would be.
-            b.plane = {glm::dvec3(box.center()) + 0.031 * glm::dvec3(box.size()), glm::dvec3(0.21, 1.0, 0.13)};
+            b.plane = {glm::dvec3(box.center()) + 0.031 * glm::dvec3(box.size()),
+                       glm::dvec3(0.21, 1.0, 0.13)};
             out.push_back(std::move(b));
         };
         struct Size {
@@ -73,8 +76,10 @@ std::vector<BenchMesh>& meshes() {
             sizes.push_back({"1M", 1000, 500, 2000, 124});
         }
         for (const Size& s : sizes) {
-            add(std::string("torus/") + s.label, geometry::makeTorus(1.0f, 0.3f, s.torusMajor, s.torusMinor));
-            add(std::string("tube/") + s.label, geometry::makeTube(0.5f, 0.35f, 2.0f, s.tubeSegments, s.tubeHeight));
+            add(std::string("torus/") + s.label,
+                geometry::makeTorus(1.0f, 0.3f, s.torusMajor, s.torusMinor));
+            add(std::string("tube/") + s.label,
+                geometry::makeTube(0.5f, 0.35f, 2.0f, s.tubeSegments, s.tubeHeight));
         }
         add("character/10k", corpus::characterLike(100, 51));
         add("character/60k", corpus::characterLike(250, 121));
@@ -91,7 +96,8 @@ std::vector<BenchMesh>& meshes() {
     return list;
 }
 
-void recordIteration(benchmark::State& state, const std::string& key, double seconds, double cpuSeconds = -1) {
+void recordIteration(benchmark::State& state, const std::string& key, double seconds,
+                     double cpuSeconds = -1) {
     state.SetIterationTime(seconds);
     samples()[key].push_back(seconds * 1e3);
     if (cpuSeconds >= 0) samples()[key + " cpu"].push_back(cpuSeconds * 1e3);
@@ -128,7 +134,9 @@ void classifyBenchmark(benchmark::State& state, const BenchMesh* b) {
         }
         benchmark::DoNotOptimize(side.data());
         benchmark::ClobberMemory();
-        recordIteration(state, "classify " + b->name, std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
+        recordIteration(
+            state, "classify " + b->name,
+            std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count());
     }
 }
 
@@ -159,18 +167,29 @@ int main(int argc, char** argv) {
     for (const BenchMesh& b : meshes()) {
         const std::size_t tris = b.mesh.triangleCount();
         int cutIterations = tris >= 400000 ? 40 : 200;
-        benchmark::RegisterBenchmark(("cut/" + b.name).c_str(), cutBenchmark, &b)->UseManualTime()->Iterations(cutIterations)->Unit(benchmark::kMillisecond);
-        benchmark::RegisterBenchmark(("classify/" + b.name).c_str(), classifyBenchmark, &b)->UseManualTime()->Iterations(200)->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("cut/" + b.name).c_str(), cutBenchmark, &b)
+            ->UseManualTime()
+            ->Iterations(cutIterations)
+            ->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("classify/" + b.name).c_str(), classifyBenchmark, &b)
+            ->UseManualTime()
+            ->Iterations(200)
+            ->Unit(benchmark::kMillisecond);
         int cgalIterations = smoke() ? 1 : (tris >= 400000 ? 2 : 6);
-        benchmark::RegisterBenchmark(("cgal_clip_both_sides/" + b.name).c_str(), cgalBenchmark, &b)->UseManualTime()->Iterations(cgalIterations)->Unit(benchmark::kMillisecond);
+        benchmark::RegisterBenchmark(("cgal_clip_both_sides/" + b.name).c_str(), cgalBenchmark, &b)
+            ->UseManualTime()
+            ->Iterations(cgalIterations)
+            ->Unit(benchmark::kMillisecond);
     }
     benchmark::Initialize(&argc, argv);
     benchmark::RunSpecifiedBenchmarks();
     benchmark::Shutdown();
 
-    std::printf("\nwall clock (shared machine: compare ratios within one run), then CPU time of the cutting thread\n");
-    std::printf("%-16s %8s %9s %9s %8s %10s %10s %9s %9s | %9s %9s %8s %9s\n", "mesh", "tris", "cut med", "cut p95", "ns/tri",
-                "cgal med", "floor med", "cgal/cut", "cut/floor", "cpu med", "cpu p95", "ns/tri", "cgal/cut");
+    std::printf("\nwall clock (shared machine: compare ratios within one run), then CPU time of "
+                "the cutting thread\n");
+    std::printf("%-16s %8s %9s %9s %8s %10s %10s %9s %9s | %9s %9s %8s %9s\n", "mesh", "tris",
+                "cut med", "cut p95", "ns/tri", "cgal med", "floor med", "cgal/cut", "cut/floor",
+                "cpu med", "cpu p95", "ns/tri", "cgal/cut");
     for (const BenchMesh& b : meshes()) {
         auto& cut = samples()["cut " + b.name];
         auto& cgal = samples()["cgal " + b.name];
@@ -178,13 +197,17 @@ int main(int argc, char** argv) {
         if (cut.empty()) continue;
         auto& cutCpu = samples()["cut " + b.name + " cpu"];
         auto& cgalCpu = samples()["cgal " + b.name + " cpu"];
-        double med = quantile(cut, 0.5), p95 = quantile(cut, 0.95), cgalMed = quantile(cgal, 0.5), floorMed = quantile(floor, 0.5);
-        double cpuMed = quantile(cutCpu, 0.5), cpuP95 = quantile(cutCpu, 0.95), cgalCpuMed = quantile(cgalCpu, 0.5);
+        double med = quantile(cut, 0.5), p95 = quantile(cut, 0.95), cgalMed = quantile(cgal, 0.5),
+               floorMed = quantile(floor, 0.5);
+        double cpuMed = quantile(cutCpu, 0.5), cpuP95 = quantile(cutCpu, 0.95),
+               cgalCpuMed = quantile(cgalCpu, 0.5);
         const double tris = double(b.mesh.triangleCount());
-        std::printf("%-16s %8zu %7.3fms %7.3fms %8.1f %8.1fms %8.4fms %8.1fx %8.1fx | %7.3fms %7.3fms %8.1f %8.1fx\n",
-                    b.name.c_str(), b.mesh.triangleCount(), med, p95, med * 1e6 / tris, cgalMed, floorMed,
-                    cgal.empty() ? 0.0 : cgalMed / med, floorMed > 0 ? med / floorMed : 0.0, cpuMed, cpuP95,
-                    cpuMed * 1e6 / tris, cpuMed > 0 ? cgalCpuMed / cpuMed : 0.0);
+        std::printf("%-16s %8zu %7.3fms %7.3fms %8.1f %8.1fms %8.4fms %8.1fx %8.1fx | %7.3fms "
+                    "%7.3fms %8.1f %8.1fx\n",
+                    b.name.c_str(), b.mesh.triangleCount(), med, p95, med * 1e6 / tris, cgalMed,
+                    floorMed, cgal.empty() ? 0.0 : cgalMed / med,
+                    floorMed > 0 ? med / floorMed : 0.0, cpuMed, cpuP95, cpuMed * 1e6 / tris,
+                    cpuMed > 0 ? cgalCpuMed / cpuMed : 0.0);
     }
     return 0;
 }

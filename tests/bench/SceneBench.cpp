@@ -26,7 +26,8 @@ struct Fixture {
         files.addRoot(io::dataRoot() + "/packages");
         core::Diagnostics d;
         templates.loadPackages(files, {"Base"}, d);
-        const char* parents[] = {"Base/StaticMesh", "Base/Light", "Base/Sound", "Base/TriggerBox", "Base/PhysicsObject"};
+        const char* parents[] = {"Base/StaticMesh", "Base/Light", "Base/Sound", "Base/TriggerBox",
+                                 "Base/PhysicsObject"};
         for (int i = 0; i < 20; ++i) {
             scene::EntityTemplate t;
             t.name = "Bench/T" + std::to_string(i);
@@ -44,7 +45,8 @@ struct Fixture {
             scene::SceneEntity e;
             e.name = "E" + std::to_string(i);
             e.templateName = "Bench/T" + std::to_string(i % 20);
-            e.setOverride("Transform", "position", std::to_string(i % 100) + " 0 " + std::to_string(i / 100));
+            e.setOverride("Transform", "position",
+                          std::to_string(i % 100) + " 0 " + std::to_string(i / 100));
             if (i % 3 == 0) e.setOverride("Transform", "rotation", "0.7071068 0 0.7071068 0");
             s.entities.push_back(std::move(e));
         }
@@ -65,7 +67,8 @@ void BM_LoadScene(benchmark::State& state) {
         auto s = scene::sceneFromXml(*document, d);
         scene::EntityManager entities(f.registries, f.templates);
         entities.instantiate(*s, d);
-        if (d.hasErrors() || entities.size() != std::size_t(f.entityCount + 1)) state.SkipWithError("load failed");
+        if (d.hasErrors() || entities.size() != std::size_t(f.entityCount + 1))
+            state.SkipWithError("load failed");
         benchmark::DoNotOptimize(entities.size());
     }
     state.counters["entities"] = f.entityCount;
@@ -98,7 +101,10 @@ void BM_ValidateScene(benchmark::State& state) {
 
 BENCHMARK(BM_LoadScene)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
 BENCHMARK(BM_SaveScene)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ValidateScene)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ValidateScene)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
 
 int main(int argc, char** argv) {
     // KAGE_BENCH_SMOKE=1 (the CTest smoke run): a small scene, few iterations.

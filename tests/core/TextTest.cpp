@@ -1,5 +1,5 @@
-#include "runtime/core/Error.h"
 #include "runtime/core/Text.h"
+#include "runtime/core/Error.h"
 
 #include <gtest/gtest.h>
 
@@ -44,7 +44,9 @@ TEST(Text, DidYouMeanFindsCloseNames) {
     EXPECT_EQ(editDistance("Bsae", "Base"), 1u);
 }
 
-TEST(Text, JsonQuoteEscapes) { EXPECT_EQ(jsonQuote("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\""); }
+TEST(Text, JsonQuoteEscapes) {
+    EXPECT_EQ(jsonQuote("a\"b\\\n\x01"), "\"a\\\"b\\\\\\n\\u0001\"");
+}
 
 TEST(Diagnostics, FormatsLocatedLines) {
     Diagnostics d;

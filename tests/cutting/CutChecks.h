@@ -12,9 +12,11 @@
 namespace kage::cutting::checks {
 
 /** Returns "" when the cut result satisfies every invariant, else the first failure. */
-inline std::string checkCut(const geometry::Mesh& input, const CutPlane& plane, const CutResult& result,
-                            const CutOptions& options = {}) {
-    auto where = [&](std::size_t piece, const std::string& what) { return "piece " + std::to_string(piece) + ": " + what; };
+inline std::string checkCut(const geometry::Mesh& input, const CutPlane& plane,
+                            const CutResult& result, const CutOptions& options = {}) {
+    auto where = [&](std::size_t piece, const std::string& what) {
+        return "piece " + std::to_string(piece) + ": " + what;
+    };
     if (!result.ok) return "cut failed: " + result.error;
     if (result.pieces.empty()) return "no pieces";
     const geometry::Topology& inputTopology = input.topology();
@@ -29,17 +31,23 @@ inline std::string checkCut(const geometry::Mesh& input, const CutPlane& plane, 
         const geometry::Topology& t = m.topology();
         if (!t.nonManifoldEdges().empty()) return where(i, "non-manifold edges");
         if (!t.isConsistentlyOriented()) return where(i, "inconsistently oriented");
-        if (piece.closed != t.isClosed()) return where(i, std::string("closed flag says ") + (piece.closed ? "closed" : "open"));
+        if (piece.closed != t.isClosed())
+            return where(i, std::string("closed flag says ") + (piece.closed ? "closed" : "open"));
         if (closedInput && !piece.closed) return where(i, "open piece of a closed input");
-        if (closedInput && !(piece.volume > 0)) return where(i, "volume " + std::to_string(piece.volume));
+        if (closedInput && !(piece.volume > 0))
+            return where(i, "volume " + std::to_string(piece.volume));
         double check = geometry::signedVolume(m);
-        if (piece.closed && std::abs(check - piece.volume) > 1e-9 + 1e-6 * std::abs(check)) return where(i, "volume property differs");
+        if (piece.closed && std::abs(check - piece.volume) > 1e-9 + 1e-6 * std::abs(check))
+            return where(i, "volume property differs");
         if (i > 0) {
             const CutPiece& prev = result.pieces[i - 1];
-            if (prev.side == CutSide::Below && piece.side == CutSide::Above) return "pieces below come before pieces above";
-            if (prev.side == piece.side && prev.volume < piece.volume) return "pieces on one side are not by descending volume";
+            if (prev.side == CutSide::Below && piece.side == CutSide::Above)
+                return "pieces below come before pieces above";
+            if (prev.side == piece.side && prev.volume < piece.volume)
+                return "pieces on one side are not by descending volume";
         }
-        // The cap: last capTriangleCount triangles, facing +n below and -n above, UVs in the region.
+        // The cap: last capTriangleCount triangles, facing +n below and -n above, UVs in the
+        // region.
         const std::size_t first = m.triangleCount() - piece.capTriangleCount;
         const glm::dvec3 outward = piece.side == CutSide::Below ? n : -n;
         for (std::size_t f = first; f < m.triangleCount(); ++f) {
@@ -49,7 +57,8 @@ inline std::string checkCut(const geometry::Mesh& input, const CutPlane& plane, 
             if (!(glm::length(cr) > 0)) return where(i, "zero-area cap triangle");
             if (!(glm::dot(cr, outward) > 0)) return where(i, "flipped cap triangle");
             for (std::uint32_t v : {tri.x, tri.y, tri.z}) {
-                if (!m.normals.empty() && glm::length(glm::dvec3(m.normals[v]) - outward) > 1e-5) return where(i, "cap normal");
+                if (!m.normals.empty() && glm::length(glm::dvec3(m.normals[v]) - outward) > 1e-5)
+                    return where(i, "cap normal");
                 if (!m.uv0.empty()) {
                     glm::vec2 uv = m.uv0[v];
                     if (uv.x < options.capUvRegion.min.x || uv.y < options.capUvRegion.min.y ||
@@ -64,16 +73,17 @@ inline std::string checkCut(const geometry::Mesh& input, const CutPlane& plane, 
     if (closedInput) {
         double inputVolume = geometry::signedVolume(input);
         if (std::abs(volumeSum - inputVolume) > 1e-6 * std::abs(inputVolume))
-            return "piece volumes add up to " + std::to_string(volumeSum) + ", input " + std::to_string(inputVolume);
+            return "piece volumes add up to " + std::to_string(volumeSum) + ", input " +
+                   std::to_string(inputVolume);
         if (std::abs(massSum - options.mass) > 1e-9 * options.mass) return "masses do not add up";
     }
     return {};
 }
 
 inline bool sameMesh(const geometry::Mesh& a, const geometry::Mesh& b) {
-    return a.positions == b.positions && a.normals == b.normals && a.tangents == b.tangents && a.uv0 == b.uv0 &&
-           a.uv1 == b.uv1 && a.colors == b.colors && a.indices == b.indices && a.triangleSubmesh == b.triangleSubmesh &&
-           a.submeshes == b.submeshes;
+    return a.positions == b.positions && a.normals == b.normals && a.tangents == b.tangents &&
+           a.uv0 == b.uv0 && a.uv1 == b.uv1 && a.colors == b.colors && a.indices == b.indices &&
+           a.triangleSubmesh == b.triangleSubmesh && a.submeshes == b.submeshes;
 }
 
 } // namespace kage::cutting::checks

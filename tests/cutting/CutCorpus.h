@@ -16,9 +16,12 @@ namespace kage::cutting::corpus {
 
 /** Reverses a mesh inside out (for the inner shell of a hollow object). */
 inline geometry::Mesh flipped(geometry::Mesh m) {
-    for (std::size_t t = 0; t < m.triangleCount(); ++t) std::swap(m.indices[3 * t + 1], m.indices[3 * t + 2]);
-    for (glm::vec3& n : m.normals) n = -n;
-    for (glm::vec4& t : m.tangents) t.w = -t.w;
+    for (std::size_t t = 0; t < m.triangleCount(); ++t)
+        std::swap(m.indices[3 * t + 1], m.indices[3 * t + 2]);
+    for (glm::vec3& n : m.normals)
+        n = -n;
+    for (glm::vec4& t : m.tangents)
+        t.w = -t.w;
     return m;
 }
 
@@ -63,8 +66,9 @@ inline geometry::Mesh characterLike(int segments, int rings) {
         auto lobe = [&](glm::dvec3 axis, double power, double size) {
             return size * std::pow(std::max(0.0, glm::dot(d, glm::normalize(axis))), power);
         };
-        double r = 0.45 + lobe({0, 1, 0}, 8, 0.35) + lobe({1, -0.1, 0}, 12, 0.6) + lobe({-1, -0.1, 0}, 12, 0.6) +
-                   lobe({0.35, -1, 0}, 16, 0.55) + lobe({-0.35, -1, 0}, 16, 0.55);
+        double r = 0.45 + lobe({0, 1, 0}, 8, 0.35) + lobe({1, -0.1, 0}, 12, 0.6) +
+                   lobe({-1, -0.1, 0}, 12, 0.6) + lobe({0.35, -1, 0}, 16, 0.55) +
+                   lobe({-0.35, -1, 0}, 16, 0.55);
         p = glm::vec3(d * r * glm::dvec3(0.6, 1.0, 0.35));
     }
     geometry::Mesh m;
@@ -78,13 +82,16 @@ inline geometry::Mesh characterLike(int segments, int rings) {
         std::uint32_t corner[3];
         for (int k = 0; k < 3; ++k) {
             std::uint32_t v = f[k];
-            auto [it, inserted] = split.try_emplace({v, island}, static_cast<std::uint32_t>(m.positions.size()));
+            auto [it, inserted] =
+                split.try_emplace({v, island}, static_cast<std::uint32_t>(m.positions.size()));
             if (inserted) {
                 const glm::vec3& p = base.positions[v];
                 m.positions.push_back(p);
                 glm::vec2 cell(float(island % 3) / 3.0f, float(island / 3) / 2.0f);
-                glm::vec2 local = glm::vec2(0.5f + 0.4f * (island % 2 ? p.z : p.x), 0.5f + 0.4f * p.y);
-                m.uv0.push_back(cell + glm::clamp(local, glm::vec2(0.0f), glm::vec2(1.0f)) * glm::vec2(1.0f / 3.0f, 0.5f));
+                glm::vec2 local =
+                    glm::vec2(0.5f + 0.4f * (island % 2 ? p.z : p.x), 0.5f + 0.4f * p.y);
+                m.uv0.push_back(cell + glm::clamp(local, glm::vec2(0.0f), glm::vec2(1.0f)) *
+                                           glm::vec2(1.0f / 3.0f, 0.5f));
             }
             corner[k] = it->second;
         }
@@ -115,7 +122,8 @@ inline std::vector<Case> corpus() {
 }
 
 /** Seeded planes through the mesh's (slightly grown) box with uniformly random normals. */
-inline std::vector<CutPlane> randomPlanes(const geometry::Mesh& mesh, std::size_t count, std::uint32_t seed) {
+inline std::vector<CutPlane> randomPlanes(const geometry::Mesh& mesh, std::size_t count,
+                                          std::uint32_t seed) {
     std::mt19937 rng(seed);
     auto uniform = [&rng] { return double(rng() >> 8) / double(1u << 24); };
     geometry::Aabb box = geometry::computeBounds(mesh);
@@ -133,7 +141,8 @@ inline std::vector<CutPlane> randomPlanes(const geometry::Mesh& mesh, std::size_
     return planes;
 }
 
-/** Planes chosen to hit degenerate cases: through vertices, along edges and faces, tangent, missing. */
+/** Planes chosen to hit degenerate cases: through vertices, along edges and faces, tangent,
+ * missing. */
 inline std::vector<CutPlane> adversarialPlanes(const geometry::Mesh& mesh, std::uint32_t seed) {
     std::vector<CutPlane> planes;
     geometry::Aabb box = geometry::computeBounds(mesh);
@@ -141,11 +150,12 @@ inline std::vector<CutPlane> adversarialPlanes(const geometry::Mesh& mesh, std::
     for (glm::dvec3 axis : {glm::dvec3(1, 0, 0), glm::dvec3(0, 1, 0), glm::dvec3(0, 0, 1)}) {
         planes.push_back({c, axis});
         planes.push_back({c, -axis});
-        planes.push_back({lo, axis});          // tangent at the lowest points
-        planes.push_back({hi, axis});          // tangent at the highest
-        planes.push_back({hi + 1.0, axis});    // misses
+        planes.push_back({lo, axis});       // tangent at the lowest points
+        planes.push_back({hi, axis});       // tangent at the highest
+        planes.push_back({hi + 1.0, axis}); // misses
     }
-    for (glm::dvec3 n : {glm::dvec3(1, 1, 0), glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 1), glm::dvec3(1, 1, 1), glm::dvec3(1, -1, 1)}) {
+    for (glm::dvec3 n : {glm::dvec3(1, 1, 0), glm::dvec3(1, -1, 0), glm::dvec3(0, 1, 1),
+                         glm::dvec3(1, 1, 1), glm::dvec3(1, -1, 1)}) {
         planes.push_back({c, n});
         planes.push_back({hi, n});
     }
@@ -161,9 +171,9 @@ inline std::vector<CutPlane> adversarialPlanes(const geometry::Mesh& mesh, std::
         glm::uvec3 f = mesh.triangle(rng() % mesh.triangleCount());
         glm::dvec3 e0(mesh.positions[f.x]), e1(mesh.positions[f.y]), e2(mesh.positions[f.z]);
         glm::dvec3 along = glm::cross(e1 - e0, glm::dvec3(0.3, 0.9, 0.1));
-        if (glm::length(along) > 0) planes.push_back({e0, along});        // contains the edge e0 e1
+        if (glm::length(along) > 0) planes.push_back({e0, along}); // contains the edge e0 e1
         glm::dvec3 face = glm::cross(e1 - e0, e2 - e0);
-        if (glm::length(face) > 0) planes.push_back({e0, face});          // contains the face
+        if (glm::length(face) > 0) planes.push_back({e0, face}); // contains the face
         glm::dvec3 through = glm::cross(b - a, glm::dvec3(0.2, 0.1, 1.0));
         if (glm::length(through) > 0) planes.push_back({a, through});
     }

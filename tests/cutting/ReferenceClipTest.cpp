@@ -35,7 +35,8 @@ TEST(ReferenceClip, PieceCountsMatchCgalClipOnTheCorpus) {
             reference::ClipCounts counts = clipper.pieceCounts(planes[i]);
             if (!counts.ok) continue;
             std::size_t above = 0, below = 0;
-            for (const CutPiece& p : r.pieces) (p.side == CutSide::Above ? above : below)++;
+            for (const CutPiece& p : r.pieces)
+                (p.side == CutSide::Above ? above : below)++;
             if (!pinched) {
                 EXPECT_EQ(above, counts.above) << c.name << " plane " << i << " above";
                 EXPECT_EQ(below, counts.below) << c.name << " plane " << i << " below";
@@ -43,8 +44,10 @@ TEST(ReferenceClip, PieceCountsMatchCgalClipOnTheCorpus) {
                 ++pinchedPlanes;
             }
             double volume = 0;
-            for (const CutPiece& p : r.pieces) volume += p.side == CutSide::Above ? p.volume : 0;
-            EXPECT_NEAR(volume, counts.aboveVolume, 1e-5 * (std::abs(counts.aboveVolume) + std::abs(counts.belowVolume)))
+            for (const CutPiece& p : r.pieces)
+                volume += p.side == CutSide::Above ? p.volume : 0;
+            EXPECT_NEAR(volume, counts.aboveVolume,
+                        1e-5 * (std::abs(counts.aboveVolume) + std::abs(counts.belowVolume)))
                 << c.name << " plane " << i;
             ++compared;
         }

@@ -29,8 +29,9 @@ inline std::string slurp(const std::string& path) {
 inline RunResult runKage(const std::string& args) {
     std::string dir = testing::TempDir();
     std::string out = dir + "kage-run-out.txt", err = dir + "kage-run-err.txt";
-    std::string command = "KAGE_ROOT=" KAGE_SOURCE_DIR " timeout -s KILL 60 " KAGE_BINARY_DIR "/bin/kage " + args + " >" +
-                          out + " 2>" + err + " </dev/null";
+    std::string command = "KAGE_ROOT=" KAGE_SOURCE_DIR " timeout -s KILL 60 " KAGE_BINARY_DIR
+                          "/bin/kage " +
+                          args + " >" + out + " 2>" + err + " </dev/null";
     int status = std::system(command.c_str());
     RunResult r;
     if (WIFEXITED(status)) {

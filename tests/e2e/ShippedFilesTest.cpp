@@ -14,9 +14,11 @@ namespace fs = std::filesystem;
 
 TEST(ShippedFiles, RoundTripThroughTheDataModelByteForByte) {
     int checked = 0;
-    for (const auto& entry : fs::recursive_directory_iterator(std::string(KAGE_SOURCE_DIR) + "/packages")) {
+    for (const auto& entry :
+         fs::recursive_directory_iterator(std::string(KAGE_SOURCE_DIR) + "/packages")) {
         std::string extension = entry.path().extension().string();
-        if (extension != ".kscene" && extension != ".ktemplate" && extension != ".kproject" && extension != ".kpackage")
+        if (extension != ".kscene" && extension != ".ktemplate" && extension != ".kproject" &&
+            extension != ".kpackage")
             continue;
         std::string path = entry.path().string();
         std::string text = *io::readTextFile(path, 1 << 24);

@@ -32,7 +32,8 @@ private Q_SLOTS:
         QImage image(file);
         QVERIFY(!image.isNull());
         QVERIFY(image.width() >= 800 && image.height() >= 500);
-        // Not black, not one colour: count bright pixels and distinct colours over a grid of samples.
+        // Not black, not one colour: count bright pixels and distinct colours over a grid of
+        // samples.
         int bright = 0, samples = 0;
         std::set<QRgb> colours;
         for (int y = 0; y < image.height(); y += 7)
@@ -42,13 +43,16 @@ private Q_SLOTS:
                 if (c.lightness() > 40) ++bright;
                 colours.insert(c.rgb());
             }
-        QVERIFY2(bright > samples / 10, qPrintable(QString("%1 bright of %2").arg(bright).arg(samples)));
+        QVERIFY2(bright > samples / 10,
+                 qPrintable(QString("%1 bright of %2").arg(bright).arg(samples)));
         QVERIFY(colours.size() > 50);
         // The 3D view in the middle drew the scene: its centre region is not a flat background.
         std::set<QRgb> middle;
         for (int y = image.height() / 3; y < 2 * image.height() / 3; y += 3)
-            for (int x = image.width() / 3; x < 2 * image.width() / 3; x += 3) middle.insert(image.pixel(x, y));
-        QVERIFY2(middle.size() > 20, qPrintable(QString("%1 colours in the view").arg(middle.size())));
+            for (int x = image.width() / 3; x < 2 * image.width() / 3; x += 3)
+                middle.insert(image.pixel(x, y));
+        QVERIFY2(middle.size() > 20,
+                 qPrintable(QString("%1 colours in the view").arg(middle.size())));
     }
 
     void badInputAndUsage() {

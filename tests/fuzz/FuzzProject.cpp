@@ -15,9 +15,11 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     // loadProject reads a file (it resolves packages beside it): write the input into the tree's
     // projects/ shape in a private temporary folder.
     static const std::string folder = [] {
-        std::string dir = std::filesystem::temp_directory_path() / ("kage-fuzz-project-" + std::to_string(::getpid()));
+        std::string dir = std::filesystem::temp_directory_path() /
+                          ("kage-fuzz-project-" + std::to_string(::getpid()));
         std::filesystem::create_directories(dir + "/projects/P");
-        std::filesystem::create_directory_symlink(kage::io::dataRoot() + "/packages", dir + "/packages");
+        std::filesystem::create_directory_symlink(kage::io::dataRoot() + "/packages",
+                                                  dir + "/packages");
         return dir + "/projects/P";
     }();
     std::string file = folder + "/P.kproject";

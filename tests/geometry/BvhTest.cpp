@@ -25,7 +25,8 @@ std::optional<RayHit> bruteForce(const Mesh& m, const Ray& ray) {
 Mesh scene() {
     Mesh m = makeTorus(1.0f, 0.3f, 40, 20);
     Mesh box = makeBox({0.5f, 2, 0.5f}, 3);
-    for (glm::vec3& p : box.positions) p += glm::vec3(0.2f, 0.1f, -0.3f); // overlaps the torus
+    for (glm::vec3& p : box.positions)
+        p += glm::vec3(0.2f, 0.1f, -0.3f); // overlaps the torus
     m.append(box);
     m.append(makeSphere(0.4f, 24, 12));
     return m;
@@ -39,7 +40,8 @@ TEST(Bounds, BoxAndSphereEncloseEveryVertex) {
     EXPECT_FLOAT_EQ(box.max.x, 1.3f);
     EXPECT_FLOAT_EQ(box.min.y, -0.9f);
     BoundingSphere s = computeBoundingSphere(m);
-    for (const glm::vec3& p : m.positions) EXPECT_LE(glm::length(p - s.center), s.radius);
+    for (const glm::vec3& p : m.positions)
+        EXPECT_LE(glm::length(p - s.center), s.radius);
     EXPECT_LT(s.radius, glm::length(box.size()) * 0.5f * 1.05f);
     EXPECT_TRUE(computeBounds(Mesh{}).empty());
 }
@@ -55,7 +57,8 @@ TEST(Bvh, RandomRaysHitWhatBruteForceHits) {
         Ray ray;
         ray.origin = {u(rng), u(rng), u(rng)};
         // Some rays aim at the mesh, some anywhere, some along an axis (zero direction parts).
-        glm::vec3 target = i % 3 == 0 ? glm::vec3(u(rng), u(rng), u(rng)) * 0.3f : glm::vec3(u(rng), u(rng), u(rng));
+        glm::vec3 target = i % 3 == 0 ? glm::vec3(u(rng), u(rng), u(rng)) * 0.3f
+                                      : glm::vec3(u(rng), u(rng), u(rng));
         ray.direction = target - ray.origin;
         if (i % 7 == 0) ray.direction = glm::vec3(0, 0, ray.direction.z);
         if (i % 11 == 0) ray.tMax = 0.5f;
@@ -74,14 +77,17 @@ TEST(Bvh, RandomRaysHitWhatBruteForceHits) {
 TEST(Bvh, PlaneQueryFindsExactlyTheCrossingTriangles) {
     Mesh m = scene();
     Bvh bvh = Bvh::build(m);
-    for (Plane plane : {Plane::through({0.1f, 0, 0}, glm::normalize(glm::vec3(1, 0.3f, 0.2f))), Plane::through({0, 0, 0}, {0, 1, 0}),
-                        Plane::through({0, 5, 0}, {0, 1, 0})}) {
+    for (Plane plane :
+         {Plane::through({0.1f, 0, 0}, glm::normalize(glm::vec3(1, 0.3f, 0.2f))),
+          Plane::through({0, 0, 0}, {0, 1, 0}), Plane::through({0, 5, 0}, {0, 1, 0})}) {
         std::vector<std::uint32_t> expected;
         for (std::uint32_t t = 0; t < m.triangleCount(); ++t) {
             glm::uvec3 f = m.triangle(t);
-            float d0 = plane.signedDistance(m.positions[f.x]), d1 = plane.signedDistance(m.positions[f.y]),
+            float d0 = plane.signedDistance(m.positions[f.x]),
+                  d1 = plane.signedDistance(m.positions[f.y]),
                   d2 = plane.signedDistance(m.positions[f.z]);
-            if (!((d0 > 0 && d1 > 0 && d2 > 0) || (d0 < 0 && d1 < 0 && d2 < 0))) expected.push_back(t);
+            if (!((d0 > 0 && d1 > 0 && d2 > 0) || (d0 < 0 && d1 < 0 && d2 < 0)))
+                expected.push_back(t);
         }
         EXPECT_EQ(bvh.trianglesOnPlane(plane), expected);
     }

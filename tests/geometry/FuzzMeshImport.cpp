@@ -16,10 +16,14 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     if (size > (1u << 20)) return 0;
     std::string bytes(reinterpret_cast<const char*>(data), size);
     MeshFormat format = MeshFormat::Obj;
-    if (bytes.rfind("glTF", 0) == 0) format = MeshFormat::Glb;
-    else if (bytes.rfind("{", 0) == 0) format = MeshFormat::Gltf;
-    else if (bytes.rfind("ply", 0) == 0) format = MeshFormat::Ply;
-    else if (bytes.find("OFF") < 8) format = MeshFormat::Off;
+    if (bytes.rfind("glTF", 0) == 0)
+        format = MeshFormat::Glb;
+    else if (bytes.rfind("{", 0) == 0)
+        format = MeshFormat::Gltf;
+    else if (bytes.rfind("ply", 0) == 0)
+        format = MeshFormat::Ply;
+    else if (bytes.find("OFF") < 8)
+        format = MeshFormat::Off;
     core::Diagnostics d;
     std::optional<ImportedModel> model = importModelFromBytes(bytes, format, "fuzz", d);
     if (!model) {

@@ -44,8 +44,12 @@ std::filesystem::path scratch(const std::string& name) {
     return dir / name;
 }
 
-void appendBytes(std::string& s, const void* data, std::size_t n) { s.append(static_cast<const char*>(data), n); }
-void appendU32(std::string& s, std::uint32_t v) { appendBytes(s, &v, 4); }
+void appendBytes(std::string& s, const void* data, std::size_t n) {
+    s.append(static_cast<const char*>(data), n);
+}
+void appendU32(std::string& s, std::uint32_t v) {
+    appendBytes(s, &v, 4);
+}
 
 /** A .glb with one mesh (positions, normals, UVs, 32-bit indices). */
 std::string makeGlb(const Mesh& m) {
@@ -53,28 +57,41 @@ std::string makeGlb(const Mesh& m) {
     auto add = [&](const void* data, std::size_t bytes) {
         std::size_t offset = bin.size();
         appendBytes(bin, data, bytes);
-        while (bin.size() % 4) bin += '\0';
+        while (bin.size() % 4)
+            bin += '\0';
         return offset;
     };
     std::size_t n = m.vertexCount();
-    std::size_t pos = add(m.positions.data(), n * 12), nrm = add(m.normals.data(), n * 12), uv = add(m.uv0.data(), n * 8);
+    std::size_t pos = add(m.positions.data(), n * 12), nrm = add(m.normals.data(), n * 12),
+                uv = add(m.uv0.data(), n * 8);
     std::size_t idx = add(m.indices.data(), m.indices.size() * 4);
     glm::vec3 lo(1e30f), hi(-1e30f);
-    for (const glm::vec3& p : m.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+    for (const glm::vec3& p : m.positions)
+        lo = glm::min(lo, p), hi = glm::max(hi, p);
     auto view = [&](std::size_t offset, std::size_t length) {
-        return "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) + ",\"byteLength\":" + std::to_string(length) + "}";
+        return "{\"buffer\":0,\"byteOffset\":" + std::to_string(offset) +
+               ",\"byteLength\":" + std::to_string(length) + "}";
     };
-    std::string json = "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{\"mesh\":0}],"
-                       "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":2},\"indices\":3}]}],"
-                       "\"buffers\":[{\"byteLength\":" + std::to_string(bin.size()) + "}],\"bufferViews\":[" +
-                       view(pos, n * 12) + "," + view(nrm, n * 12) + "," + view(uv, n * 8) + "," + view(idx, m.indices.size() * 4) +
-                       "],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":" + std::to_string(n) +
-                       ",\"type\":\"VEC3\",\"min\":[" + std::to_string(lo.x) + "," + std::to_string(lo.y) + "," + std::to_string(lo.z) +
-                       "],\"max\":[" + std::to_string(hi.x) + "," + std::to_string(hi.y) + "," + std::to_string(hi.z) + "]}," +
-                       "{\"bufferView\":1,\"componentType\":5126,\"count\":" + std::to_string(n) + ",\"type\":\"VEC3\"}," +
-                       "{\"bufferView\":2,\"componentType\":5126,\"count\":" + std::to_string(n) + ",\"type\":\"VEC2\"}," +
-                       "{\"bufferView\":3,\"componentType\":5125,\"count\":" + std::to_string(m.indices.size()) + ",\"type\":\"SCALAR\"}]}";
-    while (json.size() % 4) json += ' ';
+    std::string json =
+        "{\"asset\":{\"version\":\"2.0\"},\"scene\":0,\"scenes\":[{\"nodes\":[0]}],\"nodes\":[{"
+        "\"mesh\":0}],"
+        "\"meshes\":[{\"primitives\":[{\"attributes\":{\"POSITION\":0,\"NORMAL\":1,\"TEXCOORD_0\":"
+        "2},\"indices\":3}]}],"
+        "\"buffers\":[{\"byteLength\":" +
+        std::to_string(bin.size()) + "}],\"bufferViews\":[" + view(pos, n * 12) + "," +
+        view(nrm, n * 12) + "," + view(uv, n * 8) + "," + view(idx, m.indices.size() * 4) +
+        "],\"accessors\":[{\"bufferView\":0,\"componentType\":5126,\"count\":" + std::to_string(n) +
+        ",\"type\":\"VEC3\",\"min\":[" + std::to_string(lo.x) + "," + std::to_string(lo.y) + "," +
+        std::to_string(lo.z) + "],\"max\":[" + std::to_string(hi.x) + "," + std::to_string(hi.y) +
+        "," + std::to_string(hi.z) + "]}," +
+        "{\"bufferView\":1,\"componentType\":5126,\"count\":" + std::to_string(n) +
+        ",\"type\":\"VEC3\"}," +
+        "{\"bufferView\":2,\"componentType\":5126,\"count\":" + std::to_string(n) +
+        ",\"type\":\"VEC2\"}," +
+        "{\"bufferView\":3,\"componentType\":5125,\"count\":" + std::to_string(m.indices.size()) +
+        ",\"type\":\"SCALAR\"}]}";
+    while (json.size() % 4)
+        json += ' ';
     std::string glb;
     appendU32(glb, 0x46546C67);
     appendU32(glb, 2);
@@ -122,8 +139,12 @@ void importFile(benchmark::State& state, const std::filesystem::path& path) {
     state.counters["MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
 }
 
-void BM_ImportObj1M(benchmark::State& state) { importFile(state, objFile()); }
-void BM_ImportGlb1M(benchmark::State& state) { importFile(state, glbFile()); }
+void BM_ImportObj1M(benchmark::State& state) {
+    importFile(state, objFile());
+}
+void BM_ImportGlb1M(benchmark::State& state) {
+    importFile(state, glbFile());
+}
 
 void BM_Adjacency(benchmark::State& state) {
     const Mesh& m = cachedTorus(static_cast<std::size_t>(state.range(0)));
@@ -151,18 +172,39 @@ void BM_Decimate100kTo10k(benchmark::State& state) {
 
 } // namespace
 
-BENCHMARK(BM_ImportObj1M)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_ImportGlb1M)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Adjacency)->Arg(100000)->Arg(1000000)->Unit(benchmark::kMillisecond)->Repetitions(5)->ReportAggregatesOnly(true);
-BENCHMARK(BM_Decimate100kTo10k)->Unit(benchmark::kMillisecond)->Iterations(1)->Repetitions(3)->ReportAggregatesOnly(true);
+BENCHMARK(BM_ImportObj1M)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_ImportGlb1M)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_Adjacency)
+    ->Arg(100000)
+    ->Arg(1000000)
+    ->Unit(benchmark::kMillisecond)
+    ->Repetitions(5)
+    ->ReportAggregatesOnly(true);
+BENCHMARK(BM_Decimate100kTo10k)
+    ->Unit(benchmark::kMillisecond)
+    ->Iterations(1)
+    ->Repetitions(3)
+    ->ReportAggregatesOnly(true);
 
 int main(int argc, char** argv) {
     std::vector<char*> args;
     for (int i = 0; i < argc; ++i) {
-        if (std::strcmp(argv[i], "--kage-smoke") == 0) g_smoke = true;
-        else args.push_back(argv[i]);
+        if (std::strcmp(argv[i], "--kage-smoke") == 0)
+            g_smoke = true;
+        else
+            args.push_back(argv[i]);
     }
-    if (const char* smoke = std::getenv("KAGE_BENCH_SMOKE"); smoke && *smoke && std::strcmp(smoke, "0") != 0) g_smoke = true;
+    if (const char* smoke = std::getenv("KAGE_BENCH_SMOKE");
+        smoke && *smoke && std::strcmp(smoke, "0") != 0)
+        g_smoke = true;
     int count = static_cast<int>(args.size());
     benchmark::Initialize(&count, args.data());
     if (benchmark::ReportUnrecognizedArguments(count, args.data())) return 1;

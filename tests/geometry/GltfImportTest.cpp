@@ -16,8 +16,12 @@ std::string decodeBase64(const std::string& text) {
     std::string out;
     int value = 0, bits = 0;
     for (char c : text) {
-        int d = c >= 'A' && c <= 'Z' ? c - 'A' : c >= 'a' && c <= 'z' ? c - 'a' + 26 : c >= '0' && c <= '9' ? c - '0' + 52
-              : c == '+' ? 62 : c == '/' ? 63 : -1;
+        int d = c >= 'A' && c <= 'Z'   ? c - 'A'
+                : c >= 'a' && c <= 'z' ? c - 'a' + 26
+                : c >= '0' && c <= '9' ? c - '0' + 52
+                : c == '+'             ? 62
+                : c == '/'             ? 63
+                                       : -1;
         if (d < 0) continue;
         value = (value << 6) | d;
         bits += 6;
@@ -35,7 +39,8 @@ void appendU32(std::string& s, std::uint32_t v) {
     s.append(b, 4);
 }
 
-/** The .glb twin of a .gltf whose one buffer is a base64 data URI: JSON chunk without the URI, then the BIN chunk. */
+/** The .glb twin of a .gltf whose one buffer is a base64 data URI: JSON chunk without the URI, then
+ * the BIN chunk. */
 /** The fixture without whitespace, so tests can patch it with exact strings. */
 std::string minified(const std::string& json) {
     std::string out;
@@ -51,8 +56,10 @@ std::string makeGlb(const std::string& pretty) {
     std::size_t end = gltf.find('"', start + marker.size());
     std::string bin = decodeBase64(gltf.substr(start + marker.size(), end - start - marker.size()));
     std::string json = gltf.substr(0, start) + "\"name\":\"bin\"" + gltf.substr(end + 1);
-    while (json.size() % 4) json += ' ';
-    while (bin.size() % 4) bin += '\0';
+    while (json.size() % 4)
+        json += ' ';
+    while (bin.size() % 4)
+        bin += '\0';
     std::string glb;
     appendU32(glb, 0x46546C67); // "glTF"
     appendU32(glb, 2);
@@ -71,7 +78,8 @@ void expectCrate(const ImportedModel& model) {
     const Mesh& crate = model.meshes[0];
     EXPECT_EQ(crate.validate(), "");
     EXPECT_EQ(crate.triangleCount(), 12u);
-    EXPECT_EQ(crate.vertexCount(), 48u); // each primitive brings its own copy of the shared accessors
+    EXPECT_EQ(crate.vertexCount(),
+              48u); // each primitive brings its own copy of the shared accessors
     ASSERT_EQ(crate.submeshes.size(), 2u);
     EXPECT_EQ(crate.submeshes[0].material, "Wood");
     EXPECT_EQ(crate.submeshes[1].material, "Metal");
@@ -114,7 +122,8 @@ void expectCrate(const ImportedModel& model) {
     EXPECT_TRUE(all.topology().isClosed());
     EXPECT_NEAR(signedVolume(all), 1.0 + 8.0, 1e-5);
     float maxX = -1e9f;
-    for (const glm::vec3& p : all.positions) maxX = std::max(maxX, p.x);
+    for (const glm::vec3& p : all.positions)
+        maxX = std::max(maxX, p.x);
     EXPECT_FLOAT_EQ(maxX, 4.0f);
 }
 
@@ -150,7 +159,8 @@ TEST(GltfImport, BrokenFilesAreErrorsNotCrashes) {
              {good.substr(0, good.size() / 2), "broken.gltf"},
              {"{\n \"asset\": {\"version\": \"2.0\"},\n \"meshes\": [ ,]\n}", "broken.gltf:3:"},
              {replaced("\"count\":24", "\"count\":2400000"), "broken.gltf"},
-             {replaced("\"bufferView\":0", "\"bufferView\":0,\"byteOffset\":4000000"), "broken.gltf"},
+             {replaced("\"bufferView\":0", "\"bufferView\":0,\"byteOffset\":4000000"),
+              "broken.gltf"},
              {replaced("\"indices\":5", "\"indices\":99"), "broken.gltf"},
              {replaced("\"children\":[2]", "\"children\":[0]"), "has a parent"},
              {replaced("\"material\":1", "\"material\":7"), "broken.gltf"},
@@ -162,7 +172,8 @@ TEST(GltfImport, BrokenFilesAreErrorsNotCrashes) {
         core::Diagnostics d;
         EXPECT_FALSE(importModel(test::writeScratch("broken.gltf", c.text), d)) << c.expect;
         EXPECT_TRUE(d.hasErrors());
-        EXPECT_NE(d.toString().find(c.expect), std::string::npos) << c.expect << "\n" << d.toString();
+        EXPECT_NE(d.toString().find(c.expect), std::string::npos) << c.expect << "\n"
+                                                                  << d.toString();
     }
     core::Diagnostics d;
     std::string glb = makeGlb(good);
@@ -171,7 +182,8 @@ TEST(GltfImport, BrokenFilesAreErrorsNotCrashes) {
 }
 
 TEST(GltfImport, ExternalBuffersMustStayInTheFolder) {
-    std::string gltf = "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":12,\"uri\":\"../../../../etc/passwd\"}]}";
+    std::string gltf = "{\"asset\":{\"version\":\"2.0\"},\"buffers\":[{\"byteLength\":12,\"uri\":"
+                       "\"../../../../etc/passwd\"}]}";
     core::Diagnostics d;
     EXPECT_FALSE(importModel(test::writeScratch("escape.gltf", gltf), d));
     EXPECT_TRUE(d.hasErrors());

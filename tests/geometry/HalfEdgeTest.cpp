@@ -30,7 +30,8 @@ void expectIdentical(const Mesh& a, const Mesh& b) {
 TEST(HalfEdge, RoundTripIsExactWithSeams) {
     Mesh torus = makeTorus(1.0f, 0.3f, 20, 10);
     torus.submeshes.push_back({"band", "Gold"});
-    for (std::size_t t = 0; t < torus.triangleCount(); t += 5) torus.triangleSubmesh[t] = 1;
+    for (std::size_t t = 0; t < torus.triangleCount(); t += 5)
+        torus.triangleSubmesh[t] = 1;
     torus.colors.assign(torus.vertexCount(), glm::vec4(0.25f, 0.5f, 1, 1));
     HalfEdgeMesh he = toHalfEdge(torus);
     EXPECT_EQ(he.vertexCount(), 200u); // welded points, not render vertices

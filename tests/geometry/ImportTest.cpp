@@ -10,7 +10,8 @@ using namespace kage::geometry;
 
 namespace {
 
-std::optional<Mesh> importText(const std::string& name, const std::string& text, core::Diagnostics& d) {
+std::optional<Mesh> importText(const std::string& name, const std::string& text,
+                               core::Diagnostics& d) {
     return importMesh(test::writeScratch(name, text), d, name);
 }
 
@@ -74,7 +75,9 @@ TEST(Import, NonManifoldFixtureCounts) {
 TEST(Import, NonManifoldOffKeepsEveryFace) {
     // OpenMesh's reader separates faces it cannot hold; welding restores the real topology.
     core::Diagnostics d;
-    auto m = importText("fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n3 0 1 2\n3 0 2 3\n3 0 2 4\n", d);
+    auto m = importText(
+        "fin.off", "OFF\n5 3 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n0.5 0.5 1\n3 0 1 2\n3 0 2 3\n3 0 2 4\n",
+        d);
     ASSERT_TRUE(m) << d.toString();
     EXPECT_EQ(m->triangleCount(), 3u);
     EXPECT_EQ(m->topology().pointCount(), 5u);
@@ -86,26 +89,37 @@ TEST(Import, OffAndPlyErrorsAreLocated) {
         std::string name, text, expect;
     };
     for (const Case& c : std::vector<Case>{
-             {"a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n", "a.off:6:7: error: vertex index `7` is out of range"},
-             {"b.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n", "b.off:4:3: error: expected a number"},
+             {"a.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 7\n",
+              "a.off:6:7: error: vertex index `7` is out of range"},
+             {"b.off", "OFF\n3 1 0\n0 0 0\n1 zero 0\n0 1 0\n3 0 1 2\n",
+              "b.off:4:3: error: expected a number"},
              {"c.off", "OFF\n3 2 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", "c.off"},
              {"d.off", "OFX\n", "d.off:1:1: error: expected an OFF header"},
              {"e.off", "OFF\n99999999 1 0\n", "e.off:2:1: error: the counts"},
-             {"f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n", "f.off:6:1: error: a face starts with its corner count"},
-             {"a.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 5\n",
+             {"f.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n2 0 1\n",
+              "f.off:6:1: error: a face starts with its corner count"},
+             {"a.ply",
+              "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float "
+              "y\nproperty float z\n"
+              "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 "
+              "1 0\n3 0 1 5\n",
               "a.ply:13:7: error: vertex index `5` is out of range"},
-             {"b.ply", "ply\nformat ascii 1.0\nelement vertex 3\n", "b.ply:4:1: error: missing `end_header`"},
-             {"c.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n", "c.ply:3:16: error: element count"},
+             {"b.ply", "ply\nformat ascii 1.0\nelement vertex 3\n",
+              "b.ply:4:1: error: missing `end_header`"},
+             {"c.ply", "ply\nformat ascii 1.0\nelement vertex 99999999999\nend_header\n",
+              "c.ply:3:16: error: element count"},
              {"d.ply", "plyx\n", "d.ply:1:1: error: expected `ply`"},
-             {"e.ply", "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
-                       "element face 1\nproperty list uchar int vertex_indices\nend_header\n\x01\x02",
+             {"e.ply",
+              "ply\nformat binary_little_endian 1.0\nelement vertex 3\nproperty float x\nproperty "
+              "float y\nproperty float z\n"
+              "element face 1\nproperty list uchar int vertex_indices\nend_header\n\x01\x02",
               "e.ply"},
          }) {
         core::Diagnostics d;
         EXPECT_FALSE(importText(c.name, c.text, d).has_value()) << c.name;
         EXPECT_TRUE(d.hasErrors()) << c.name;
-        EXPECT_NE(d.toString().find(c.expect), std::string::npos) << c.name << ":\n" << d.toString();
+        EXPECT_NE(d.toString().find(c.expect), std::string::npos) << c.name << ":\n"
+                                                                  << d.toString();
     }
 }
 
@@ -129,5 +143,6 @@ TEST(Import, PackagePathsResolveInsidePackagesOnly) {
     EXPECT_FALSE(resolvePackagePath("/etc/passwd", roots, d));
     EXPECT_FALSE(resolvePackagePath("Reference/meshes/missing.obj", roots, d));
     EXPECT_EQ(d.errorCount(), 3);
-    EXPECT_NE(d.toString().find("Reference/meshes/missing.obj: error: no such mesh"), std::string::npos);
+    EXPECT_NE(d.toString().find("Reference/meshes/missing.obj: error: no such mesh"),
+              std::string::npos);
 }

@@ -1,5 +1,5 @@
-#include "runtime/geometry/MeshImport.h"
 #include "runtime/geometry/MeshReport.h"
+#include "runtime/geometry/MeshImport.h"
 #include "runtime/geometry/Primitives.h"
 
 #include "TestFiles.h"
@@ -21,8 +21,11 @@ TEST(MeshReport, ClosedMeshHasVolumeAndNoLocations) {
     EXPECT_EQ(json.front(), '{');
     EXPECT_EQ(json.back(), '}');
     EXPECT_NE(json.find("\"file\":\"box.obj\""), std::string::npos);
-    EXPECT_NE(json.find("\"submeshes\":[{\"name\":\"box\",\"material\":\"Stone\",\"triangles\":12}]"), std::string::npos);
-    EXPECT_NE(json.find("\"bounds\":{\"min\":[-1,-0.5,-0.5],\"max\":[1,0.5,0.5],\"size\":[2,1,1]}"), std::string::npos);
+    EXPECT_NE(
+        json.find("\"submeshes\":[{\"name\":\"box\",\"material\":\"Stone\",\"triangles\":12}]"),
+        std::string::npos);
+    EXPECT_NE(json.find("\"bounds\":{\"min\":[-1,-0.5,-0.5],\"max\":[1,0.5,0.5],\"size\":[2,1,1]}"),
+              std::string::npos);
     EXPECT_NE(json.find("\"closed\":true,\"manifold\":true"), std::string::npos);
     EXPECT_NE(json.find("\"volume\":2,"), std::string::npos);
     EXPECT_NE(r.toText().find("closed: yes"), std::string::npos);
@@ -46,7 +49,8 @@ TEST(MeshReport, OpenAndNonManifoldMeshesSayWhere) {
 
 TEST(MeshReport, FromBytesWithoutAFile) {
     core::Diagnostics d;
-    auto model = importModelFromBytes("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::Off, "mem.off", d);
+    auto model = importModelFromBytes("OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::Off,
+                                      "mem.off", d);
     ASSERT_TRUE(model) << d.toString();
     EXPECT_EQ(reportMesh(model->flatten()).boundaryLoops, 1u);
     EXPECT_FALSE(importModelFromBytes("junk", MeshFormat::Unknown, "mem", d));

@@ -26,7 +26,8 @@ TEST(Mesh, AppendMergesSubmeshesAndOffsetsIndices) {
     Mesh a = makeBox({1, 1, 1}, 1, {.material = "wood"});
     Mesh b = makeBox({1, 1, 1}, 1, {.material = "metal"});
     b.uv1.assign(b.vertexCount(), glm::vec2(0.5f));
-    for (glm::vec3& p : b.positions) p.x += 5;
+    for (glm::vec3& p : b.positions)
+        p.x += 5;
     Mesh c = a;
     c.append(b);
     c.append(a);
@@ -46,7 +47,8 @@ TEST(Mesh, AppendMergesSubmeshesAndOffsetsIndices) {
 TEST(Mesh, SortBySubmeshMakesDrawRanges) {
     Mesh m = makeBox();
     m.submeshes.push_back({"top", "paint"});
-    for (std::size_t t = 0; t < m.triangleCount(); t += 2) m.triangleSubmesh[t] = 1;
+    for (std::size_t t = 0; t < m.triangleCount(); t += 2)
+        m.triangleSubmesh[t] = 1;
     glm::uvec3 firstOdd = m.triangle(1);
     auto ranges = m.sortTrianglesBySubmesh();
     ASSERT_EQ(ranges.size(), 2u);
@@ -72,5 +74,6 @@ TEST(Mesh, ComputeNormalsPointOutward) {
     Mesh m = makeSphere(1.0f, 16, 8, {.uvSeams = false});
     m.normals.clear();
     m.computeNormals();
-    for (std::size_t v = 0; v < m.vertexCount(); ++v) EXPECT_GT(glm::dot(m.normals[v], glm::normalize(m.positions[v])), 0.9f);
+    for (std::size_t v = 0; v < m.vertexCount(); ++v)
+        EXPECT_GT(glm::dot(m.normals[v], glm::normalize(m.positions[v])), 0.9f);
 }

@@ -15,7 +15,8 @@ Mesh read(const std::string& text, core::Diagnostics& d) {
     return m ? *m : Mesh{};
 }
 
-/** Every triangle corner's attributes, in order: equal for two meshes with the same surface and seams. */
+/** Every triangle corner's attributes, in order: equal for two meshes with the same surface and
+ * seams. */
 void expectSameCorners(const Mesh& a, const Mesh& b) {
     ASSERT_EQ(a.triangleCount(), b.triangleCount());
     for (std::size_t i = 0; i < a.indices.size(); ++i) {
@@ -29,7 +30,8 @@ void expectSameCorners(const Mesh& a, const Mesh& b) {
         }
     }
     for (std::size_t t = 0; t < a.triangleCount(); ++t)
-        ASSERT_EQ(a.submeshes[a.triangleSubmesh[t]], b.submeshes[b.triangleSubmesh[t]]) << "triangle " << t;
+        ASSERT_EQ(a.submeshes[a.triangleSubmesh[t]], b.submeshes[b.triangleSubmesh[t]])
+            << "triangle " << t;
 }
 
 } // namespace
@@ -57,7 +59,8 @@ TEST(ObjFormat, ReadsCornersGroupsAndMaterials) {
 
 TEST(ObjFormat, NegativeIndicesAndMissingNormals) {
     core::Diagnostics d;
-    Mesh m = read("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nvn 0 0 1\nv 1 1 0\nf 2//1 4//1 3//1\n", d);
+    Mesh m =
+        read("v 0 0 0\nv 1 0 0\nv 0 1 0\nf -3 -2 -1\nvn 0 0 1\nv 1 1 0\nf 2//1 4//1 3//1\n", d);
     ASSERT_FALSE(d.hasErrors()) << d.toString();
     EXPECT_EQ(m.triangleCount(), 2u);
     ASSERT_EQ(m.normals.size(), m.vertexCount());
@@ -70,14 +73,17 @@ TEST(ObjFormat, ErrorsAreLocatedAndNothingIsHalfLoaded) {
         std::string text, expect;
     };
     for (const Case& c : std::vector<Case>{
-             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n", "t.obj:4:7: error: position index 4 is out of range"},
+             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 4\n",
+              "t.obj:4:7: error: position index 4 is out of range"},
              {"v 0 0 0\nv 1 x 0\n", "t.obj:2:5: error: expected a finite number, found `x`"},
              {"v 0 0 0\nv 1 0 0\nf 1 2\n", "t.obj:3:1: error: a face needs at least 3 corners"},
-             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n", "t.obj:4:3: error: texture coordinate index 1 is out of range"},
+             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/1 2/1 3/1\n",
+              "t.obj:4:3: error: texture coordinate index 1 is out of range"},
              {"v 0 0\n", "t.obj:1:1: error: `v` needs x y z"},
              {"v 0 0 0\nf 0 1 1\n", "t.obj:2:3: error: position index 0 is out of range"},
              {"v 0 0 nan\n", "t.obj:1:7: error: expected a finite number"},
-             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n", "t.obj:4:3: error: a face corner has at most three parts"},
+             {"v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1/2/3/4 2 3\n",
+              "t.obj:4:3: error: a face corner has at most three parts"},
          }) {
         core::Diagnostics d;
         EXPECT_FALSE(readObj(c.text, "t.obj", d).has_value()) << c.text;
@@ -91,7 +97,8 @@ TEST(ObjFormat, WriteSharesPositionsAcrossSeams) {
     std::string text = writeObj(cube);
     auto count = [&](const std::string& prefix) {
         std::size_t n = 0, pos = 0;
-        while ((pos = text.find("\n" + prefix, pos)) != std::string::npos) ++n, ++pos;
+        while ((pos = text.find("\n" + prefix, pos)) != std::string::npos)
+            ++n, ++pos;
         return n;
     };
     EXPECT_EQ(count("v "), 8u);
@@ -104,10 +111,12 @@ TEST(ObjFormat, WriteSharesPositionsAcrossSeams) {
 }
 
 TEST(ObjFormat, RoundTripKeepsTopologyAndAttributes) {
-    for (Mesh original : {makeTorus(1.0f, 0.3f, 24, 12), makeSphere(0.7f, 16, 9), makeBox({1, 2, 3}, 2),
-                          makeTube(1.0f, 0.5f, 2.0f, 12, 2, {.uvSeams = false})}) {
+    for (Mesh original :
+         {makeTorus(1.0f, 0.3f, 24, 12), makeSphere(0.7f, 16, 9), makeBox({1, 2, 3}, 2),
+          makeTube(1.0f, 0.5f, 2.0f, 12, 2, {.uvSeams = false})}) {
         original.submeshes.push_back({"second", "Paint"});
-        for (std::size_t t = 0; t < original.triangleCount(); t += 3) original.triangleSubmesh[t] = 1;
+        for (std::size_t t = 0; t < original.triangleCount(); t += 3)
+            original.triangleSubmesh[t] = 1;
         core::Diagnostics d;
         Mesh back = read(writeObj(original), d);
         ASSERT_FALSE(d.hasErrors()) << d.toString();

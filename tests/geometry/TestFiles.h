@@ -7,7 +7,9 @@
 
 namespace kage::geometry::test {
 
-inline std::filesystem::path referenceMeshes() { return std::filesystem::path(KAGE_SOURCE_DIR) / "packages/Reference/meshes"; }
+inline std::filesystem::path referenceMeshes() {
+    return std::filesystem::path(KAGE_SOURCE_DIR) / "packages/Reference/meshes";
+}
 
 inline std::filesystem::path scratchDir() {
     std::filesystem::path dir = std::filesystem::path(KAGE_BINARY_DIR) / "test-scratch/geometry";

@@ -27,14 +27,15 @@ TEST(PackageFileSystem, ResolvesPackagePaths) {
     auto packages = files.packages();
     EXPECT_NE(std::find(packages.begin(), packages.end(), "SilenceOfNight"), packages.end());
     auto templates = files.list("Base/templates", {".ktemplate"});
-    EXPECT_NE(std::find(templates.begin(), templates.end(), "Base/templates/Light.ktemplate"), templates.end());
+    EXPECT_NE(std::find(templates.begin(), templates.end(), "Base/templates/Light.ktemplate"),
+              templates.end());
 }
 
 TEST(PackageFileSystem, NothingEscapesItsPackage) {
     io::PackageFileSystem files = treeFiles();
     std::string error;
-    for (const char* bad : {"/etc/passwd", "Base/../../etc/passwd", "Base/./x", "Base\\x", "", "Base//x", "C:/x",
-                            "Base/templates/../../SilenceOfNight/x"}) {
+    for (const char* bad : {"/etc/passwd", "Base/../../etc/passwd", "Base/./x", "Base\\x", "",
+                            "Base//x", "C:/x", "Base/templates/../../SilenceOfNight/x"}) {
         EXPECT_FALSE(files.tryResolve(bad, &error)) << bad;
         EXPECT_FALSE(error.empty()) << bad;
     }

@@ -1,6 +1,6 @@
+#include "runtime/io/Schema.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/io/Project.h"
-#include "runtime/io/Schema.h"
 
 #include <gtest/gtest.h>
 
@@ -8,12 +8,14 @@ using namespace kage;
 
 TEST(Schema, EveryFileKindHasASchema) {
     io::SchemaSet& schemas = io::SchemaSet::shared();
-    for (const char* root : {"project", "package", "scene", "template"}) EXPECT_TRUE(schemas.knows(root)) << root;
+    for (const char* root : {"project", "package", "scene", "template"})
+        EXPECT_TRUE(schemas.knows(root)) << root;
 }
 
 TEST(Schema, ViolationsAreLocatedOnTheirLine) {
     core::Diagnostics d;
-    auto doc = io::loadKageText("<?xml version=\"1.0\"?>\n<scene name=\"S\">\n    <entities>\n        <entity template=\"A/B\"/>\n"
+    auto doc = io::loadKageText("<?xml version=\"1.0\"?>\n<scene name=\"S\">\n    <entities>\n     "
+                                "   <entity template=\"A/B\"/>\n"
                                 "        <bogus/>\n    </entities>\n</scene>\n",
                                 "s.kscene", "scene", d);
     EXPECT_FALSE(doc);

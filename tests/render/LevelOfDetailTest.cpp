@@ -10,11 +10,11 @@ TEST(LevelOfDetail, SwitchesCoarserAtTheDistanceAndFinerOnlyPastTheHysteresis) {
     std::array<float, 3> d{20, 40, 60};
     EXPECT_EQ(selectLevelOfDetail(5, 0, d, 3, 0.1f), 0);
     EXPECT_EQ(selectLevelOfDetail(20, 0, d, 3, 0.1f), 1);
-    EXPECT_EQ(selectLevelOfDetail(19, 1, d, 3, 0.1f), 1);   // inside the hysteresis band: stays
+    EXPECT_EQ(selectLevelOfDetail(19, 1, d, 3, 0.1f), 1);    // inside the hysteresis band: stays
     EXPECT_EQ(selectLevelOfDetail(17.9f, 1, d, 3, 0.1f), 0); // below 20 * 0.9
-    EXPECT_EQ(selectLevelOfDetail(70, 0, d, 3, 0.1f), 3);   // jumps several levels at once
+    EXPECT_EQ(selectLevelOfDetail(70, 0, d, 3, 0.1f), 3);    // jumps several levels at once
     EXPECT_EQ(selectLevelOfDetail(10, 3, d, 3, 0.1f), 0);
-    EXPECT_EQ(selectLevelOfDetail(70, 0, d, 1, 0.1f), 1);   // only one coarser level exists
+    EXPECT_EQ(selectLevelOfDetail(70, 0, d, 1, 0.1f), 1); // only one coarser level exists
     EXPECT_EQ(selectLevelOfDetail(70, 0, d, 0, 0.1f), 0);
 }
 

@@ -15,7 +15,8 @@ constexpr int kWidth = 160, kHeight = 120;
 class Overlay : public ::testing::Test {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok()) << test::sharedContext(kWidth, kHeight).error();
+        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok())
+            << test::sharedContext(kWidth, kHeight).error();
         m_renderer = std::make_unique<Renderer>(m_files);
         core::Diagnostics d;
         ASSERT_TRUE(m_renderer->initialize(d)) << d.toString();
@@ -39,7 +40,8 @@ TEST_F(Overlay, OpaqueAlphaTestedAndBlendedUnlitQuads) {
         OverlayQuad q;
         q.position = {10 + 50.f * float(i), 10};
         q.size = {40, 40};
-        q.material = i == 0 ? "Base/materials/Unlit.kmaterial" : "Base/materials/UnlitAlphaTest.kmaterial";
+        q.material =
+            i == 0 ? "Base/materials/Unlit.kmaterial" : "Base/materials/UnlitAlphaTest.kmaterial";
         m_renderer->submit(q);
     }
     OverlayQuad panel;
@@ -61,12 +63,15 @@ TEST_F(Overlay, OpaqueAlphaTestedAndBlendedUnlitQuads) {
 
 TEST_F(Overlay, AlphaTestDiscardsTheGapsOpaqueDrawsThem) {
     // Materials made on the fly in a temporary package: the fence texture, opaque vs 1-bit alpha.
-    std::filesystem::path root = std::filesystem::temp_directory_path() / ("kage-overlay-" + std::to_string(::getpid()));
+    std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("kage-overlay-" + std::to_string(::getpid()));
     std::filesystem::create_directories(root / "Test" / "materials");
     for (const char* parent : {"Unlit", "UnlitAlphaTest"})
         std::ofstream(root / "Test" / "materials" / (std::string(parent) + "Fence.kmaterial"))
-            << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<material parent=\"Base/materials/" << parent
-            << ".kmaterial\">\n    <texture alias=\"diffuse\" file=\"Base/textures/fence.png\"/>\n</material>\n";
+            << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n<material parent=\"Base/materials/"
+            << parent
+            << ".kmaterial\">\n    <texture alias=\"diffuse\" "
+               "file=\"Base/textures/fence.png\"/>\n</material>\n";
     io::PackageFileSystem files = test::treePackages();
     files.addRoot(root.string());
     Renderer renderer(files);
@@ -78,17 +83,19 @@ TEST_F(Overlay, AlphaTestDiscardsTheGapsOpaqueDrawsThem) {
     for (int i = 0; i < 2; ++i) {
         OverlayQuad q;
         q.position = {float(i) * 80, 0};
-        q.size = {64, 64}; // the 32x32 texture at 2x: slat x in 0..9 of every 16 pixels, gaps 10..15
-        q.material = i == 0 ? "Test/materials/UnlitFence.kmaterial" : "Test/materials/UnlitAlphaTestFence.kmaterial";
+        q.size = {64,
+                  64}; // the 32x32 texture at 2x: slat x in 0..9 of every 16 pixels, gaps 10..15
+        q.material = i == 0 ? "Test/materials/UnlitFence.kmaterial"
+                            : "Test/materials/UnlitAlphaTestFence.kmaterial";
         renderer.submit(q);
     }
     renderer.render(test::LitScene::camera(), 0, d);
     ASSERT_FALSE(d.hasErrors()) << d.toString();
     Image image = renderer.readPixels();
-    EXPECT_GT(image.at(13, 10)[1], 60);       // opaque: the gap is drawn (the texture's brown, green > 0)
-    EXPECT_LT(image.at(80 + 13, 10)[1], 10);  // alpha test: the gap shows the red background
+    EXPECT_GT(image.at(13, 10)[1], 60); // opaque: the gap is drawn (the texture's brown, green > 0)
+    EXPECT_LT(image.at(80 + 13, 10)[1], 10); // alpha test: the gap shows the red background
     EXPECT_GT(image.at(80 + 13, 10)[0], 190);
-    EXPECT_GT(image.at(80 + 4, 10)[1], 60);   // and the slat is drawn
+    EXPECT_GT(image.at(80 + 4, 10)[1], 60); // and the slat is drawn
     std::filesystem::remove_all(root);
 }
 
@@ -120,14 +127,15 @@ TEST_F(Overlay, PickupNotificationStartsOnItsFirstFrame) {
     hud.notifyPickup(); // queued at t = 0, but first drawn at t = 7.3
     auto notice = [&](double t) {
         auto quads = hud.build(t, kWidth, kHeight);
-        return quads.back().material == "Base/materials/PickupNotice.kmaterial" ? quads.back().uv : glm::vec4(-1);
+        return quads.back().material == "Base/materials/PickupNotice.kmaterial" ? quads.back().uv
+                                                                                : glm::vec4(-1);
     };
     glm::vec4 first = notice(7.3);
     EXPECT_FLOAT_EQ(first.w, 1.0f); // frame 0: the top quarter of the image
     EXPECT_FLOAT_EQ(first.y, 0.75f);
     glm::vec4 later = notice(7.3 + 2.5 / Hud::kNotificationFps);
-    EXPECT_FLOAT_EQ(later.w, 0.5f); // frame 2
-    EXPECT_FLOAT_EQ(notice(7.3 + 1.9).y, 0.0f); // holds the last frame
+    EXPECT_FLOAT_EQ(later.w, 0.5f);                                 // frame 2
+    EXPECT_FLOAT_EQ(notice(7.3 + 1.9).y, 0.0f);                     // holds the last frame
     EXPECT_EQ(notice(7.3 + Hud::kNotificationSeconds + 0.1).x, -1); // gone
     EXPECT_EQ(hud.pendingNotifications(), 0);
 }
@@ -139,9 +147,11 @@ TEST_F(Overlay, LoadingAndEndScreensCoverTheWindow) {
         m_renderer->beginFrame();
         hud.submit(*m_renderer, 0);
         Image image = draw();
-        test::expectMatchesBaseline(image, screen == HudScreen::Loading ? "loading_screen" : "end_screen");
+        test::expectMatchesBaseline(image,
+                                    screen == HudScreen::Loading ? "loading_screen" : "end_screen");
         EXPECT_NE(std::vector<std::uint8_t>(image.at(0, 0), image.at(0, 0) + 3),
-                  std::vector<std::uint8_t>(image.at(kWidth - 1, kHeight - 1), image.at(kWidth - 1, kHeight - 1) + 3));
+                  std::vector<std::uint8_t>(image.at(kWidth - 1, kHeight - 1),
+                                            image.at(kWidth - 1, kHeight - 1) + 3));
     }
 }
 

@@ -26,9 +26,11 @@ inline io::PackageFileSystem treePackages() {
     return files;
 }
 
-/** Compares with tests/render/baselines/NAME.png (channel tolerance 8, at most 0.5% of pixels off). */
+/** Compares with tests/render/baselines/NAME.png (channel tolerance 8, at most 0.5% of pixels off).
+ */
 inline void expectMatchesBaseline(const Image& image, const std::string& name) {
-    std::string baseline = std::string(KAGE_SOURCE_DIR) + "/tests/render/baselines/" + name + ".png";
+    std::string baseline =
+        std::string(KAGE_SOURCE_DIR) + "/tests/render/baselines/" + name + ".png";
     std::string actual = std::string(KAGE_BINARY_DIR) + "/render-actual-" + name + ".png";
     savePng(image, actual);
     const char* update = std::getenv("KAGE_UPDATE_BASELINES");
@@ -42,9 +44,9 @@ inline void expectMatchesBaseline(const Image& image, const std::string& name) {
     ASSERT_TRUE(expected) << d.toString() << " (refresh with KAGE_UPDATE_BASELINES=1)";
     ImageDifference diff = compareImages(image, *expected, 8);
     ASSERT_TRUE(diff.sizeMatches) << name << ": size differs from the baseline";
-    EXPECT_LE(diff.fractionOverThreshold, 0.005) << name << ": " << diff.fractionOverThreshold * 100
-                                                 << "% of pixels differ (max " << diff.maxChannelDifference
-                                                 << "); actual image: " << actual;
+    EXPECT_LE(diff.fractionOverThreshold, 0.005)
+        << name << ": " << diff.fractionOverThreshold * 100 << "% of pixels differ (max "
+        << diff.maxChannelDifference << "); actual image: " << actual;
 }
 
 /** The fixed lit scene: a stone floor, a torus and a box, red and blue point lights, moonlight. */
@@ -83,7 +85,8 @@ struct LitScene {
 };
 
 /** `count` wavefront sources at seeded random positions over a square of side `size`. */
-inline std::vector<SoundWaveSource> randomSources(int count, float size, double spread, unsigned seed) {
+inline std::vector<SoundWaveSource> randomSources(int count, float size, double spread,
+                                                  unsigned seed) {
     std::mt19937 random(seed);
     std::uniform_real_distribution<float> coordinate(-size / 2, size / 2);
     std::uniform_real_distribution<double> start(0, spread);

@@ -14,7 +14,8 @@ constexpr int kWidth = 160, kHeight = 120;
 class ShaderBaseline : public ::testing::Test {
 protected:
     void SetUp() override {
-        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok()) << test::sharedContext(kWidth, kHeight).error();
+        ASSERT_TRUE(test::sharedContext(kWidth, kHeight).ok())
+            << test::sharedContext(kWidth, kHeight).error();
         m_renderer = std::make_unique<Renderer>(m_files);
         core::Diagnostics d;
         ASSERT_TRUE(m_renderer->initialize(d)) << d.toString();
@@ -91,7 +92,8 @@ TEST_F(ShaderBaseline, SoundHaloBoxLightGrowsAndFadesWithTheSoundsAge) {
     };
     auto litPixels = [](const Image& image) {
         int count = 0;
-        for (std::size_t i = 0; i < image.pixels.size(); i += 4) count += image.pixels[i + 2] > 40;
+        for (std::size_t i = 0; i < image.pixels.size(); i += 4)
+            count += image.pixels[i + 2] > 40;
         return count;
     };
     Image early = frame(1.3), middle = frame(2.0), late = frame(2.9);

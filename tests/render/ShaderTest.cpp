@@ -26,9 +26,11 @@ TEST(ShaderSource, IncludeIsExpandedAndLinesStayAttributable) {
 TEST(ShaderSource, MissingIncludeIsReportedAtTheIncludeLine) {
     auto files = test::treePackages();
     core::Diagnostics d;
-    auto source = assembleShaderSource("void f() {}\n#include \"Base/shaders/nothere.glsl\"\n", "Test/x.frag", {}, d, &files);
+    auto source = assembleShaderSource("void f() {}\n#include \"Base/shaders/nothere.glsl\"\n",
+                                       "Test/x.frag", {}, d, &files);
     EXPECT_FALSE(source);
-    EXPECT_NE(d.toString().find("Test/x.frag:2:1: error: cannot include shader `Base/shaders/nothere.glsl`"),
+    EXPECT_NE(d.toString().find(
+                  "Test/x.frag:2:1: error: cannot include shader `Base/shaders/nothere.glsl`"),
               std::string::npos)
         << d.toString();
 }
@@ -37,9 +39,11 @@ TEST(ShaderSource, MesaAndNvidiaLogsMapToFiles) {
     ShaderSource source;
     source.files = {"Base/shaders/a.frag", "Base/shaders/b.glsl"};
     core::Diagnostics d;
-    EXPECT_EQ(reportShaderLog("1:7(12): error: `foo' undeclared\n0(3) : error C1008: undefined variable \"x\"\n", source,
-                              core::Severity::Error, d),
-              2);
+    EXPECT_EQ(
+        reportShaderLog(
+            "1:7(12): error: `foo' undeclared\n0(3) : error C1008: undefined variable \"x\"\n",
+            source, core::Severity::Error, d),
+        2);
     ASSERT_EQ(d.items().size(), 2u);
     EXPECT_EQ(d.items()[0].location.toString(), "Base/shaders/b.glsl:7:12");
     EXPECT_EQ(d.items()[1].location.toString(), "Base/shaders/a.frag:3");
@@ -48,12 +52,16 @@ TEST(ShaderSource, MesaAndNvidiaLogsMapToFiles) {
 TEST(ShaderProgram, CompileErrorInAnIncludedFileNamesThatFileAndLine) {
     auto& context = test::sharedContext(64, 64);
     ASSERT_TRUE(context.ok()) << context.error();
-    std::filesystem::path root = std::filesystem::temp_directory_path() / ("kage-shader-" + std::to_string(::getpid()));
+    std::filesystem::path root =
+        std::filesystem::temp_directory_path() / ("kage-shader-" + std::to_string(::getpid()));
     std::filesystem::create_directories(root / "Test" / "shaders");
-    std::ofstream(root / "Test" / "shaders" / "broken.glsl") << "// helper\nfloat helper() {\n    return undefinedThing;\n}\n";
+    std::ofstream(root / "Test" / "shaders" / "broken.glsl")
+        << "// helper\nfloat helper() {\n    return undefinedThing;\n}\n";
     std::ofstream(root / "Test" / "shaders" / "main.frag")
-        << "#include \"Test/shaders/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); }\n";
-    std::ofstream(root / "Test" / "shaders" / "main.vert") << "void main() { gl_Position = vec4(0.0); }\n";
+        << "#include \"Test/shaders/broken.glsl\"\nout vec4 c;\nvoid main() { c = vec4(helper()); "
+           "}\n";
+    std::ofstream(root / "Test" / "shaders" / "main.vert")
+        << "void main() { gl_Position = vec4(0.0); }\n";
     io::PackageFileSystem files;
     files.addRoot(root.string());
     core::Diagnostics d;
@@ -84,7 +92,8 @@ TEST(ShaderProgram, EveryShippedPassCompiles) {
                 auto vs = loadShaderSource(files, pass.vertex, defines, d);
                 auto fs = loadShaderSource(files, pass.fragment, defines, d);
                 ASSERT_TRUE(vs && fs) << d.toString();
-                EXPECT_TRUE(ShaderProgram::build(*vs, *fs, d)) << path << " pass " << pass.name << ": " << d.toString();
+                EXPECT_TRUE(ShaderProgram::build(*vs, *fs, d))
+                    << path << " pass " << pass.name << ": " << d.toString();
                 ++programs;
             }
         }

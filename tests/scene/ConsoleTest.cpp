@@ -64,7 +64,8 @@ TEST(Console, ErrorsGiveTheColumnAndADidYouMean) {
 
 TEST(Console, ScriptsStopAtTheFirstError) {
     ConsoleWorld w;
-    scene::ConsoleResult r = w.console.executeScript("Player.Health.maxHealth 10\nPlayer.Health.nope 1\nPlayer.Health.maxHealth 20");
+    scene::ConsoleResult r = w.console.executeScript(
+        "Player.Health.maxHealth 10\nPlayer.Health.nope 1\nPlayer.Health.maxHealth 20");
     EXPECT_FALSE(r.ok);
     EXPECT_EQ(r.error.rfind("line 2:", 0), 0u);
     EXPECT_EQ(w.console.execute("Player.Health.maxHealth").output, "10");

@@ -16,7 +16,8 @@ void addFamily(test::TestWorld& world) {
     world.addTemplate("P", R"(<template name="Right"><parent name="Root"/>
         <component name="Light"><property name="range" value="9"/></component>
         <component name="Sound" type="SoundSource"/></template>)");
-    world.addTemplate("P", R"(<template name="Both"><parent name="P/Left"/><parent name="P/Right"/></template>)");
+    world.addTemplate(
+        "P", R"(<template name="Both"><parent name="P/Left"/><parent name="P/Right"/></template>)");
 }
 
 } // namespace
@@ -27,9 +28,11 @@ TEST(Templates, DiamondInheritanceKeepsEachParentsOverrides) {
     core::Diagnostics d;
     const scene::ResolvedTemplate* both = world.templates.resolve("P/Both", d);
     ASSERT_TRUE(both) << d.toString();
-    EXPECT_EQ(both->linearization, (std::vector<std::string>{"P/Root", "P/Left", "P/Right", "P/Both"}));
+    EXPECT_EQ(both->linearization,
+              (std::vector<std::string>{"P/Root", "P/Left", "P/Right", "P/Both"}));
     ASSERT_EQ(both->components.size(), 3u);
-    EXPECT_EQ(both->value("Light", "intensity")->decl.text, "2"); // Left's, not overwritten by Root via Right
+    EXPECT_EQ(both->value("Light", "intensity")->decl.text,
+              "2"); // Left's, not overwritten by Root via Right
     EXPECT_EQ(both->value("Light", "intensity")->fromTemplate, "P/Left");
     EXPECT_EQ(both->value("Light", "range")->decl.text, "9");
     EXPECT_TRUE(both->component("Sound"));
@@ -40,8 +43,12 @@ TEST(Templates, LaterParentsOverrideEarlierOnes) {
     addFamily(world);
     world.addTemplate("P", R"(<template name="Bright"><parent name="P/Root"/>
         <component name="Light"><property name="range" value="50"/></component></template>)");
-    world.addTemplate("P", R"(<template name="Order1"><parent name="P/Bright"/><parent name="P/Right"/></template>)");
-    world.addTemplate("P", R"(<template name="Order2"><parent name="P/Right"/><parent name="P/Bright"/></template>)");
+    world.addTemplate(
+        "P",
+        R"(<template name="Order1"><parent name="P/Bright"/><parent name="P/Right"/></template>)");
+    world.addTemplate(
+        "P",
+        R"(<template name="Order2"><parent name="P/Right"/><parent name="P/Bright"/></template>)");
     core::Diagnostics d;
     EXPECT_EQ(world.templates.resolve("P/Order1", d)->value("Light", "range")->decl.text, "9");
     EXPECT_EQ(world.templates.resolve("P/Order2", d)->value("Light", "range")->decl.text, "50");
@@ -54,7 +61,9 @@ TEST(Templates, CyclesAreErrorsThatNameTheChain) {
     world.addTemplate("P", R"(<template name="C"><parent name="P/A"/></template>)");
     core::Diagnostics d;
     EXPECT_FALSE(world.templates.resolve("P/A", d));
-    EXPECT_NE(d.toString().find("template inheritance cycle: P/A → P/B → P/C → P/A"), std::string::npos) << d.toString();
+    EXPECT_NE(d.toString().find("template inheritance cycle: P/A → P/B → P/C → P/A"),
+              std::string::npos)
+        << d.toString();
 }
 
 TEST(Templates, CheckFindsUnknownParentsTypesPropertiesAndValues) {
@@ -70,8 +79,11 @@ TEST(Templates, CheckFindsUnknownParentsTypesPropertiesAndValues) {
     world.templates.check(d);
     std::string text = d.toString();
     EXPECT_NE(text.find("unknown parent template `P/Nope`"), std::string::npos) << text;
-    EXPECT_NE(text.find("unknown component type `Ligth` — did you mean `Light`?"), std::string::npos) << text;
-    EXPECT_NE(text.find("no property `positon` — did you mean `position`?"), std::string::npos) << text;
+    EXPECT_NE(text.find("unknown component type `Ligth` — did you mean `Light`?"),
+              std::string::npos)
+        << text;
+    EXPECT_NE(text.find("no property `positon` — did you mean `position`?"), std::string::npos)
+        << text;
     EXPECT_NE(text.find("expected 3 numbers"), std::string::npos) << text;
 }
 
@@ -82,13 +94,16 @@ TEST(Templates, OriginOfEveryValue) {
     entity.name = "E";
     entity.templateName = "P/Both";
     entity.setOverride("Light", "colour", "1 0 0 1");
-    EXPECT_EQ(scene::valueOrigin(entity, "Light", "colour", world.templates).kind, scene::ValueOrigin::Kind::Override);
-    scene::ValueOrigin intensity = scene::valueOrigin(entity, "Light", "intensity", world.templates);
+    EXPECT_EQ(scene::valueOrigin(entity, "Light", "colour", world.templates).kind,
+              scene::ValueOrigin::Kind::Override);
+    scene::ValueOrigin intensity =
+        scene::valueOrigin(entity, "Light", "intensity", world.templates);
     EXPECT_EQ(intensity.kind, scene::ValueOrigin::Kind::Template);
     EXPECT_EQ(intensity.templateName, "P/Left");
     EXPECT_EQ(scene::valueOrigin(entity, "Transform", "scale", world.templates).kind,
               scene::ValueOrigin::Kind::TypeDefault);
-    EXPECT_EQ(scene::effectiveValueText(entity, "Transform", "scale", world.templates).value(), "1 1 1");
+    EXPECT_EQ(scene::effectiveValueText(entity, "Transform", "scale", world.templates).value(),
+              "1 1 1");
     EXPECT_EQ(scene::effectiveValueText(entity, "Light", "range", world.templates).value(), "9");
 }
 

@@ -12,22 +12,28 @@ namespace kage::app {
 namespace {
 
 const char* kFsmUsage =
-    "usage: kage fsm SSMAP.xml --senses TRACE.csv [--default STATE] [--table NAME=FILE]... [--format csv|jsonl]\n"
+    "usage: kage fsm SSMAP.xml --senses TRACE.csv [--default STATE] [--table NAME=FILE]... "
+    "[--format csv|jsonl]\n"
     "\n"
-    "Runs a behaviour table against a sense trace: the designer's unit test for a table. The agent\n"
+    "Runs a behaviour table against a sense trace: the designer's unit test for a table. The "
+    "agent\n"
     "thinks exactly as it does in a level (docs/behaviour.md, \"Semantics\").\n"
     "\n"
     "  --senses TRACE.csv  header: sense names; each row: 0 or 1 per sense for one think tick\n"
     "                      (the first row is tick 1; senses not in the header are false)\n"
     "  --default STATE     the agent's default state (else the table's first `defaults` entry)\n"
-    "  --table NAME=FILE   the file of a table that a switch names (else the .ssmap files beside SSMAP)\n"
+    "  --table NAME=FILE   the file of a table that a switch names (else the .ssmap files beside "
+    "SSMAP)\n"
     "  --format csv        `tick,state`: the state after each tick (the default)\n"
-    "  --format jsonl      one {\"tick\",\"from\",\"to\",\"table\",\"entry\",\"sense\"} object per transition\n"
+    "  --format jsonl      one {\"tick\",\"from\",\"to\",\"table\",\"entry\",\"sense\"} object per "
+    "transition\n"
     "\n"
-    "Exit status: 0 success, 1 bad table or trace (file:line:col: error: ... on stderr), 2 bad usage.\n";
+    "Exit status: 0 success, 1 bad table or trace (file:line:col: error: ... on stderr), 2 bad "
+    "usage.\n";
 
 void printDiagnostics(const core::Diagnostics& diagnostics) {
-    for (const core::Diagnostic& d : diagnostics.items()) std::cerr << d.toString() << "\n";
+    for (const core::Diagnostic& d : diagnostics.items())
+        std::cerr << d.toString() << "\n";
 }
 
 int runFsm(Arguments& args) {
@@ -36,7 +42,8 @@ int runFsm(Arguments& args) {
     auto format = args.value("--format");
     std::vector<std::string> tableOptions = args.values("--table");
     std::vector<std::string> files = args.positionals();
-    if (files.size() != 1) throw UsageError{files.empty() ? "missing SSMAP file" : "expected one SSMAP file"};
+    if (files.size() != 1)
+        throw UsageError{files.empty() ? "missing SSMAP file" : "expected one SSMAP file"};
     if (!senses) throw UsageError{"missing --senses TRACE.csv"};
     ai::TraceFormat traceFormat = ai::TraceFormat::Csv;
     if (format) {
@@ -61,7 +68,8 @@ int runFsm(Arguments& args) {
             std::vector<std::string> states;
             for (const ai::StateDesc& state : library.states())
                 if (state.name != ai::kStateGlobal) states.push_back(state.name);
-            throw UsageError{"--default: unknown state `" + *defaultName + "`" + core::didYouMean(*defaultName, states)};
+            throw UsageError{"--default: unknown state `" + *defaultName + "`" +
+                             core::didYouMean(*defaultName, states)};
         }
     }
 
@@ -76,7 +84,8 @@ int runFsm(Arguments& args) {
         defaultState = tables->table(0).startState;
         if (defaultState < 0) {
             printDiagnostics(diagnostics);
-            throw UsageError{files[0] + " declares no `defaults`: give the agent's state with --default STATE"};
+            throw UsageError{
+                files[0] + " declares no `defaults`: give the agent's state with --default STATE"};
         }
     }
     auto trace = ai::readSenseTraceFile(*senses, library, diagnostics);

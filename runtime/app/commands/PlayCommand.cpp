@@ -39,38 +39,45 @@ The simulation runs in fixed steps.
 
 /** The windowed game: `kage play` without --headless. */
 int runWindow(const std::string& project, const std::optional<std::string>& scene,
-              const std::optional<std::string>& sizeText, const std::optional<std::string>& framesText,
+              const std::optional<std::string>& sizeText,
+              const std::optional<std::string>& framesText,
               const std::optional<std::string>& screenshot, bool report) {
 #ifdef KAGE_HAS_WINDOW
     app::GameWindowOptions options;
     if (sizeText) {
         auto x = sizeText->find('x');
         auto w = x == std::string::npos ? std::nullopt : core::parseInteger(sizeText->substr(0, x));
-        auto h = x == std::string::npos ? std::nullopt : core::parseInteger(sizeText->substr(x + 1));
+        auto h =
+            x == std::string::npos ? std::nullopt : core::parseInteger(sizeText->substr(x + 1));
         if (!w || !h || *w < 16 || *h < 16 || *w > 8192 || *h > 8192)
-            throw app::UsageError{"--size takes WIDTHxHEIGHT in pixels, each 16..8192 (e.g. 1280x720)"};
+            throw app::UsageError{
+                "--size takes WIDTHxHEIGHT in pixels, each 16..8192 (e.g. 1280x720)"};
         options.width = int(*w);
         options.height = int(*h);
     }
     if (framesText) {
         auto parsed = core::parseInteger(*framesText);
-        if (!parsed || *parsed < 1 || *parsed > 100000000) throw app::UsageError{"--frames takes a whole number >= 1"};
+        if (!parsed || *parsed < 1 || *parsed > 100000000)
+            throw app::UsageError{"--frames takes a whole number >= 1"};
         options.frames = *parsed;
     }
     if (screenshot) {
-        if (!framesText) throw app::UsageError{"--screenshot needs --frames N (the frame to capture)"};
+        if (!framesText)
+            throw app::UsageError{"--screenshot needs --frames N (the frame to capture)"};
         options.screenshot = *screenshot;
     }
     engine::Engine engine;
     core::Diagnostics diagnostics;
     bool loaded = engine.loadProject(project, scene.value_or(""), diagnostics);
-    for (const core::Diagnostic& d : diagnostics.items()) std::cerr << d.toString() << "\n";
+    for (const core::Diagnostic& d : diagnostics.items())
+        std::cerr << d.toString() << "\n";
     bool played = false;
     core::Diagnostics windowDiagnostics;
     if (loaded) {
         app::GameWindow window;
         played = window.run(engine, options, windowDiagnostics);
-        for (const core::Diagnostic& d : windowDiagnostics.items()) std::cerr << d.toString() << "\n";
+        for (const core::Diagnostic& d : windowDiagnostics.items())
+            std::cerr << d.toString() << "\n";
     }
     engine::PlayReport result = engine.report();
     for (const core::Diagnostics* list : {&diagnostics, &windowDiagnostics})
@@ -99,11 +106,15 @@ int run(app::Arguments& args) {
     auto sizeText = args.value("--size");
     auto framesText = args.value("--frames");
     auto screenshot = args.value("--screenshot");
-    if (args.value("--input")) throw app::UsageError{"--input arrives with character control; it is not built yet"};
+    if (args.value("--input"))
+        throw app::UsageError{"--input arrives with character control; it is not built yet"};
     if (headless) {
-        for (const auto& [name, given] : {std::pair{"--size", bool(sizeText)}, std::pair{"--frames", bool(framesText)},
-                                          std::pair{"--screenshot", bool(screenshot)}})
-            if (given) throw app::UsageError{std::string(name) + " needs the game window: leave out --headless"};
+        for (const auto& [name, given] :
+             {std::pair{"--size", bool(sizeText)}, std::pair{"--frames", bool(framesText)},
+              std::pair{"--screenshot", bool(screenshot)}})
+            if (given)
+                throw app::UsageError{std::string(name) +
+                                      " needs the game window: leave out --headless"};
     } else if (ticksText) {
         throw app::UsageError{"--ticks is for --headless; the window counts --frames"};
     }
@@ -113,25 +124,30 @@ int run(app::Arguments& args) {
     long long ticks = 60;
     if (ticksText) {
         auto parsed = core::parseInteger(*ticksText);
-        if (!parsed || *parsed < 0 || *parsed > 100000000) throw app::UsageError{"--ticks takes a whole number >= 0"};
+        if (!parsed || *parsed < 0 || *parsed > 100000000)
+            throw app::UsageError{"--ticks takes a whole number >= 0"};
         ticks = *parsed;
     }
-    if (!headless) return runWindow(positionals.front(), scene, sizeText, framesText, screenshot, bool(report));
+    if (!headless)
+        return runWindow(positionals.front(), scene, sizeText, framesText, screenshot,
+                         bool(report));
 
     engine::Engine engine;
     core::Diagnostics diagnostics;
     bool loaded = engine.loadProject(positionals.front(), scene.value_or(""), diagnostics);
-    for (const core::Diagnostic& d : diagnostics.items()) std::cerr << d.toString() << "\n";
+    for (const core::Diagnostic& d : diagnostics.items())
+        std::cerr << d.toString() << "\n";
     if (loaded)
-        for (long long i = 0; i < ticks; ++i) engine.step();
+        for (long long i = 0; i < ticks; ++i)
+            engine.step();
     engine::PlayReport result = engine.report();
     for (const core::Diagnostic& d : diagnostics.items())
         if (d.severity == core::Severity::Error) result.errors.push_back(d);
     if (report) {
         std::cout << result.toJson() << "\n";
     } else if (loaded) {
-        std::cout << "played " << result.scene << ": " << result.entities << " entities, " << result.ticks
-                  << " ticks (" << core::formatNumber(result.seconds) << " s)\n";
+        std::cout << "played " << result.scene << ": " << result.entities << " entities, "
+                  << result.ticks << " ticks (" << core::formatNumber(result.seconds) << " s)\n";
     }
     return loaded ? app::kExitOk : app::kExitBadInput;
 }

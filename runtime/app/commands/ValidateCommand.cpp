@@ -8,7 +8,7 @@
 #include "runtime/scene/Module.h"
 #include "runtime/scene/Scene.h"
 #if KAGE_HAS_AI
-#    include "runtime/ai/Validation.h"
+#include "runtime/ai/Validation.h"
 #endif
 
 #if KAGE_HAS_WINDOW // defined exactly when kage_render is built (runtime/app/CMakeLists.txt)
@@ -50,19 +50,22 @@ struct Context {
     io::PackageFileSystem files;
     scene::Registries registries;
     std::unique_ptr<scene::TemplateLibrary> templates;
-    core::Diagnostics diagnostics; // from loading the context; only findings in checked files are shown
+    core::Diagnostics
+        diagnostics; // from loading the context; only findings in checked files are shown
 };
 
-void buildContext(Context& context, const std::optional<std::string>& project, const std::string& firstPath) {
+void buildContext(Context& context, const std::optional<std::string>& project,
+                  const std::string& firstPath) {
     context.templates = std::make_unique<scene::TemplateLibrary>(context.registries);
     if (project) {
-        engine::loadProjectContext(*project, context.project, context.registries, *context.templates,
-                                   context.diagnostics);
+        engine::loadProjectContext(*project, context.project, context.registries,
+                                   *context.templates, context.diagnostics);
         context.files = context.project.fileSystem();
         return;
     }
     std::error_code ec;
-    fs::path start = fs::is_directory(firstPath, ec) ? fs::path(firstPath) : fs::path(firstPath).parent_path();
+    fs::path start =
+        fs::is_directory(firstPath, ec) ? fs::path(firstPath) : fs::path(firstPath).parent_path();
     if (start.empty()) start = ".";
     std::string packages = io::findPackagesFolder(start.string());
     if (!packages.empty()) context.files.addRoot(packages);
@@ -83,14 +86,17 @@ int run(app::Arguments& args) {
     std::vector<std::string> files;
     for (const std::string& file : app::expandPaths(paths, io::isKageFile)) {
         std::error_code ec;
-        if (fs::exists(file, ec)) files.push_back(file);
-        else diagnostics.error({file, 1, 1}, "no such file or folder");
+        if (fs::exists(file, ec))
+            files.push_back(file);
+        else
+            diagnostics.error({file, 1, 1}, "no such file or folder");
     }
 
     Context context;
     buildContext(context, project, paths.front());
     std::map<std::string, std::string> display; // canonical → as the user wrote it
-    for (const std::string& f : files) display[canonicalOf(f)] = f;
+    for (const std::string& f : files)
+        display[canonicalOf(f)] = f;
     if (project) diagnostics.append(context.diagnostics); // a broken project is always worth saying
 
     std::vector<const scene::SceneDescription*> scenes;
@@ -105,11 +111,13 @@ int run(app::Arguments& args) {
                 io::loadProject(canonical, local);
             } else if (root == "template") {
                 auto packagePath = context.files.packagePathOf(canonical);
-                std::string package = packagePath ? io::PackageFileSystem::packageOf(*packagePath) : "Local";
+                std::string package =
+                    packagePath ? io::PackageFileSystem::packageOf(*packagePath) : "Local";
                 if (auto t = scene::templateFromXml(*document, package, local)) {
                     const scene::EntityTemplate* existing = context.templates->find(t->name);
                     if (existing && canonicalOf(existing->file) != canonical)
-                        local.error(t->where, "template `" + t->name + "` is also defined in " + existing->file);
+                        local.error(t->where, "template `" + t->name + "` is also defined in " +
+                                                  existing->file);
                     else
                         context.templates->put(std::move(*t));
                 }
@@ -143,7 +151,8 @@ int run(app::Arguments& args) {
     // Semantic checks that need every file: template inheritance and values, then scenes.
     core::Diagnostics semantic;
     context.templates->check(semantic);
-    for (const scene::SceneDescription* s : scenes) scene::checkScene(*s, *context.templates, &context.files, semantic);
+    for (const scene::SceneDescription* s : scenes)
+        scene::checkScene(*s, *context.templates, &context.files, semantic);
     semantic.append(context.diagnostics);
 
     // Report each finding once, with the file named as the user named it.
@@ -156,10 +165,13 @@ int run(app::Arguments& args) {
         if (it != display.end()) d.location.file = it->second;
         if (seen.insert(d.toString()).second) shown.add(d);
     };
-    for (const core::Diagnostic& d : diagnostics.items()) show(d, false);
-    for (const core::Diagnostic& d : semantic.items()) show(d, true);
+    for (const core::Diagnostic& d : diagnostics.items())
+        show(d, false);
+    for (const core::Diagnostic& d : semantic.items())
+        show(d, true);
 
-    for (const core::Diagnostic& d : shown.items()) std::cerr << d.toString() << "\n";
+    for (const core::Diagnostic& d : shown.items())
+        std::cerr << d.toString() << "\n";
     if (report) {
         std::cout << "{\"files\":" << files.size() << ",\"errors\":" << shown.errorCount()
                   << ",\"warnings\":" << shown.warningCount() << ",\"findings\":[";
