@@ -1,12 +1,5 @@
-# The engine, bottom layer first. A folder is added once it has a CMakeLists.txt,
-# so each layer arrives with its own issue.
-set(KAGE_RUNTIME_LAYERS core io scene geometry cutting physics navigation ai audio script render gameplay engine app)
-set(KAGE_SKIP_LAYERS "" CACHE STRING "Layers to leave out of this build (a developer's partial build)")
-foreach(layer IN LISTS KAGE_RUNTIME_LAYERS)
-    if(layer IN_LIST KAGE_SKIP_LAYERS)
-        continue()
-    endif()
-    if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${layer}/CMakeLists.txt)
-        add_subdirectory(${layer})
-    endif()
+# The engine, bottom layer first: one folder = one CMake target = one namespace. A new layer is
+# added to this list (and to tests/layering/levels.txt) in the change that creates it.
+foreach(layer IN ITEMS core io scene geometry cutting physics ai audio render gameplay engine app)
+    add_subdirectory(${layer})
 endforeach()

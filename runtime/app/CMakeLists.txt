@@ -1,41 +1,14 @@
-# `kage`: the command-line tool. Each subcommand is one file in commands/ that registers
-# itself with KAGE_COMMAND, so adding a command touches nothing else.
+# `kage`: the command-line tool and the standalone game window. Each subcommand is one file in
+# commands/ that registers itself with KAGE_COMMAND, so adding a command touches nothing else.
 file(GLOB kage_command_files CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/commands/*.cpp)
-# A command whose layer is left out of this build (KAGE_SKIP_LAYERS) is left out too.
-set(kage_commands "")
-foreach(file IN LISTS kage_command_files)
-    file(STRINGS ${file} includes REGEX "^#include \"runtime/[a-z]+/")
-    set(keep TRUE)
-    foreach(line IN LISTS includes)
-        string(REGEX MATCH "runtime/([a-z]+)/" ignored "${line}")
-        if(NOT TARGET kage_${CMAKE_MATCH_1} AND NOT CMAKE_MATCH_1 STREQUAL "app")
-            set(keep FALSE)
-        endif()
-    endforeach()
-    if(keep)
-        list(APPEND kage_commands ${file})
-    endif()
-endforeach()
-add_executable(kage main.cpp Command.cpp ${kage_commands})
+add_executable(kage main.cpp Command.cpp GameWindow.cpp ${kage_command_files})
 target_include_directories(kage PRIVATE ${PROJECT_SOURCE_DIR})
-target_compile_options(kage PRIVATE -Wall -Wextra)
-# Every runtime layer that exists is linked; commands use what they need.
-foreach(layer IN ITEMS core io scene geometry cutting physics navigation ai audio script render gameplay engine)
-    if(TARGET kage_${layer})
-        target_link_libraries(kage PRIVATE kage_${layer})
-    endif()
-endforeach()
-target_link_libraries(kage PRIVATE ${CMAKE_DL_LIBS})
-if(TARGET kage_ai)
-    target_compile_definitions(kage PRIVATE KAGE_HAS_AI=1)
-endif()
+target_link_libraries(kage PRIVATE kage_core kage_io kage_scene kage_geometry kage_cutting kage_ai
+                                   kage_render kage_engine ${CMAKE_DL_LIBS})
+# Modules loaded at start link against the scene registries exported from here.
 set_target_properties(kage PROPERTIES ENABLE_EXPORTS ON)
 # The game window of `kage play` (GameWindow.cpp): GLFW and libepoxy, linked here only.
-if(TARGET kage_render)
-    find_package(glfw3 REQUIRED)
-    find_package(PkgConfig REQUIRED)
-    pkg_check_modules(KAGE_APP_EPOXY REQUIRED IMPORTED_TARGET epoxy)
-    target_sources(kage PRIVATE GameWindow.cpp)
-    target_link_libraries(kage PRIVATE glfw PkgConfig::KAGE_APP_EPOXY)
-    target_compile_definitions(kage PRIVATE KAGE_HAS_WINDOW=1)
-endif()
+find_package(glfw3 REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(KAGE_APP_EPOXY REQUIRED IMPORTED_TARGET epoxy)
+target_link_libraries(kage PRIVATE glfw PkgConfig::KAGE_APP_EPOXY)

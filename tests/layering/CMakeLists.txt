@@ -1,4 +1,5 @@
 if(NOT KAGE_FUZZ)
     add_test(NAME layering COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/check-includes.sh)
-    set_tests_properties(layering PROPERTIES LABELS "unit")
+    add_test(NAME layering_refuses COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/self-test.sh)
+    set_tests_properties(layering layering_refuses PROPERTIES LABELS "unit;style")
 endif()

@@ -1,47 +1,86 @@
 #!/usr/bin/env bash
-# The include arrows of ARCHITECTURE.md: no Qt/VTK/editor include under runtime/, GLFW only in
-# runtime/app, no widget or VTK include in editor/model, tinyxml2/libxml2 only in runtime/io,
-# OpenMesh/tinygltf only in runtime/geometry, CGAL only in runtime/cutting, Bullet only in
-# runtime/physics, Recast/Detour only in runtime/navigation, Lua only in runtime/script,
-# OpenAL only in runtime/audio; and no layer includes a layer above it.
+# Enforces the include levels of tests/layering/levels.txt (which folder may include which) and
+# tests/layering/third-party.txt (each third-party library wrapped by one folder).
+#   check-includes.sh [ROOT]    ROOT defaults to the repository; a test passes a scratch tree
 set -uo pipefail
-root=$(cd "$(dirname "$0")/../.." && pwd)
-cd "$root"
-fail=0
-report() { echo "layering: $1"; fail=1; }
-sources() { find "$@" -type f \( -name '*.h' -o -name '*.hpp' -o -name '*.cpp' -o -name '*.cc' \) 2>/dev/null; }
+here=$(cd "$(dirname "$0")" && pwd)
+root=${1:-$(cd "$here/../.." && pwd)}
+cd "$root" || exit 2
+qtcore=/usr/include/x86_64-linux-gnu/qt5/QtCore
+exec python3 - "$here/levels.txt" "$here/third-party.txt" "$qtcore" <<'PY'
+import os, re, sys
+levels_file, third_file, qtcore = sys.argv[1:4]
 
-hits=$(sources runtime | xargs -r grep -nE '#include *(<(Q[A-Z][A-Za-z]*|Qt[A-Za-z]+/)|[<"](vtk[A-Za-z0-9]+\.h|QVTK|editor/))' )
-[ -n "$hits" ] && report "runtime/ includes Qt, VTK or editor headers:"$'\n'"$hits"
-hits=$(sources runtime | grep -v '^runtime/app/' | xargs -r grep -nE '#include *[<"]GLFW/')
-[ -n "$hits" ] && report "GLFW outside runtime/app:"$'\n'"$hits"
-if [ -d editor/model ]; then
-    hits=$(sources editor/model | xargs -r grep -nE '#include *[<"](vtk|QVTK|QWidget|QtWidgets|QMainWindow|QDialog)')
-    [ -n "$hits" ] && report "editor/model includes widgets or VTK:"$'\n'"$hits"
-fi
-check_private() { # pattern allowed-folder description
-    local hits
-    hits=$(sources runtime editor | grep -v "^$2/" | xargs -r grep -nE "#include *[<\"]($1)")
-    [ -n "$hits" ] && report "$3 outside $2:"$'\n'"$hits"
-}
-check_private 'tinyxml2|libxml/' runtime/io "tinyxml2/libxml2"
-check_private 'OpenMesh/|tiny_gltf|tinygltf/' runtime/geometry "OpenMesh/tinygltf"
-check_private 'CGAL/' runtime/cutting "CGAL"
-check_private 'btBulletDynamicsCommon|bullet/|BulletCollision|BulletDynamics' runtime/physics "Bullet"
-check_private 'Recast|Detour' runtime/navigation "Recast/Detour"
-check_private 'lua\.h|lauxlib|lualib|lua5' runtime/script "Lua"
-check_private 'AL/' runtime/audio "OpenAL"
+def rows(path):
+    for n, line in enumerate(open(path), 1):
+        line = line.split('#', 1)[0].strip() if not line.lstrip().startswith('#') else ''
+        if line:
+            yield n, line.split()
 
-# Layer order: a runtime layer may include only layers listed before it.
-layers=(core io scene geometry cutting physics navigation ai audio script render gameplay engine app)
-for ((i = 0; i < ${#layers[@]}; i++)); do
-    layer=${layers[$i]}
-    [ -d "runtime/$layer" ] || continue
-    for ((j = i + 1; j < ${#layers[@]}; j++)); do
-        upper=${layers[$j]}
-        hits=$(sources "runtime/$layer" | xargs -r grep -nE "#include *\"runtime/$upper/")
-        [ -n "$hits" ] && report "runtime/$layer includes the higher layer runtime/$upper:"$'\n'"$hits"
-    done
-done
-[ $fail -eq 0 ] && echo "layering: all include arrows point down"
-exit $fail
+allowed = {}
+for _, cols in rows(levels_file):
+    allowed[cols[0]] = set(cols[1:])
+third = []
+for n, cols in rows(third_file):
+    third.append((re.compile(cols[0]), set(cols[1:])))
+
+def folder_of(path):
+    parts = path.split('/')
+    if parts[0] in ('runtime', 'editor') and len(parts) > 2:
+        return '/'.join(parts[:2])
+    return parts[0]
+
+include = re.compile(r'^\s*#\s*include\s*([<"])([^>"]+)[>"]')
+problems = []
+def refuse(path, n, what):
+    problems.append(f"{path}:{n}: {what}")
+
+for top in ('runtime', 'editor', 'packages', 'tests'):
+    for base, dirs, files in os.walk(top):
+        dirs[:] = [d for d in dirs if d not in ('build',)]
+        for name in files:
+            if not name.endswith(('.h', '.hpp', '.cpp', '.cc')):
+                continue
+            path = os.path.join(base, name)
+            folder = folder_of(path)
+            if folder not in allowed:
+                refuse(path, 1, f"folder {folder} has no row in tests/layering/levels.txt")
+                continue
+            may = allowed[folder]
+            anything = '*' in may
+            for n, line in enumerate(open(path, encoding='utf-8', errors='replace'), 1):
+                m = include.match(line)
+                if not m:
+                    continue
+                header = m.group(2)
+                target = folder_of(header) if header.startswith(('runtime/', 'editor/')) else None
+                if target is not None:
+                    if target != folder and not anything and target not in may:
+                        refuse(path, n, f"{folder} may not include {target} ({header})")
+                    continue
+                for pattern, owners in third:
+                    if pattern.match(header) and folder not in owners and folder != 'tests':
+                        refuse(path, n, f"{header} belongs to {' '.join(sorted(owners))} only")
+                if anything:
+                    continue
+                if re.match(r'(vtk[A-Za-z0-9_]*\.h|QVTK)', header):
+                    if 'vtk' not in may:
+                        refuse(path, n, f"{folder} may not include VTK ({header})")
+                elif re.match(r'(Q[A-Z][A-Za-z]*$|Qt[A-Za-z]+/)', header):
+                    if 'qt' in may:
+                        pass
+                    elif 'qt-core' in may:
+                        core = header[len('QtCore/'):] if header.startswith('QtCore/') else header
+                        if not os.path.exists(os.path.join(qtcore, core)):
+                            refuse(path, n, f"{folder} may use QtCore only, not {header}")
+                    else:
+                        refuse(path, n, f"{folder} may not include Qt ({header})")
+                elif header.startswith('GLFW/') and 'glfw' not in may:
+                    refuse(path, n, f"{folder} may not include GLFW ({header})")
+
+for p in problems:
+    print("layering: " + p)
+if problems:
+    sys.exit(1)
+print("layering: every include follows tests/layering/levels.txt")
+PY

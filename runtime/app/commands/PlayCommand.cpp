@@ -2,9 +2,7 @@
 // kage play PROJECT [--scene S] [--size WxH] [--frames N --screenshot PNG] [--report json]
 
 #include "runtime/app/Command.h"
-#ifdef KAGE_HAS_WINDOW
 #include "runtime/app/GameWindow.h"
-#endif
 #include "runtime/core/Text.h"
 #include "runtime/engine/Engine.h"
 
@@ -42,7 +40,6 @@ int runWindow(const std::string& project, const std::optional<std::string>& scen
               const std::optional<std::string>& sizeText,
               const std::optional<std::string>& framesText,
               const std::optional<std::string>& screenshot, bool report) {
-#ifdef KAGE_HAS_WINDOW
     app::GameWindowOptions options;
     if (sizeText) {
         auto x = sizeText->find('x');
@@ -92,10 +89,6 @@ int runWindow(const std::string& project, const std::optional<std::string>& scen
         std::cout << "\n";
     }
     return loaded && played ? app::kExitOk : app::kExitBadInput;
-#else
-    (void)project, (void)scene, (void)sizeText, (void)framesText, (void)screenshot, (void)report;
-    throw app::UsageError{"this build has no renderer (kage_render was left out): use --headless"};
-#endif
 }
 
 int run(app::Arguments& args) {

@@ -1,5 +1,6 @@
 // kage validate [--project P] PATH… — schema, then the semantic checks a schema cannot express.
 
+#include "runtime/ai/Validation.h"
 #include "runtime/app/Command.h"
 #include "runtime/core/Text.h"
 #include "runtime/engine/Engine.h"
@@ -7,13 +8,8 @@
 #include "runtime/io/Schema.h"
 #include "runtime/scene/Module.h"
 #include "runtime/scene/Scene.h"
-#if KAGE_HAS_AI
-#include "runtime/ai/Validation.h"
-#endif
 
-#if KAGE_HAS_WINDOW // defined exactly when kage_render is built (runtime/app/CMakeLists.txt)
 #include "runtime/render/Material.h"
-#endif
 
 #include <filesystem>
 #include <iostream>
@@ -127,7 +123,6 @@ int run(app::Arguments& args) {
                     scenes.push_back(sceneStore.back().get());
                 }
             } else if (root == "material") {
-#if KAGE_HAS_WINDOW
                 // Resolution, texture files, aliases the shaders sample; located by package path,
                 // reported under the file's name as given (schema findings repeat: shown once).
                 if (auto packagePath = context.files.packagePathOf(canonical)) {
@@ -138,12 +133,9 @@ int run(app::Arguments& args) {
                         local.add(d);
                     }
                 }
-#endif
             } else if (root == "SSMap") {
-#if KAGE_HAS_AI
                 local = {};
                 ai::checkTableFile(canonical, local);
-#endif
             }
         }
         diagnostics.append(local);
