@@ -18,10 +18,8 @@ void registerModule(scene::Registries& registries) {
         .component(
             "Agent",
             "Runs a behaviour table (SSMap): senses are checked every think tick and their "
-            "reactions change "
-            "the agent's state (docs/behaviour.md). The perception work (next issue) plugs the "
-            "agent into "
-            "the world: sight, hearing, light; the gameplay work drives its body from its states.")
+            "reactions change the agent's state (docs/behaviour.md). In play the senses that "
+            "need the world (sight, hearing, light) are false: guards do not perceive yet.")
         .module("ai")
         .property("table", "asset", "",
                   "The behaviour table, an .ssmap file: Base/behaviours/Guard.ssmap.")

@@ -8,8 +8,8 @@ namespace kage::audio {
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Audio", [](scene::Registries& r) {
         r.component("SoundSource",
-                    "A sound placed in the world. Played through OpenAL by the audio work; its "
-                    "noise level is what guards' hearing compares with their threshold.")
+                    "A sound placed in the world, and its noise level for guards' hearing. Drawn "
+                    "as a sound wavefront in the game; not played aloud yet.")
             .property("sound", "asset", "", "Sound file (WAV or OGG).")
             .property("volume", "float", "1", "Playback gain.")
             .range(0, 10)
@@ -22,8 +22,8 @@ void registerModule(scene::Registries& registries) {
             .range(0, 100)
             .done();
         r.component("AmbientMusic",
-                    "Primary entity: the music manager that fades between calm and tension layers "
-                    "when guards are alerted (audio work).")
+                    "Primary entity: the music of the level, a calm and a tension layer with their "
+                    "cross-fade time. Data only: no music plays yet.")
             .property("calm", "asset", "", "Music played while no guard is alerted.")
             .property("tension", "asset", "", "Layer brought in while a guard is alerted.")
             .property("fadeSeconds", "float", "2", "Cross-fade time in seconds.")

@@ -8,8 +8,8 @@ namespace kage::audio {
 
 /**
  * The module "Audio": SoundSource (a sound in the world, and the noise guards hear) and
- * AmbientMusic (the primary entity that layers the tension music). Playback through OpenAL and
- * the noise events guards perceive arrive with the audio work.
+ * AmbientMusic (the primary entity that layers the tension music). Data only: nothing plays
+ * sound and no noise events are sent yet; the studio edits and validates them.
  */
 void registerModule(scene::Registries& registries);
 

@@ -14,7 +14,7 @@ namespace kage::engine {
 class Engine;
 
 /**
- * What the HUD shows for the player (issue 6, item 4), each 0..1, read from the game:
+ * What the HUD shows for the player, each 0..1, read from the game:
  * * health: the player's Health component, health / maxHealth (1 without one);
  * * light: how lit the player stands, render::lightLevelAt over the scene's lights (Light
  *   components, sound halos excluded) and `ambient`, at the player's position;

@@ -32,14 +32,13 @@ scene::CommandResult heal(scene::Component& health, const std::vector<core::Prop
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Gameplay", [](scene::Registries& r) {
-        r.component("PlayerStart",
-                    "Where the player appears when the level starts (character control work).")
+        r.component("PlayerStart", "Where the player appears when the level starts.")
             .property("facing", "vec3", "0 0 1", "Direction the player looks at the start.")
             .done();
         r.component(
              "Health",
-             "Hit points of the player or a guard. TakeDamage and Heal work today; death and "
-             "the HUD bar arrive with the gameplay work.")
+             "Hit points of the player or a guard: TakeDamage and Heal change them, and the HUD's "
+             "health bar shows the player's. Reaching 0 does not kill yet.")
             .property("maxHealth", "float", "100", "Hit points when full.")
             .range(0, 100000)
             .property("health", "float", "100", "Current hit points.")
@@ -49,9 +48,9 @@ void registerModule(scene::Registries& registries) {
             .command("Heal", {{"amount", "float"}},
                      "Adds hit points (not above maxHealth); prints what is left.", heal)
             .done();
-        r.component(
-             "Pickup",
-             "An item the player collects (scroll, key, health). Collected by the gameplay work.")
+        r.component("Pickup", "An item the player collects (scroll, key, health). Placed and "
+                              "edited; nothing collects it "
+                              "in play yet.")
             .property("kind", "enum", "scroll", "What the item is.")
             .values({"scroll", "key", "health", "shuriken"})
             .property("amount", "int", "1", "How many, or how much health.")
@@ -61,7 +60,8 @@ void registerModule(scene::Registries& registries) {
             .done();
         r.component(
              "Score",
-             "Primary entity: points, alerted guards and pickups of the session (gameplay work).")
+             "Primary entity: the scoring rules of the session (points, alerted guards, pickups). "
+             "Edited and validated; nothing counts in play yet.")
             .property("alertPenalty", "int", "50", "Points lost each time a guard is alerted.")
             .range(0, 100000)
             .property("target", "string", "",

@@ -14,10 +14,9 @@ void registerModule(scene::Registries& registries) {
             .property("substeps", "int", "1", "Physics steps per engine step.")
             .range(1, 16)
             .done();
-        r.component(
-             "RigidBody",
-             "A simulated body. Bullet gives it behaviour in the physics work; cut pieces get "
-             "one each, with mass proportional to their volume.")
+        r.component("RigidBody",
+                    "A body for the physics simulation: shape, mass, friction and collision group. "
+                    "Data only: nothing simulates it yet.")
             .property("shape", "enum", "box", "Collision shape: box, sphere, capsule or mesh.")
             .values({"box", "sphere", "capsule", "mesh"})
             .property("extents", "vec3", "0.5 0.5 0.5",
@@ -32,8 +31,8 @@ void registerModule(scene::Registries& registries) {
             .done();
         r.component("TriggerVolume",
                     "A box that reacts when chosen entities enter or leave it: it runs commands "
-                    "in the command language and may set the footstep surface. Overlaps are "
-                    "detected by the physics work; the commands run through the script work.")
+                    "in the command language and may set the footstep surface. Placed and edited "
+                    "in the studio; nothing fires it in play yet.")
             .property("extents", "vec3", "1 1 1",
                       "Half-size of the box in metres (rotated by the Transform).")
             .range(0, 10000)

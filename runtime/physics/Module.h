@@ -7,9 +7,9 @@ class Registries;
 namespace kage::physics {
 
 /**
- * The module "Physics": PhysicsWorld (primary entity), RigidBody and TriggerVolume. The Bullet
- * simulation and trigger overlap events arrive with the physics work; the studio edits their
- * data now.
+ * The module "Physics": PhysicsWorld (primary entity), RigidBody and TriggerVolume. Data only:
+ * nothing simulates bodies or fires triggers yet; the studio edits them and validation checks
+ * them.
  */
 void registerModule(scene::Registries& registries);
 

@@ -9,12 +9,13 @@ void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Render", [](scene::Registries& r) {
         auto mesh = r.component(
             "Mesh", "A visible mesh with up to three lower levels of detail switched by camera "
-                    "distance. Drawn by the renderer (renderer work); LOD levels are generated "
-                    "in the studio by runtime/geometry's decimation.");
+                    "distance. Drawn by the renderer; LOD levels are generated in the studio by "
+                    "runtime/geometry's decimation.");
         mesh.property("mesh", "asset", "", "The full-detail mesh (OBJ, PLY, OFF, glTF).")
             .property("material", "asset", "",
                       "Material file; empty uses the mesh's own materials.")
-            .property("castShadows", "bool", "true", "Whether the mesh casts shadows.")
+            .property("castShadows", "bool", "true",
+                      "Whether the mesh casts shadows (the renderer draws no shadows yet).")
             .property("visible", "bool", "true", "Whether the mesh is drawn.");
         for (int level = 1; level <= 3; ++level) {
             std::string n = std::to_string(level);
@@ -31,8 +32,8 @@ void registerModule(scene::Registries& registries) {
             .done();
         r.component(
              "Light",
-             "A light source. Lighting arrives with the renderer work; the sound-visualisation "
-             "halo light uses the box type.")
+             "A light source: lights the scene in the game window and the play view (point, box, "
+             "directional); the sound-visualisation halo light uses the box type.")
             .property("type", "enum", "point",
                       "point, box (an axis-aligned volume) or directional (moonlight).")
             .values({"point", "box", "directional"})
@@ -46,11 +47,10 @@ void registerModule(scene::Registries& registries) {
             .range(0, 10000)
             .property("direction", "vec3", "0 -1 0",
                       "Directional light: direction the light travels.")
-            .property("castShadows", "bool", "false", "Whether the light casts shadows.")
+            .property("castShadows", "bool", "false",
+                      "Whether the light casts shadows (the renderer draws no shadows yet).")
             .done();
-        r.component(
-             "Camera",
-             "A viewpoint. The game camera and cut-scene cameras; used by the renderer work.")
+        r.component("Camera", "A viewpoint: the game window starts at the scene's camera.")
             .property("fieldOfView", "float", "60", "Vertical field of view in degrees.")
             .range(1, 179)
             .property("near", "float", "0.1", "Near clip distance in metres.")

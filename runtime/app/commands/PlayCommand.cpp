@@ -32,7 +32,8 @@ The simulation runs in fixed steps.
   --report json      print one JSON object: project, scene, entities, primary_entities, ticks,
                      seconds (simulated), components (count per type), errors
 
---input (scripted input) arrives with character control.
+Only the guards' think step runs: nothing moves or collides, and there is no player input
+(so no --input).
 )";
 
 /** The windowed game: `kage play` without --headless. */
@@ -100,7 +101,8 @@ int run(app::Arguments& args) {
     auto framesText = args.value("--frames");
     auto screenshot = args.value("--screenshot");
     if (args.value("--input"))
-        throw app::UsageError{"--input arrives with character control; it is not built yet"};
+        throw app::UsageError{
+            "--input: kage play has no player input to script (the game has no character control)"};
     if (headless) {
         for (const auto& [name, given] :
              {std::pair{"--size", bool(sizeText)}, std::pair{"--frames", bool(framesText)},
