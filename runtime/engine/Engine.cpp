@@ -1,5 +1,9 @@
 #include "runtime/engine/Engine.h"
 
+#include "runtime/ai/Agent.h"
+#include "runtime/ai/Library.h"
+#include "runtime/ai/Module.h"
+#include "runtime/ai/TableSet.h"
 #include "runtime/audio/Module.h"
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
@@ -7,13 +11,7 @@
 #include "runtime/physics/Module.h"
 #include "runtime/render/Module.h"
 #include "runtime/scene/CoreTypes.h"
-#include "runtime/scene/Module.h"
-#if KAGE_HAS_AI
-#include "runtime/ai/Agent.h"
-#include "runtime/ai/Library.h"
-#include "runtime/ai/Module.h"
-#include "runtime/ai/TableSet.h"
-#endif
+#include "runtime/scene/ProjectContext.h"
 
 namespace kage::engine {
 
@@ -23,9 +21,7 @@ void registerBuiltinModules(scene::Registries& registries) {
     audio::registerModule(registries);
     physics::registerModule(registries);
     gameplay::registerModule(registries);
-#if KAGE_HAS_AI
     ai::registerModule(registries);
-#endif
 }
 
 std::string PlayReport::toJson() const {
@@ -70,22 +66,8 @@ Engine::~Engine() {
 
 bool loadProjectContext(const std::string& project, io::Project& out, scene::Registries& registries,
                         scene::TemplateLibrary& templates, core::Diagnostics& diagnostics) {
-    std::string error;
-    auto file = io::findProjectFile(project, &error);
-    if (!file) {
-        diagnostics.error({project, 1, 1}, error);
-        return false;
-    }
-    auto loaded = io::loadProject(*file, diagnostics);
-    if (!loaded) return false;
-    out = std::move(*loaded);
-    registerBuiltinModules(registries);
-    for (const std::string& module : out.modules)
-        scene::loadModule(registries, module, diagnostics, {out.file, 1, 1});
-    int before = diagnostics.errorCount();
-    templates.loadPackages(out.fileSystem(), out.packages, diagnostics);
-    templates.check(diagnostics);
-    return diagnostics.errorCount() == before && !diagnostics.hasErrors();
+    return scene::loadProjectContext(project, registerBuiltinModules, out, registries, templates,
+                                     diagnostics);
 }
 
 bool Engine::loadProject(const std::string& project, const std::string& scenePath,
@@ -136,7 +118,6 @@ void Engine::tick(double dt) {
 }
 
 void Engine::connectAgents(core::Diagnostics& diagnostics) {
-#if KAGE_HAS_AI
     // Each agent's table is a package path: compile each file once and share it.
     const ai::Library& library = m_registries->extension<ai::Library>();
     ai::TableCatalog catalog;
@@ -164,19 +145,14 @@ void Engine::connectAgents(core::Diagnostics& diagnostics) {
         }
         agent->setTables(tables, diagnostics);
     }
-#else
-    (void)diagnostics;
-#endif
 }
 
 void Engine::step() {
     // input → gameplay → physics → triggers → AI → audio → particles; systems join as they arrive.
     m_entities->beginTick();
-#if KAGE_HAS_AI
     // Entities created or destroyed by the agents settle at endTick: the list holds meanwhile.
     for (scene::Component* agent : agents())
         static_cast<ai::Agent*>(agent)->update(fixedStep());
-#endif
     m_entities->endTick();
     ++m_ticks;
 }
@@ -184,11 +160,9 @@ void Engine::step() {
 const std::vector<scene::Component*>& Engine::agents() {
     if (m_agentsGeneration == m_entities->generation()) return m_agents;
     m_agents.clear();
-#if KAGE_HAS_AI
     for (scene::Entity* entity : m_entities->entities())
         for (const auto& component : entity->components())
             if (dynamic_cast<ai::Agent*>(component.get())) m_agents.push_back(component.get());
-#endif
     m_agentsGeneration = m_entities->generation();
     return m_agents;
 }
@@ -203,12 +177,10 @@ PlayReport Engine::report() const {
     for (const scene::Entity* e : m_entities->entities()) {
         ++report.entities;
         if (e->isPrimary()) ++report.primaryEntities;
-#if KAGE_HAS_AI
         for (const auto& component : e->components())
             if (auto* agent = dynamic_cast<const ai::Agent*>(component.get());
                 agent && agent->brain())
                 report.agents[e->name()] = agent->currentState();
-#endif
     }
     return report;
 }

@@ -100,7 +100,10 @@ private:
 
 /**
  * Loads registries and templates for a project without a scene: what `kage validate --project`
- * and the studio need to check files. Returns false when the project itself is broken.
+ * needs to check files. scene::loadProjectContext with the engine's compiled-in modules
+ * (registerBuiltinModules); hosts that must not link the engine (the studio's document) call
+ * that one with the registration their own host gives them. Returns false when the project
+ * itself is broken.
  */
 bool loadProjectContext(const std::string& project, io::Project& out, scene::Registries& registries,
                         scene::TemplateLibrary& templates, core::Diagnostics& diagnostics);
