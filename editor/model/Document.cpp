@@ -3,8 +3,8 @@
 #include "editor/model/EditCommands.h"
 
 #include "runtime/core/Log.h"
-#include "runtime/engine/Engine.h"
 #include "runtime/io/Xml.h"
+#include "runtime/scene/ProjectContext.h"
 
 #include <QDir>
 #include <QFile>
@@ -34,8 +34,9 @@ void logDiagnostics(const core::Diagnostics& diagnostics) {
 
 } // namespace
 
-Document::Document(QObject* parent)
-    : QObject(parent), m_registries(std::make_unique<scene::Registries>()),
+Document::Document(scene::ModuleRegisterFunction registerModules, QObject* parent)
+    : QObject(parent), m_registerModules(registerModules),
+      m_registries(std::make_unique<scene::Registries>()),
       m_templates(std::make_unique<scene::TemplateLibrary>(*m_registries)) {
     connect(&m_undo, &UndoStack::cleanChanged, this,
             [this](bool clean) { Q_EMIT modifiedChanged(!clean); });
@@ -54,7 +55,8 @@ bool Document::openProject(const QString& project, const QString& scenePath, QSt
     auto templates = std::make_unique<scene::TemplateLibrary>(*registries);
     io::Project loaded;
     core::Diagnostics diagnostics;
-    bool ok = engine::loadProjectContext(ss(project), loaded, *registries, *templates, diagnostics);
+    bool ok = scene::loadProjectContext(ss(project), m_registerModules, loaded, *registries,
+                                        *templates, diagnostics);
     logDiagnostics(diagnostics);
     if (!ok)
         return fail(

@@ -4,6 +4,7 @@
 
 #include "runtime/io/PackageFileSystem.h"
 #include "runtime/io/Project.h"
+#include "runtime/scene/Module.h"
 #include "runtime/scene/Registry.h"
 #include "runtime/scene/Scene.h"
 #include "runtime/scene/Template.h"
@@ -46,8 +47,12 @@ struct ComponentInfo {
  * (property types parse the text, names are kept unique) and pushes one undo command; the
  * modified flag follows the stack's clean state. Saving writes the canonical text
  * (scene::sceneToXml + io::writeXml) atomically (temporary file, fsync, rename, directory fsync).
+ *
+ * The document does not know the engine: its host says which compiled-in modules fill the
+ * registries of each project it opens (before the project's own modules), so the model links
+ * only the scene layer and the studio's window passes engine::registerBuiltinModules.
  * \code
- * Document document;
+ * Document document(engine::registerBuiltinModules);
  * document.openProject("projects/SilenceOfNight", {}, &error);
  * document.setProperty("Guard1", "Transform", "position", "1 0 2");
  * document.undoStack().undo();
@@ -57,7 +62,8 @@ struct ComponentInfo {
 class Document : public QObject {
     Q_OBJECT
 public:
-    explicit Document(QObject* parent = nullptr);
+    /** `registerModules` registers the compiled-in modules (null: none, only a project's own). */
+    explicit Document(scene::ModuleRegisterFunction registerModules, QObject* parent = nullptr);
     ~Document() override;
 
     /** PROJECT is a .kproject or its folder; an empty `scenePath` opens the start scene. */
@@ -278,6 +284,7 @@ private:
                         const QString& text, const QString& mergeKey = {});
 
     bool m_open = false;
+    scene::ModuleRegisterFunction m_registerModules = nullptr;
     io::Project m_project;
     io::PackageFileSystem m_files;
     std::unique_ptr<scene::Registries> m_registries;

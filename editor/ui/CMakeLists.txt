@@ -3,7 +3,8 @@ find_package(Qt5 5.15 REQUIRED COMPONENTS Concurrent) # the LOD panel's backgrou
 kage_library(kage_studio_ui
     SOURCES MainWindow.cpp Outliner.cpp Inspector.cpp PropertyEditors.cpp LogView.cpp ConsoleView.cpp Studio.cpp
             ProjectBrowser.cpp TemplateEditor.cpp LodPanel.cpp CommandPalette.cpp
-    PUBLIC kage_studio_model kage_geometry Qt5::Widgets Qt5::Concurrent)
+    PUBLIC kage_studio_model kage_geometry Qt5::Widgets Qt5::Concurrent
+    PRIVATE kage_engine) # the document's compiled-in modules
 set_target_properties(kage_studio_ui PROPERTIES AUTOMOC ON)
 if(TARGET kage_studio_viewport)
     target_link_libraries(kage_studio_ui PUBLIC kage_studio_viewport)

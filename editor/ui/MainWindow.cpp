@@ -11,6 +11,7 @@
 #include "editor/ui/TemplateEditor.h"
 
 #include "runtime/core/Log.h"
+#include "runtime/engine/Engine.h"
 #if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
 #endif
@@ -60,7 +61,8 @@ template <class View> bool setLodPreviewOf(View* view, std::optional<double> dis
 
 } // namespace
 
-MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
+MainWindow::MainWindow(QWidget* parent)
+    : QMainWindow(parent), m_document(engine::registerBuiltinModules) {
     setObjectName("KageStudioMainWindow");
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
 #if KAGE_STUDIO_HAS_VIEWPORT

@@ -21,7 +21,8 @@ function(kage_studio_test name)
                          ENVIRONMENT "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=xcb;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/${name};XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/${name}")
 endfunction()
 
-kage_studio_test(studio_document_test SOURCES DocumentTest.cpp LIBS kage_studio_model)
+# The test is the host that gives the document its modules (the engine's compiled-in ones).
+kage_studio_test(studio_document_test SOURCES DocumentTest.cpp LIBS kage_studio_model kage_engine)
 # The model needs no display: it runs headless as well.
 set_tests_properties(studio_document_test PROPERTIES ENVIRONMENT
                      "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_document_test;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/studio_document_test")

@@ -2,6 +2,7 @@
 #include "editor/model/Document.h"
 #include "editor/model/SceneConsole.h"
 
+#include "runtime/engine/Engine.h"
 #include "runtime/io/Schema.h"
 #include "runtime/io/Xml.h"
 
@@ -10,6 +11,7 @@
 #include <QTemporaryDir>
 #include <QtTest>
 
+using kage::engine::registerBuiltinModules;
 using kage::studio::model::Document;
 using kage::studio::model::SceneConsole;
 
@@ -50,14 +52,14 @@ private:
 private Q_SLOTS:
     void initTestCase() {
         QVERIFY(m_dir.isValid());
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         m_original = readAll(document.sceneFile());
         QVERIFY(!m_original.isEmpty());
     }
 
     void opensTheDemoWithRegistriesAndTemplates() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QVERIFY(document.contains("Guard1"));
         QVERIFY(document.contains("priPhysics"));
@@ -69,15 +71,34 @@ private Q_SLOTS:
         QVERIFY(!document.isModified());
     }
 
+    void theHostGivesTheCompiledInModules() {
+        // The model links no engine: without its host's modules the demo's templates name
+        // unknown component types, and the host's function fills each open's fresh registries.
+        Document bare(nullptr);
+        QString error;
+        QVERIFY(!bare.openProject(demoProject(), {}, &error));
+        QVERIFY2(error.contains("unknown component type"), qPrintable(error));
+        QVERIFY(!bare.isOpen());
+        static int registrations = 0;
+        registrations = 0;
+        Document counted([](kage::scene::Registries& registries) {
+            ++registrations;
+            registerBuiltinModules(registries);
+        });
+        QVERIFY(open(counted));
+        QVERIFY(counted.openScene(counted.scenePackagePath()));
+        QCOMPARE(registrations, 2);
+    }
+
     void savingAnUnchangedSceneReproducesItByteForByte() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QCOMPARE(QByteArray::fromStdString(document.serialize()), m_original);
         QCOMPARE(saveCopy(document, "unchanged.kscene"), m_original);
     }
 
     void valuesAndTheirOrigins() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QCOMPARE(document.valueText("Guard1", "Transform", "position"), QString("-6 0 0"));
         QCOMPARE(document.origin("Guard1", "Transform", "position").kind,
@@ -92,7 +113,7 @@ private Q_SLOTS:
     }
 
     void setOverrideIsInTheSavedFile() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QString error;
         QVERIFY2(document.setProperty("Guard1", "Health", "maxHealth", "120", &error),
@@ -114,7 +135,7 @@ private Q_SLOTS:
     }
 
     void valuesAreCheckedAndStoredCanonically() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QString error;
         QVERIFY(!document.setProperty("Guard1", "Health", "maxHealth", "lots", &error));
@@ -128,7 +149,7 @@ private Q_SLOTS:
     }
 
     void resetToTemplate() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QVERIFY(document.setProperty("Guard2", "Health", "maxHealth", "5"));
         QVERIFY(document.resetProperty("Guard2", "Health", "maxHealth"));
@@ -141,7 +162,7 @@ private Q_SLOTS:
     }
 
     void renameUpdatesEntityLinksInheritedFromTemplates() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         const std::string before = document.serialize();
         QString error;
@@ -161,7 +182,7 @@ private Q_SLOTS:
     }
 
     void renameKeepsNamesUnique() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         document.setSelection({"Guard1"});
         QString error;
@@ -185,7 +206,7 @@ private Q_SLOTS:
     }
 
     void modifiedFlagFollowsTheCleanState() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QSignalSpy modified(&document, &Document::modifiedChanged);
         QVERIFY(!document.isModified());
@@ -205,7 +226,7 @@ private Q_SLOTS:
     }
 
     void aDragIsOneUndoStep() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         for (int x = 1; x <= 5; ++x)
             QVERIFY(document.setProperty("Guard1", "Transform", "position",
@@ -222,7 +243,7 @@ private Q_SLOTS:
     }
 
     void undoingEveryEditGivesTheSameFile() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         QString error;
         QVERIFY(document.setProperty("Guard1", "Transform", "position", "1 0 1"));
@@ -260,7 +281,7 @@ private Q_SLOTS:
     }
 
     void selectionDropsRemovedEntities() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         document.setSelection({"Guard1", "Guard2", "NoSuchEntity"});
         QCOMPARE(document.selection(), (QStringList{"Guard1", "Guard2"}));
@@ -274,7 +295,7 @@ private Q_SLOTS:
     }
 
     void consoleReadsAndWritesThroughUndo() {
-        Document document;
+        Document document(registerBuiltinModules);
         QVERIFY(open(document));
         SceneConsole console(document);
         auto read = console.execute("Guard1.Health.maxHealth");

@@ -7,6 +7,7 @@
 #include "editor/model/LevelEdits.h"
 #include "editor/viewport/SceneViewport.h"
 
+#include "runtime/engine/Engine.h"
 #include "runtime/io/Schema.h"
 #include "runtime/render/LevelOfDetail.h"
 
@@ -71,7 +72,7 @@ class ViewportTest : public QObject {
     Q_OBJECT
 
 private:
-    Document m_document;
+    Document m_document{kage::engine::registerBuiltinModules};
     std::unique_ptr<SceneViewport> m_view;
     std::string m_original;
 

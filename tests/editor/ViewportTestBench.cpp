@@ -6,6 +6,7 @@
 #include "editor/model/Document.h"
 #include "editor/viewport/SceneViewport.h"
 
+#include "runtime/engine/Engine.h"
 #include "runtime/io/Schema.h"
 
 #include <QApplication>
@@ -100,7 +101,7 @@ int main(int argc, char** argv) {
     if (!scene.open(QIODevice::WriteOnly) || scene.write(benchScene(entities)) < 0) return 1;
     scene.close();
 
-    kage::studio::model::Document document;
+    kage::studio::model::Document document(kage::engine::registerBuiltinModules);
     kage::studio::viewport::SceneViewport view(document);
     view.setFixedSize(1280, 720);
     view.show();

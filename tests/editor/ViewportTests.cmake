@@ -2,7 +2,7 @@
 # the gizmo, the trigger box widget, waypoints, fly mode, LOD preview, an image baseline.
 # KAGE_UPDATE_BASELINES=1 in the environment rewrites tests/editor/baselines/*.png instead of comparing.
 if(TARGET kage_studio_viewport)
-    kage_studio_test(studio_viewport_test SOURCES ViewportTest.cpp LIBS kage_studio_viewport)
+    kage_studio_test(studio_viewport_test SOURCES ViewportTest.cpp LIBS kage_studio_viewport kage_engine)
     target_compile_definitions(studio_viewport_test PRIVATE
                                KAGE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 endif()
@@ -12,7 +12,7 @@ endif()
 if(TARGET kage_studio_viewport)
     add_executable(studio_viewport_bench ViewportTestBench.cpp)
     target_compile_options(studio_viewport_bench PRIVATE -Wall -Wextra)
-    target_link_libraries(studio_viewport_bench PRIVATE kage_studio_viewport Qt5::Test)
+    target_link_libraries(studio_viewport_bench PRIVATE kage_studio_viewport kage_engine Qt5::Test)
     set_target_properties(studio_viewport_bench PROPERTIES RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/bin/bench)
     if(TARGET kage_module_ReferenceExample)
         add_dependencies(studio_viewport_bench kage_module_ReferenceExample)
