@@ -1,6 +1,7 @@
 #include "editor/model/Autosave.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 
 #include "runtime/core/Log.h"
 #include "runtime/io/Xml.h"
@@ -104,12 +105,12 @@ bool Autosave::write(bool discarded, QString* error) {
                         QFileInfo(file).lastModified().toString(QStringLiteral("yyyyMMdd-hhmmss"));
         QFile::remove(aside);
         if (!QFile::rename(file, aside)) {
-            message = "cannot move the earlier recovery " + file.toStdString() + " aside";
+            message = "cannot move the earlier recovery " + toStd(file) + " aside";
         } else {
             removeRecovery(file); // an earlier version's templates folder, if any
             core::log(core::LogLevel::Warning, "studio",
                       "an earlier autosave of this scene that was not recovered was kept as " +
-                          aside.toStdString());
+                          toStd(aside));
         }
     }
     if (message.empty()) {
@@ -120,7 +121,7 @@ bool Autosave::write(bool discarded, QString* error) {
         for (const QString& name : m_document.editedTemplates()) {
             std::string text = m_document.serializeTemplate(name);
             if (text.empty()) continue; // created and undone
-            const scene::EntityTemplate* t = m_document.templates().find(name.toStdString());
+            const scene::EntityTemplate* t = m_document.templates().find(toStd(name));
             auto onDisk = t ? io::readTextFile(t->file, 16u * 1024u * 1024u) : std::nullopt;
             if (onDisk && *onDisk == text) continue;
             contents.templates.emplace_back(name, std::move(text));
@@ -128,7 +129,7 @@ bool Autosave::write(bool discarded, QString* error) {
         bool existed = QFileInfo::exists(file);
         // One atomic write (temp, fsync, rename, folder fsync): the scene and its templates
         // together, or the previous autosave whole.
-        if (io::writeFileAtomically(file.toStdString(), encode(contents), &message)) {
+        if (io::writeFileAtomically(toStd(file), encode(contents), &message)) {
             if (!existed) m_created.insert(file);
             m_written = file;
             m_changedSinceAutosave = false;
@@ -136,9 +137,9 @@ bool Autosave::write(bool discarded, QString* error) {
             return true;
         }
     }
-    if (error) *error = QString::fromStdString(message);
+    if (error) *error = toQt(message);
     core::log(core::LogLevel::Warning, "studio",
-              "autosave to " + file.toStdString() + " failed: " + message);
+              "autosave to " + toStd(file) + " failed: " + message);
     return false;
 }
 
@@ -157,7 +158,7 @@ std::string Autosave::encode(const RecoveryContents& contents) {
     };
     section("scene", contents.scene);
     for (const auto& [name, text] : contents.templates)
-        section("template " + name.toStdString(), text);
+        section("template " + toStd(name), text);
     return out;
 }
 
@@ -193,8 +194,7 @@ std::optional<RecoveryContents> Autosave::decode(const std::string& text) {
             contents.scene = std::move(body);
             sawScene = true;
         } else if (kind.rfind("template ", 0) == 0 && kind.size() > 9) {
-            contents.templates.emplace_back(QString::fromStdString(kind.substr(9)),
-                                            std::move(body));
+            contents.templates.emplace_back(toQt(kind.substr(9)), std::move(body));
         } else {
             return std::nullopt;
         }
@@ -211,7 +211,7 @@ bool Autosave::hasRecovery() const {
 std::optional<RecoveryContents> Autosave::readRecovery() const {
     if (!hasRecovery()) return std::nullopt;
     const QString file = recoveryFile();
-    auto text = io::readTextFile(file.toStdString(), kMaxRecoveryBytes);
+    auto text = io::readTextFile(toStd(file), kMaxRecoveryBytes);
     if (!text) return std::nullopt;
     auto contents = decode(*text);
     if (!contents || text->rfind(kMagic, 0) == 0) return contents;
@@ -224,7 +224,7 @@ std::optional<RecoveryContents> Autosave::readRecovery() const {
         int split = name.indexOf(QStringLiteral("__"));
         if (split <= 0) continue;
         name.replace(split, 2, QLatin1Char('/'));
-        if (auto body = io::readTextFile(folder.filePath(entry).toStdString(), 16u * 1024u * 1024u))
+        if (auto body = io::readTextFile(toStd(folder.filePath(entry)), 16u * 1024u * 1024u))
             contents->templates.emplace_back(name, std::move(*body));
     }
     return contents;

@@ -3,7 +3,8 @@
 # gives the Document its compiled-in modules (engine::registerBuiltinModules in the studio).
 # kage_ai for the patrol route types the level edits speak in.
 kage_library(kage_studio_model
-    SOURCES UndoStack.cpp Document.cpp EditCommands.cpp SceneConsole.cpp Autosave.cpp LevelEdits.cpp
+    SOURCES UndoStack.cpp Document.cpp DocumentSceneEdits.cpp DocumentRename.cpp
+            DocumentTemplateEdits.cpp EditCommands.cpp SceneConsole.cpp Autosave.cpp LevelEdits.cpp
     PUBLIC kage_scene kage_io kage_ai Qt5::Core)
 set_target_properties(kage_studio_model PROPERTIES AUTOMOC ON)
 # The runtime's EventBus has an emit() member: Qt's `emit`/`signals`/`slots` macros are off in

@@ -1,6 +1,7 @@
 #include "editor/model/LevelEdits.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 
 #include "runtime/core/Property.h"
 #include "runtime/core/Text.h"
@@ -13,12 +14,8 @@ namespace kage::studio::model {
 
 namespace {
 
-std::string ss(const QString& text) {
-    return text.toStdString();
-}
-
 template <class T> std::optional<T> parsed(const QString& text, core::PropertyKind kind) {
-    auto value = core::parseValue(kind, ss(text));
+    auto value = core::parseValue(kind, toStd(text));
     if (!value || !std::holds_alternative<T>(*value)) return std::nullopt;
     return std::get<T>(*value);
 }
@@ -55,7 +52,7 @@ void setIfChanged(const Document& document, const QString& name, scene::SceneEnt
                   core::PropertyKind kind) {
     auto current = parsed<T>(document.valueText(name, component, property), kind);
     if (current && same(*current, value)) return;
-    entity.setOverride(ss(component), property, core::formatValue(value));
+    entity.setOverride(toStd(component), property, core::formatValue(value));
 }
 
 bool posesInto(const Document& document, const QString& name, const Pose& p,
@@ -169,7 +166,7 @@ std::vector<ai::Waypoint> waypoints(const Document& document, const QString& ent
     std::vector<ai::Waypoint> result;
     const scene::SceneEntity* e = document.entity(entity);
     if (!e) return result;
-    std::string name = ss(component);
+    std::string name = toStd(component);
     for (const scene::SceneComponent& c : e->components) {
         if (c.name != name) continue;
         for (const io::XmlElement* child : c.custom.childrenNamed("waypoint")) {
@@ -193,7 +190,7 @@ bool setWaypoints(Document& document, const QString& entity, const QString& comp
         isRoute = isRoute || (c.name == component && c.typeName == "PatrolRoute");
     if (!e || !isRoute) return false;
     scene::SceneEntity after = *e;
-    std::string name = ss(component);
+    std::string name = toStd(component);
     auto it = std::find_if(after.components.begin(), after.components.end(),
                            [&](const scene::SceneComponent& c) { return c.name == name; });
     if (it == after.components.end()) { // a template's component gets a section for its content
@@ -245,8 +242,7 @@ QStringList routesOfGuard(const Document& document, const QString& guard) {
     for (const ComponentInfo& c : components) {
         if (c.typeName != "Agent" || !c.type) continue;
         for (const scene::PropertyDesc& property : c.type->properties) {
-            QString text =
-                document.valueText(guard, c.name, QString::fromStdString(property.name)).trimmed();
+            QString text = document.valueText(guard, c.name, toQt(property.name)).trimmed();
             if (text.startsWith('@')) text = text.mid(1).section('.', 0, 0);
             if (text.isEmpty() || text == guard || routes.contains(text) ||
                 !document.contains(text))
@@ -281,15 +277,14 @@ int lodLevel(const Document& document, const QString& entity, double distance) {
     QString mesh = componentOfType(document, entity, "Mesh");
     if (mesh.isEmpty()) return -1;
     return lodLevel(lodSwitching([&](const std::string& property) {
-                        return ss(
-                            document.valueText(entity, mesh, QString::fromStdString(property)));
+                        return toStd(document.valueText(entity, mesh, toQt(property)));
                     }),
                     distance);
 }
 
 QString placeTemplate(Document& document, const QString& templateName, const glm::vec3& position,
                       QString* error) {
-    const scene::EntityTemplate* t = document.templates().find(ss(templateName));
+    const scene::EntityTemplate* t = document.templates().find(toStd(templateName));
     if (!t || !t->complete) {
         if (error)
             *error = t ? QStringLiteral("template `%1` is only a parent and cannot be placed")

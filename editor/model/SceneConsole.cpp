@@ -1,6 +1,7 @@
 #include "editor/model/SceneConsole.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 
 #include "runtime/core/Text.h"
 #include "runtime/scene/Console.h"
@@ -13,15 +14,15 @@ namespace kage::studio::model {
 
 namespace {
 
-std::vector<std::string> toStd(const QStringList& list) {
+std::vector<std::string> toStdList(const QStringList& list) {
     std::vector<std::string> out;
     for (const QString& s : list)
-        out.push_back(s.toStdString());
+        out.push_back(toStd(s));
     return out;
 }
 
 QString didYouMean(const QString& word, const QStringList& candidates) {
-    return QString::fromStdString(core::didYouMean(word.toStdString(), toStd(candidates)));
+    return toQt(core::didYouMean(toStd(word), toStdList(candidates)));
 }
 
 /** The line without a `#` comment (a `#` inside double quotes is text). */
@@ -59,7 +60,7 @@ ConsoleOutput SceneConsole::execute(const QString& rawLine) {
                                                              QStringList names;
                                                              for (const auto& n :
                                                                   m_document.scene().entityNames())
-                                                                 names << QString::fromStdString(n);
+                                                                 names << toQt(n);
                                                              return names;
                                                          }())));
     auto components = m_document.components(entityName);
@@ -74,16 +75,15 @@ ConsoleOutput SceneConsole::execute(const QString& rawLine) {
     if (!component->type)
         return error(QStringLiteral("unknown component type `%1`").arg(component->typeName));
     const scene::ComponentType& type = *component->type;
-    if (!type.property(member.toStdString())) {
-        if (type.command(member.toStdString())) return runCommand(entityName, componentName, line);
+    if (!type.property(toStd(member))) {
+        if (type.command(toStd(member))) return runCommand(entityName, componentName, line);
         QStringList names;
         for (const std::string& n : type.propertyNames())
-            names << QString::fromStdString(n);
+            names << toQt(n);
         for (const std::string& n : type.commandNames())
-            names << QString::fromStdString(n);
-        return error(
-            QStringLiteral("component type `%1` has no property or command `%2`%3")
-                .arg(QString::fromStdString(type.name), member, didYouMean(member, names)));
+            names << toQt(n);
+        return error(QStringLiteral("component type `%1` has no property or command `%2`%3")
+                         .arg(toQt(type.name), member, didYouMean(member, names)));
     }
     if (value.isEmpty()) return {true, m_document.valueText(entityName, componentName, member)};
     if (value.size() >= 2 && value.startsWith(QLatin1Char('"')) && value.endsWith(QLatin1Char('"')))
@@ -106,28 +106,28 @@ ConsoleOutput SceneConsole::runCommand(const QString& entityName, const QString&
     scene::Entity* live = nullptr;
     try {
         live = &world.create(*description);
-        result = scene::Console(world).execute(line.toStdString());
+        result = scene::Console(world).execute(toStd(line));
     } catch (const std::exception& e) {
         return {
             false,
             QStringLiteral("cannot run `%1` on a copy of %2: %3").arg(line, entityName, e.what())};
     }
-    if (!result.ok) return {false, QString::fromStdString(result.error)};
+    if (!result.ok) return {false, toQt(result.error)};
     // What the command changed becomes overrides of the document, one undo step.
-    const scene::Component* component = live->component(componentName.toStdString());
+    const scene::Component* component = live->component(toStd(componentName));
     QStringList changed;
     if (component) {
         const scene::ComponentType& type = component->type();
         const scene::PropertyTypeRegistry& types = m_document.registries().propertyTypes;
         for (std::size_t i = 0; i < type.properties.size(); ++i) {
             const scene::PropertyDesc& desc = type.properties[i];
-            QString now = QString::fromStdString(types.format(desc.type, component->get(int(i))));
-            QString property = QString::fromStdString(desc.name);
+            QString now = toQt(types.format(desc.type, component->get(int(i))));
+            QString property = toQt(desc.name);
             if (now != m_document.valueText(entityName, componentName, property))
                 changed << property << now;
         }
     }
-    QString output = QString::fromStdString(result.output);
+    QString output = toQt(result.output);
     if (!changed.isEmpty()) {
         UndoStack& undo = m_document.undoStack();
         undo.beginMacro(QStringLiteral("Run %1").arg(line.section(QLatin1Char(' '), 0, 0)));
