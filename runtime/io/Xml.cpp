@@ -132,12 +132,14 @@ bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) 
 /**
  * Checks what tinyxml2 would let through: bytes that are not UTF-8 text (anywhere, comments
  * included), DTD declarations, entity references it does not know, `<` inside attribute values,
- * and nesting deeper than the limit (tinyxml2 9 parses recursively with no depth limit). A small
- * tokenizer (text, tags with quoted values, comments, CDATA, processing instructions), linear
- * in the input.
+ * nesting deeper than the limit (tinyxml2 9 parses recursively with no depth limit) and elements
+ * with more attributes than the limit (both parsers are quadratic in them). A small tokenizer
+ * (text, tags with quoted values, comments, CDATA, processing instructions), linear in the
+ * input.
  */
-bool checkText(std::string_view text, const std::string& path, const LineIndex& lines, int maxDepth,
-               Diagnostics& diagnostics) {
+bool checkText(std::string_view text, const std::string& path, const LineIndex& lines,
+               const XmlLimits& limits, Diagnostics& diagnostics) {
+    const int maxDepth = limits.maxDepth;
     auto fail = [&](std::size_t offset, const std::string& message) {
         Position p = lines.at(offset);
         diagnostics.error({path, p.line, p.column}, message);
@@ -246,8 +248,21 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
         std::size_t tagStart = i;
         std::size_t k = i + 1;
         char quote = 0;
+        int attributes = 0;
         while (k < text.size() && (quote || (text[k] != '>' && text[k] != '<'))) {
             char t = text[k];
+            if (!quote && t == '=' && ++attributes > limits.maxAttributes) {
+                std::size_t nameEnd = tagStart + 1;
+                while (nameEnd < k && !std::isspace(static_cast<unsigned char>(text[nameEnd])))
+                    ++nameEnd;
+                return fail(
+                    tagStart,
+                    "element `" +
+                        std::string(text.substr(
+                            tagStart + 1, std::min<std::size_t>(nameEnd - tagStart - 1, 64))) +
+                        "` has more than " + std::to_string(limits.maxAttributes) +
+                        " attributes (no Kage file needs that many)");
+            }
             if (quote) {
                 if (t == quote) {
                     quote = 0;
@@ -434,7 +449,7 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
         return std::nullopt;
     }
     LineIndex lines(text);
-    if (!checkText(text, path, lines, limits.maxDepth, diagnostics)) return std::nullopt;
+    if (!checkText(text, path, lines, limits, diagnostics)) return std::nullopt;
 
     // Entities are processed so "&amp;" reads as "&"; checkText already refused unknown ones.
     tinyxml2::XMLDocument decoded(true, tinyxml2::PRESERVE_WHITESPACE);

@@ -61,17 +61,24 @@ struct XmlDocument {
     }
 };
 
-/** Hard limits that keep hostile input from costing memory or stack. */
+/**
+ * Hard limits that keep hostile input from costing memory, stack or time. `maxAttributes`
+ * bounds the attributes of one element: tinyxml2 9 and libxml2 2.9 are both quadratic in the
+ * attributes of one element (40,000 take tinyxml2 3.6 s), and no Kage file needs more than a
+ * few dozen, so a linear pre-scan refuses more before either parser sees the file.
+ */
 struct XmlLimits {
     std::size_t maxBytes = 16u * 1024u * 1024u;
     int maxDepth = 64;
+    int maxAttributes = 256;
 };
 
 /**
  * Parses XML text. Rejects, with a located error: files over the size limit, NUL bytes and
  * invalid UTF-8, DOCTYPE/ENTITY declarations (tinyxml2 ignores DTDs, which would let unknown
  * entities pass silently), entity references other than the five predefined and numeric ones,
- * nesting deeper than the limit, mixed content, and anything tinyxml2 cannot parse.
+ * nesting deeper than the limit, an element with more attributes than the limit, mixed
+ * content, and anything tinyxml2 cannot parse.
  * Returns nullopt when there was an error; every problem is in `diagnostics`.
  */
 std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path,

@@ -103,6 +103,35 @@ TEST(Xml, HostileInputIsRefusedWithALocation) {
     EXPECT_FALSE(firstError(unclosed).empty());
 }
 
+std::string elementWithAttributes(int count) {
+    std::string text = "<scene>\n  <entity";
+    for (int i = 0; i < count; ++i)
+        text += " a" + std::to_string(i) + "=\"" + std::to_string(i) + "\"";
+    return text + "/>\n</scene>\n";
+}
+
+TEST(Xml, AnAttributeFloodIsOneLocatedErrorBeforeAnyParser) {
+    // Both tinyxml2 and libxml2 are quadratic in the attributes of one element: the pre-scan
+    // refuses past the limit with a single error at the element, whatever the flood's size.
+    for (int count : {257, 5000, 100000}) {
+        core::Diagnostics d;
+        EXPECT_FALSE(parse(elementWithAttributes(count), d)) << count;
+        ASSERT_EQ(d.items().size(), 1u) << count;
+        EXPECT_EQ(d.items().front().toString(),
+                  "test.xml:2:3: error: element `entity` has more than 256 attributes (no Kage "
+                  "file needs that many)");
+    }
+    core::Diagnostics d;
+    auto atTheLimit = parse(elementWithAttributes(256), d);
+    ASSERT_TRUE(atTheLimit) << d.items().front().toString();
+    EXPECT_EQ(atTheLimit->root.children.front().attributes.size(), 256u);
+    // '=' inside quoted values and in text is no attribute.
+    std::string quoted =
+        "<scene note=\"" + std::string(1000, '=') + "\">" + std::string(1000, '=') + "</scene>";
+    core::Diagnostics ok;
+    EXPECT_TRUE(parse(quoted, ok));
+}
+
 TEST(Xml, FilesOverTheLimitAreRefusedBeforeReading) {
     std::string path = testing::TempDir() + "kage-huge.kscene";
     {
