@@ -3,60 +3,24 @@
 #include "runtime/geometry/Mesh.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/io/PackageFileSystem.h"
-#include "runtime/render/Gl.h"
+#include "runtime/render/DrawContext.h"
+#include "runtime/render/GlowPass.h"
 #include "runtime/render/LevelOfDetail.h"
-#include "runtime/render/Particles.h"
-#include "runtime/render/Shader.h"
-#include "runtime/render/Texture.h"
+#include "runtime/render/LitPass.h"
+#include "runtime/render/OverlayPass.h"
+#include "runtime/render/ParticlePass.h"
+#include "runtime/render/SoundWavePass.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/EntityManager.h"
 
-#include <glm/gtc/matrix_inverse.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <glm/gtc/type_ptr.hpp>
 
 #include <algorithm>
 #include <cmath>
-#include <cstdlib>
-#include <sstream>
 
 namespace kage::render {
 
 namespace {
-
-const char* kDefaultMaterial = "Base/materials/Lit.kmaterial";
-constexpr int kMaxLights = 16; // lights drawn at once
-
-/** The compile-time light count lighting.glsl is built with for `n` lights of one type. */
-int lightBudgetFor(int n) {
-    for (int budget : {0, 1, 2, 3, 4, 6, 8, 12, 16})
-        if (n <= budget) return budget;
-    return n;
-}
-constexpr int kMaxSoundSources = 128; // soundwaves.glsl
-constexpr int kEntriesWidth = 4096;   // texels per row of the wavefront entries texture
-
-enum Unit {
-    kUnitDiffuse = 0,
-    kUnitNormal,
-    kUnitSpecular,
-    kUnitMap,
-    kUnitBoxAttenuation,
-    kUnitHalo,
-    kUnitFalloff,
-    kUnitWaveform,
-    kUnitGrid,
-    kUnitEntries,
-    kUnitExtra
-};
-
-glm::vec4 parseVec4(const std::string& text, glm::vec4 fallback) {
-    std::istringstream in(text);
-    glm::vec4 v = fallback;
-    for (int i = 0; i < 4 && (in >> v[i]); ++i) {
-    }
-    return v;
-}
 
 template <class T> const T* property(const scene::Component& c, const char* name) {
     int index = c.type().propertyIndex(name);
@@ -163,57 +127,27 @@ bool SoundHalo::at(double time, Light& light) const {
     return true;
 }
 
-struct Renderer::GpuMesh {
-    GLuint vao = 0;
-    GLuint buffers[6] = {0, 0, 0, 0, 0, 0};
-    GLsizei indexCount = 0;
-    bool hasColours = false;
-    glm::vec3 boundsMin{0}, boundsMax{0};
-    ~GpuMesh() {
-        glDeleteBuffers(6, buffers);
-        glDeleteVertexArrays(1, &vao);
-    }
-};
-
-struct Renderer::GlowTargets {
-    int width = 0, height = 0;
-    GLuint framebuffer = 0, colour = 0, glow = 0, depth = 0;
-    GLuint blurFramebuffer[2] = {0, 0}, blurTexture[2] = {0, 0};
-    ~GlowTargets() {
-        glDeleteFramebuffers(1, &framebuffer);
-        glDeleteFramebuffers(2, blurFramebuffer);
-        glDeleteTextures(1, &colour);
-        glDeleteTextures(1, &glow);
-        glDeleteTextures(2, blurTexture);
-        glDeleteRenderbuffers(1, &depth);
-    }
-};
-
-struct Renderer::Program {
-    std::unique_ptr<ShaderProgram> shader;
-    bool sound = false;
+/** The passes of a frame and the context they draw with (the skydome and the overlays are drawn
+ * by OverlayPass.h's functions, which keep no state). */
+struct Renderer::Passes {
+    explicit Passes(const io::PackageFileSystem& files, MaterialLibrary& materials)
+        : context(files, materials), soundWaves(files) {}
+    DrawContext context;
+    GlowPass glow;
+    LitPass lit;
+    SoundWavePass soundWaves;
+    ParticlePass particles;
 };
 
 Renderer::Renderer(const io::PackageFileSystem& files)
     : m_files(files), m_materials(std::make_unique<MaterialLibrary>(files)),
-      m_textures(std::make_unique<TextureCache>(files)) {}
+      m_passes(std::make_unique<Passes>(files, *m_materials)) {}
 
 Renderer::~Renderer() {
-    if (m_initialized) {
-        m_meshes.clear();
-        m_programs.clear();
-        m_textures->clear();
-        glDeleteTextures(1, &m_gridTexture);
-        glDeleteTextures(1, &m_entriesTexture);
-        if (m_waveformTexture) glDeleteTextures(1, &m_waveformTexture);
-        m_glowTargets.reset();
-        glDeleteBuffers(1, &m_quadBuffer);
-        if (m_particleVao) {
-            glDeleteBuffers(2, m_particleBuffers);
-            glDeleteVertexArrays(1, &m_particleVao);
-        }
-        glDeleteVertexArrays(1, &m_quadVao);
-    }
+    // GL objects go with their owners: the meshes, then the passes' programs, textures and
+    // buffers. The host's context is current, as for every other call.
+    m_meshes.clear();
+    m_passes.reset();
 }
 
 bool Renderer::initialize(core::Diagnostics& diagnostics) {
@@ -226,31 +160,9 @@ bool Renderer::initialize(core::Diagnostics& diagnostics) {
     }
     for (const char* t : {"Base/textures/box_attenuation.png", "Base/textures/halo.png",
                           "Base/textures/box_falloff.png"})
-        if (!m_textures->get(t, diagnostics)) return false;
-    glGenTextures(1, &m_gridTexture);
-    glGenTextures(1, &m_entriesTexture);
-    glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
-    for (GLuint t : {m_gridTexture, m_entriesTexture}) {
-        // Read with textureLod at texel centres: nearest, and zero (an empty list) outside the
-        // grid.
-        glBindTexture(GL_TEXTURE_2D, t);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_NEAREST);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_BORDER);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_BORDER);
-        const float border[4] = {0, 0, 0, 0};
-        glTexParameterfv(GL_TEXTURE_2D, GL_TEXTURE_BORDER_COLOR, border);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, 1, 1, 0, GL_RGBA, GL_FLOAT, border);
-    }
-    const float quad[] = {0, 0, 0, 1, 0, 0, 0, 1, 0, 1, 1, 0};
-    glGenVertexArrays(1, &m_quadVao);
-    glBindVertexArray(m_quadVao);
-    glGenBuffers(1, &m_quadBuffer);
-    glBindBuffer(GL_ARRAY_BUFFER, m_quadBuffer);
-    glBufferData(GL_ARRAY_BUFFER, sizeof(quad), quad, GL_STATIC_DRAW);
-    glEnableVertexAttribArray(0);
-    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 0, nullptr);
-    glBindVertexArray(0);
+        if (!m_passes->context.textures().get(t, diagnostics)) return false;
+    m_passes->soundWaves.initialize();
+    m_passes->context.initialize();
     m_initialized = true;
     return true;
 }
@@ -356,240 +268,6 @@ MeshId Renderer::planeMesh(float width, float depth) {
     return m_planes[key] = uploadMesh(mesh);
 }
 
-void Renderer::ensureGlowTargets() {
-    if (m_glowTargets && m_glowTargets->width == m_width && m_glowTargets->height == m_height)
-        return;
-    m_glowTargets = std::make_unique<GlowTargets>();
-    GlowTargets& g = *m_glowTargets;
-    g.width = m_width;
-    g.height = m_height;
-    glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
-    auto texture = [](GLuint& id, int w, int h) {
-        glGenTextures(1, &id);
-        glBindTexture(GL_TEXTURE_2D, id);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA8, w, h, 0, GL_RGBA, GL_UNSIGNED_BYTE, nullptr);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-        glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-    };
-    texture(g.colour, m_width, m_height);
-    texture(g.glow, m_width, m_height);
-    glGenRenderbuffers(1, &g.depth);
-    glBindRenderbuffer(GL_RENDERBUFFER, g.depth);
-    glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH24_STENCIL8, m_width, m_height);
-    glGenFramebuffers(1, &g.framebuffer);
-    glBindFramebuffer(GL_FRAMEBUFFER, g.framebuffer);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D, g.colour, 0);
-    glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT1, GL_TEXTURE_2D, g.glow, 0);
-    glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_STENCIL_ATTACHMENT, GL_RENDERBUFFER,
-                              g.depth);
-    glGenFramebuffers(2, g.blurFramebuffer);
-    for (int i = 0; i < 2; ++i) {
-        texture(g.blurTexture[i], std::max(1, m_width / 2), std::max(1, m_height / 2));
-        glBindFramebuffer(GL_FRAMEBUFFER, g.blurFramebuffer[i]);
-        glFramebufferTexture2D(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_TEXTURE_2D,
-                               g.blurTexture[i], 0);
-    }
-}
-
-void Renderer::compositeGlow(int host, double time, core::Diagnostics& diagnostics) {
-    GlowTargets& g = *m_glowTargets;
-    MaterialPass blur{"glowBlur",
-                      "Base/shaders/fullscreen.vert",
-                      "Base/shaders/glow.frag",
-                      {{"GLOW_BLUR", ""}},
-                      false};
-    MaterialPass composite{
-        "glowComposite", "Base/shaders/fullscreen.vert", "Base/shaders/glow.frag", {}, false};
-    Program* blurProgram = program(blur, false, diagnostics);
-    Program* compositeProgram = program(composite, false, diagnostics);
-    glDisable(GL_DEPTH_TEST);
-    glDisable(GL_BLEND);
-    glDisable(GL_CULL_FACE);
-    glBindVertexArray(m_quadVao);
-    if (blurProgram) {
-        blurProgram->shader->use();
-        glUniform1i(blurProgram->shader->uniform("uSource"), kUnitExtra);
-        glViewport(0, 0, std::max(1, g.width / 2), std::max(1, g.height / 2));
-        GLuint sources[2] = {g.glow, g.blurTexture[0]};
-        for (int i = 0; i < 2; ++i) {
-            glBindFramebuffer(GL_FRAMEBUFFER, g.blurFramebuffer[i]);
-            glActiveTexture(GL_TEXTURE0 + kUnitExtra);
-            glBindTexture(GL_TEXTURE_2D, sources[i]);
-            glUniform2f(blurProgram->shader->uniform("uDirection"),
-                        i == 0 ? 2.0f / float(g.width) : 0.0f,
-                        i == 1 ? 2.0f / float(g.height) : 0.0f);
-            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-        }
-    }
-    glBindFramebuffer(GL_FRAMEBUFFER, GLuint(host));
-    glViewport(0, 0, m_width, m_height);
-    if (compositeProgram) {
-        compositeProgram->shader->use();
-        glActiveTexture(GL_TEXTURE0 + kUnitExtra);
-        glBindTexture(GL_TEXTURE_2D, g.colour);
-        glActiveTexture(GL_TEXTURE0 + kUnitExtra + 1);
-        glBindTexture(GL_TEXTURE_2D, blurProgram ? g.blurTexture[1] : g.glow);
-        glUniform1i(compositeProgram->shader->uniform("uSource"), kUnitExtra);
-        glUniform1i(compositeProgram->shader->uniform("uGlow"), kUnitExtra + 1);
-        glUniform1f(compositeProgram->shader->uniform("uGlowIntensity"), m_glowIntensity);
-        glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-    }
-    glBindVertexArray(0);
-    (void)time;
-}
-
-void Renderer::drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time,
-                             core::Diagnostics& diagnostics) {
-    glm::vec3 forward = glm::normalize(camera.forward);
-    glm::vec3 right = glm::normalize(
-        glm::cross(forward, std::abs(forward.y) > 0.999f ? glm::vec3(0, 0, -1) : camera.up));
-    glm::vec3 up = glm::cross(right, forward);
-    if (!m_particleVao) {
-        glGenVertexArrays(1, &m_particleVao);
-        glGenBuffers(2, m_particleBuffers);
-        glBindVertexArray(m_particleVao);
-        glBindBuffer(GL_ARRAY_BUFFER, m_particleBuffers[0]);
-        const GLsizei stride = 9 * sizeof(float);
-        glEnableVertexAttribArray(0);
-        glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, stride, nullptr);
-        glEnableVertexAttribArray(3);
-        glVertexAttribPointer(3, 2, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(3 * sizeof(float)));
-        glEnableVertexAttribArray(4);
-        glVertexAttribPointer(4, 4, GL_FLOAT, GL_FALSE, stride,
-                              reinterpret_cast<void*>(5 * sizeof(float)));
-        glBindBuffer(GL_ELEMENT_ARRAY_BUFFER, m_particleBuffers[1]);
-    }
-    std::vector<float> vertices;
-    std::vector<std::uint32_t> indices;
-    std::vector<const Particle*> order;
-    for (const ParticleSystem* system : m_particles) {
-        if (system->particles().empty()) continue;
-        const Material* material = resolveMaterial(system->settings().material(), diagnostics);
-        if (!material) continue;
-        order.clear();
-        for (const Particle& p : system->particles())
-            order.push_back(&p);
-        // Back to front, so alpha-blended particles composite correctly.
-        std::sort(order.begin(), order.end(), [&](const Particle* a, const Particle* b) {
-            return glm::dot(a->position - camera.position, forward) >
-                   glm::dot(b->position - camera.position, forward);
-        });
-        vertices.clear();
-        indices.clear();
-        const float corners[4][2] = {{-1, -1}, {1, -1}, {1, 1}, {-1, 1}};
-        for (const Particle* p : order) {
-            auto base = std::uint32_t(vertices.size() / 9);
-            for (const auto& c : corners) {
-                glm::vec3 v = p->position + (right * c[0] + up * c[1]) * p->size;
-                vertices.insert(vertices.end(),
-                                {v.x, v.y, v.z, c[0] * 0.5f + 0.5f, c[1] * 0.5f + 0.5f, p->colour.r,
-                                 p->colour.g, p->colour.b, p->colour.a});
-            }
-            indices.insert(indices.end(), {base, base + 1, base + 2, base, base + 2, base + 3});
-        }
-        glBindVertexArray(m_particleVao);
-        glBindBuffer(GL_ARRAY_BUFFER, m_particleBuffers[0]);
-        glBufferData(GL_ARRAY_BUFFER, GLsizeiptr(vertices.size() * sizeof(float)), vertices.data(),
-                     GL_STREAM_DRAW);
-        glBufferData(GL_ELEMENT_ARRAY_BUFFER, GLsizeiptr(indices.size() * 4), indices.data(),
-                     GL_STREAM_DRAW);
-        applyStates(material->states);
-        for (const MaterialPass& pass : material->passes) {
-            Program* p = program(pass, false, diagnostics);
-            if (!p) continue;
-            p->shader->use();
-            bindMaterial(*p, *material, time, diagnostics);
-            glUniformMatrix4fv(p->shader->uniform("uViewProjection"), 1, GL_FALSE,
-                               glm::value_ptr(viewProjection));
-            glBindVertexArray(m_particleVao);
-            glDrawElements(GL_TRIANGLES, GLsizei(indices.size()), GL_UNSIGNED_INT, nullptr);
-            ++m_statistics.drawCalls;
-            m_statistics.trianglesDrawn += GLsizei(indices.size() / 3);
-        }
-    }
-    glBindVertexArray(0);
-}
-
-const Material* Renderer::resolveMaterial(const std::string& path, core::Diagnostics& diagnostics) {
-    core::Diagnostics local;
-    const Material* material = m_materials->load(path, local);
-    if (!m_reported[path]) diagnostics.append(local);
-    m_reported[path] = true;
-    return material && !material->isAbstract ? material : nullptr;
-}
-
-void Renderer::applyStates(const MaterialStates& st) {
-    if (st.blending == Blending::None) {
-        glDisable(GL_BLEND);
-    } else {
-        glEnable(GL_BLEND);
-        if (st.blending == Blending::Alpha)
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA);
-        else if (st.blending == Blending::Additive)
-            glBlendFunc(GL_SRC_ALPHA, GL_ONE);
-        else
-            glBlendFunc(GL_DST_COLOR, GL_ZERO);
-    }
-    glEnable(GL_DEPTH_TEST);
-    glDepthFunc(st.depthTest == DepthTest::Less        ? GL_LESS
-                : st.depthTest == DepthTest::LessEqual ? GL_LEQUAL
-                : st.depthTest == DepthTest::Equal     ? GL_EQUAL
-                                                       : GL_ALWAYS);
-    glDepthMask(st.depthWrite ? GL_TRUE : GL_FALSE);
-    if (st.culling == Culling::None) {
-        glDisable(GL_CULL_FACE);
-    } else {
-        glEnable(GL_CULL_FACE);
-        glCullFace(st.culling == Culling::Back ? GL_BACK : GL_FRONT);
-    }
-}
-
-void Renderer::drawScreenPasses(const std::string& materialPath,
-                                const glm::mat4& inverseViewProjection,
-                                const std::vector<OverlayQuad>* overlays, double time,
-                                core::Diagnostics& diagnostics) {
-    auto drawOne = [&](const std::string& path, const OverlayQuad* quad) {
-        const Material* material = resolveMaterial(path, diagnostics);
-        if (!material) return;
-        applyStates(material->states);
-        for (const MaterialPass& pass : material->passes) {
-            Program* p = program(pass, false, diagnostics);
-            if (!p) continue;
-            ShaderProgram& s = *p->shader;
-            s.use();
-            bindMaterial(*p, *material, time, diagnostics);
-            glUniformMatrix4fv(s.uniform("uInverseViewProjection"), 1, GL_FALSE,
-                               glm::value_ptr(inverseViewProjection));
-            if (quad) {
-                // Pixels from the top left to NDC.
-                float x0 = quad->position.x / float(m_width) * 2 - 1,
-                      x1 = (quad->position.x + quad->size.x) / float(m_width) * 2 - 1;
-                float y0 = 1 - (quad->position.y + quad->size.y) / float(m_height) * 2,
-                      y1 = 1 - quad->position.y / float(m_height) * 2;
-                glUniform4f(s.uniform("uRect"), x0, y0, x1, y1);
-                glUniform4fv(s.uniform("uUvRect"), 1, glm::value_ptr(quad->uv));
-                glUniform4fv(s.uniform("uColour"), 1, glm::value_ptr(quad->colour));
-            } else {
-                glUniform4f(s.uniform("uColour"), 1, 1, 1, 1);
-            }
-            glBindVertexArray(m_quadVao);
-            glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
-            ++m_statistics.drawCalls;
-            m_statistics.trianglesDrawn += 2;
-        }
-    };
-    if (overlays) {
-        for (const OverlayQuad& quad : *overlays)
-            drawOne(quad.material, &quad);
-    } else {
-        drawOne(materialPath, nullptr);
-    }
-    glBindVertexArray(0);
-}
-
 void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera, double time,
                            core::Diagnostics& diagnostics) {
     const std::uint64_t pass = ++m_submitPass;
@@ -665,457 +343,64 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
     std::erase_if(m_drawState, [pass](const auto& entry) { return entry.second.lastPass != pass; });
 }
 
-Renderer::Program* Renderer::program(const MaterialPass& pass, bool sound,
-                                     core::Diagnostics& diagnostics, const ShaderDefines& extra) {
-    ShaderDefines defines = pass.defines;
-    defines.insert(defines.end(), extra.begin(), extra.end());
-    if (sound)
-        defines.emplace_back(m_soundMode == SoundWaveMode::Reference ? "KAGE_SOUND_WAVES_REFERENCE"
-                                                                     : "KAGE_SOUND_WAVES",
-                             "1");
-    std::string key = pass.vertex + "|" + pass.fragment;
-    for (const auto& [n, v] : defines)
-        key += "|" + n + "=" + v;
-    if (auto it = m_programs.find(key); it != m_programs.end()) return it->second.get();
-    core::Diagnostics local;
-    std::unique_ptr<Program> result;
-    auto vs = loadShaderSource(m_files, pass.vertex, defines, local);
-    auto fs = loadShaderSource(m_files, pass.fragment, defines, local);
-    if (vs && fs) {
-        if (auto shader = ShaderProgram::build(*vs, *fs, local)) {
-            result = std::make_unique<Program>();
-            result->shader = std::move(shader);
-            result->sound = sound;
-        }
-    }
-    diagnostics.append(local);
-    return m_programs.emplace(key, std::move(result)).first->second.get();
+void Renderer::setSoundWaveMode(SoundWaveMode mode) {
+    m_passes->soundWaves.setMode(mode);
 }
-
-void Renderer::uploadSoundWaves(const std::vector<glm::vec4>& source,
-                                const std::vector<glm::vec4>& shape) {
-    // soundwaves.glsl reads only floats at texel centres (llvmpipe pays more for integer
-    // textures and integer address maths than for the fetch itself): per cell (u, v, count)
-    // of its first entry, and per entry two neighbouring texels, the source's position/front
-    // and its shape. A cell's list never crosses a row, so the shader steps along u only.
-    const int cellCount = m_soundGrid.width * m_soundGrid.height;
-    std::vector<glm::vec4>& grid = m_soundUploadGrid;
-    std::vector<glm::vec4>& entries = m_soundUploadEntries;
-    grid.assign(std::size_t(std::max(1, cellCount)), glm::vec4(0));
-    int rows = 1, column = 0;
-    for (int c = 0; c < cellCount; ++c) { // place each list, never across a row
-        int count = int(m_soundGrid.cells[std::size_t(c)] & 255u);
-        if (count == 0) continue;
-        if (column + 2 * count > kEntriesWidth) {
-            ++rows;
-            column = 0;
-        }
-        grid[std::size_t(c)] = glm::vec4(float(column), float(rows - 1), float(count), 0);
-        column += 2 * count;
-    }
-    entries.resize(std::size_t(rows) * kEntriesWidth);
-    for (int c = 0; c < cellCount; ++c) {
-        glm::vec4& g = grid[std::size_t(c)];
-        if (g.z == 0) continue;
-        std::size_t at = std::size_t(g.y) * kEntriesWidth + std::size_t(g.x);
-        std::uint32_t first = m_soundGrid.cells[std::size_t(c)] >> 8;
-        for (std::uint32_t e = 0; e < std::uint32_t(g.z); ++e) {
-            std::uint32_t index = m_soundGrid.entries[first + e];
-            entries[at + 2 * e] = source[index];
-            entries[at + 2 * e + 1] = shape[index];
-        }
-        g.x = (g.x + 0.5f) / float(kEntriesWidth);
-        g.y = (g.y + 0.5f) / float(rows);
-    }
-    // Storage is reallocated only when it must grow (entries) or change size (the grid, whose
-    // zero border is what the shader reads outside it); otherwise the texels are replaced.
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
-    glBindTexture(GL_TEXTURE_2D, m_gridTexture);
-    glm::ivec2 gridSize(std::max(1, m_soundGrid.width), std::max(1, m_soundGrid.height));
-    if (gridSize != m_soundGridTextureSize) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, gridSize.x, gridSize.y, 0, GL_RGBA, GL_FLOAT,
-                     grid.data());
-        m_soundGridTextureSize = gridSize;
-    } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, gridSize.x, gridSize.y, GL_RGBA, GL_FLOAT,
-                        grid.data());
-    }
-    glBindTexture(GL_TEXTURE_2D, m_entriesTexture);
-    if (rows != m_soundEntryRows) {
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_RGBA32F, kEntriesWidth, rows, 0, GL_RGBA, GL_FLOAT,
-                     entries.data());
-        m_soundEntryRows = rows;
-    } else {
-        glTexSubImage2D(GL_TEXTURE_2D, 0, 0, 0, kEntriesWidth, rows, GL_RGBA, GL_FLOAT,
-                        entries.data());
-    }
+void Renderer::setSoundWaveform(const std::string& packagePath) {
+    m_passes->soundWaves.setDefaultWaveform(packagePath);
 }
-
-ShaderDefines Renderer::textureDefines(const Material& material, core::Diagnostics& diagnostics) {
-    ShaderDefines defines;
-    for (const char* alias : {"diffuse", "normal", "specular", "map"}) {
-        auto it = material.textures.find(alias);
-        if (it == material.textures.end()) continue;
-        Texture* t = m_textures->get(it->second.file, diagnostics);
-        if (t && t->constant() && it->second.scroll == glm::vec2(0)) {
-            std::string name = alias;
-            for (char& c : name)
-                c = char(std::toupper(static_cast<unsigned char>(c)));
-            defines.emplace_back("KAGE_CONSTANT_" + name, "1");
-        }
-    }
-    for (const char* alias : {"diffuse", "map"}) {
-        auto it = material.textures.find(alias);
-        if (it != material.textures.end() && it->second.frames > 1)
-            defines.emplace_back(
-                std::string("KAGE_FLIPBOOK_") + (alias[0] == 'd' ? "DIFFUSE" : "MAP"), "1");
-    }
-    auto diffuse = material.textures.find("diffuse"), specular = material.textures.find("specular");
-    if (diffuse != material.textures.end() && specular != material.textures.end() &&
-        diffuse->second.file == specular->second.file && diffuse->second.scroll == glm::vec2(0) &&
-        diffuse->second.frames == 1)
-        defines.emplace_back("KAGE_SPECULAR_FROM_DIFFUSE", "1");
-    return defines;
+void Renderer::setSoundGridCellSize(float metres) {
+    m_passes->soundWaves.setCellSize(std::max(0.05f, metres));
 }
-
-void Renderer::bindMaterial(Program& p, const Material& material, double time,
-                            core::Diagnostics& diagnostics) {
-    ShaderProgram& s = *p.shader;
-    static const std::map<std::string, int> kUnits{{"diffuse", kUnitDiffuse},
-                                                   {"normal", kUnitNormal},
-                                                   {"specular", kUnitSpecular},
-                                                   {"map", kUnitMap}};
-    int extra = kUnitExtra;
-    for (const auto& [alias, texture] : material.textures) {
-        auto unit = kUnits.find(alias);
-        int u = unit != kUnits.end() ? unit->second : extra++;
-        Texture::Kind kind = Texture::Kind::Texture2D;
-        if (alias == "sky" || alias.find("cube") != std::string::npos) kind = Texture::Kind::Cube;
-        Texture* t = m_textures->get(texture.file, diagnostics, kind);
-        if (!t) continue;
-        t->bind(u);
-        std::string uniform = "u" + alias;
-        uniform[1] = char(std::toupper(uniform[1]));
-        glUniform1i(s.uniform(uniform), u);
-        if (t->constant()) {
-            glm::vec4 c = t->constantColour();
-            glUniform4f(s.uniform(uniform + "Constant"), c.r, c.g, c.b, c.a);
-        }
-        if (alias == "diffuse")
-            glUniform2f(s.uniform("uDiffuseScroll"), texture.scroll.x, texture.scroll.y);
-        glUniform2f(s.uniform("u" + std::string(1, char(std::toupper(alias[0]))) + alias.substr(1) +
-                              "Scroll"),
-                    texture.scroll.x, texture.scroll.y);
-    }
-    glUniform1f(s.uniform("uSpecularPower"), material.number("specularPower", 32));
-    glUniform1f(s.uniform("uGlowStrength"), material.number("glowStrength", 1));
-    glUniform1f(s.uniform("uAlphaCutoff"), material.states.alphaCutoff);
-    auto tint = material.parameters.find("tint");
-    glm::vec4 t =
-        tint == material.parameters.end() ? glm::vec4(1) : parseVec4(tint->second, glm::vec4(1));
-    glUniform4f(s.uniform("uTint"), t.r, t.g, t.b, t.a);
-    glUniform1f(s.uniform("uTime"), float(time));
-    if (material.parameters.find("uvScale") == material.parameters.end())
-        glUniform2f(s.uniform("uUvScale"), 1, 1);
-    for (const auto& [name, value] : material.parameters) {
-        if (name == "tint" || name == "specularPower" || name == "glowStrength") continue;
-        int location =
-            s.uniform("u" + std::string(1, char(std::toupper(name[0]))) + name.substr(1));
-        if (location < 0) continue;
-        // The number of values says the GLSL type: float, vec2, vec3 or vec4.
-        std::istringstream in(value);
-        float v[4] = {0, 0, 0, 0};
-        int n = 0;
-        while (n < 4 && (in >> v[n]))
-            ++n;
-        if (n == 1)
-            glUniform1f(location, v[0]);
-        else if (n == 2)
-            glUniform2f(location, v[0], v[1]);
-        else if (n == 3)
-            glUniform3f(location, v[0], v[1], v[2]);
-        else if (n == 4)
-            glUniform4f(location, v[0], v[1], v[2], v[3]);
-    }
+void Renderer::setSoundColour(glm::vec3 colour) {
+    m_passes->soundWaves.setColour(colour);
 }
-
-void Renderer::updateWaveforms(const std::vector<SoundWaveSource>& active,
-                               core::Diagnostics& diagnostics) {
-    // One layer per distinct waveform of the active sources (the default first), all resampled
-    // to the widest; rebuilt only when that set changes.
-    std::vector<std::string> paths{m_waveformPath};
-    for (const SoundWaveSource& s : active)
-        if (!s.waveform.empty() && std::find(paths.begin(), paths.end(), s.waveform) == paths.end())
-            paths.push_back(s.waveform);
-    std::string key;
-    for (const std::string& p : paths)
-        key += p + "\n";
-    if (key == m_waveformKey && m_waveformTexture) return;
-    m_waveformKey = key;
-    m_waveformLayers.clear();
-    std::vector<std::vector<float>> rows;
-    std::size_t width = 1;
-    for (const std::string& path : paths) {
-        std::vector<float> row;
-        std::string error;
-        if (auto file = m_files.tryResolve(path, &error)) {
-            if (auto image = loadImage(*file, diagnostics, path))
-                for (int x = 0; x < image->width; ++x)
-                    row.push_back(float(image->at(x, 0)[0]) / 255.0f);
-        } else {
-            diagnostics.error({path}, "unknown waveform `" + path + "`: " + error);
-        }
-        if (row.empty()) continue; // its sources use the default (layer 0)
-        m_waveformLayers[path] = int(rows.size());
-        width = std::max(width, row.size());
-        rows.push_back(std::move(row));
-    }
-    if (rows.empty()) rows.push_back({0.0f});
-    std::vector<float> texels;
-    for (const std::vector<float>& row : rows)
-        for (std::size_t x = 0; x < width; ++x) {
-            // Linear resampling onto the common width, texel centres to texel centres.
-            float at = width == 1 ? 0.0f : float(x) * float(row.size() - 1) / float(width - 1);
-            std::size_t i = std::min(row.size() - 1, std::size_t(at));
-            std::size_t j = std::min(row.size() - 1, i + 1);
-            texels.push_back(row[i] + (row[j] - row[i]) * (at - float(i)));
-        }
-    if (!m_waveformTexture) glGenTextures(1, &m_waveformTexture);
-    glActiveTexture(GL_TEXTURE0 + Texture::kScratchUnit);
-    glBindTexture(GL_TEXTURE_1D_ARRAY, m_waveformTexture);
-    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-    glTexImage2D(GL_TEXTURE_1D_ARRAY, 0, GL_R32F, GLsizei(width), GLsizei(rows.size()), 0, GL_RED,
-                 GL_FLOAT, texels.data());
-    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_1D_ARRAY, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+const SoundWaveGrid& Renderer::soundGrid() const {
+    return m_passes->soundWaves.grid();
 }
 
 void Renderer::render(const Camera& camera, double time, core::Diagnostics& diagnostics) {
+    Passes& passes = *m_passes;
     FrameStatistics stats;
+    // submitScene counts meshes per level into m_statistics, on top of the last frame's counts.
     stats.meshesPerLod = m_statistics.meshesPerLod;
-    m_statistics.meshesPerLod = {0, 0, 0, 0};
     GLint host = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host);
-    const GLenum kColourOnly[1] = {GL_COLOR_ATTACHMENT0},
-                 kColourAndGlow[2] = {GL_COLOR_ATTACHMENT0, GL_COLOR_ATTACHMENT1};
-    if (m_glow) {
-        ensureGlowTargets();
-        glBindFramebuffer(GL_FRAMEBUFFER, m_glowTargets->framebuffer);
-        glDrawBuffers(2, kColourAndGlow);
-    }
+    if (m_glow) passes.glow.bindTarget(m_width, m_height);
     glViewport(0, 0, m_width, m_height);
     glClearColor(m_clearColour.r, m_clearColour.g, m_clearColour.b, m_clearColour.a);
     glDepthMask(GL_TRUE);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    if (m_glow) {
-        const float black[4] = {0, 0, 0, 1};
-        glClearBufferfv(GL_COLOR, 1, black);
-        glDrawBuffers(1, kColourOnly); // only lit passes write the glow buffer
-    }
+    if (m_glow) passes.glow.clearGlowBuffer();
 
-    // Resolve materials; order draws by sort type, then by program to save state changes.
-    struct Draw {
-        const DrawItem* item;
-        const Material* material;
-        float distance;
-    };
-    std::vector<Draw> draws;
-    glm::vec3 sceneMin(1e30f), sceneMax(-1e30f);
-    for (const DrawItem& item : m_items) {
-        if (item.mesh < 0 || item.mesh >= MeshId(m_meshes.size())) continue;
-        const Material* material =
-            resolveMaterial(item.material.empty() ? kDefaultMaterial : item.material, diagnostics);
-        if (!material) continue;
-        const GpuMesh& mesh = *m_meshes[std::size_t(item.mesh)];
-        glm::vec3 centre =
-            glm::vec3(item.model * glm::vec4((mesh.boundsMin + mesh.boundsMax) * 0.5f, 1));
-        for (int corner = 0; corner < 8; ++corner) {
-            glm::vec3 p(corner & 1 ? mesh.boundsMax.x : mesh.boundsMin.x,
-                        corner & 2 ? mesh.boundsMax.y : mesh.boundsMin.y,
-                        corner & 4 ? mesh.boundsMax.z : mesh.boundsMin.z);
-            glm::vec3 w = glm::vec3(item.model * glm::vec4(p, 1));
-            sceneMin = glm::min(sceneMin, w);
-            sceneMax = glm::max(sceneMax, w);
-        }
-        draws.push_back({&item, material, glm::distance(centre, camera.position)});
-    }
-    std::stable_sort(draws.begin(), draws.end(), [](const Draw& a, const Draw& b) {
-        if (a.material->states.sort != b.material->states.sort)
-            return a.material->states.sort < b.material->states.sort;
-        if (a.material->states.sort == SortType::Transparent) return a.distance > b.distance;
-        return a.material < b.material;
-    });
+    // What the frame draws: the lit pass's draws first, as the wavefront grid covers their
+    // bounds.
+    passes.lit.collect(m_items, m_meshes, camera.position, passes.context, diagnostics);
+    passes.soundWaves.prepare(m_sources, time, passes.lit.sceneMin(), passes.lit.sceneMax(), stats,
+                              diagnostics);
+    stats.lights = passes.lit.setLights(m_lights);
 
-    // Sound wavefront sources active now.
-    std::vector<SoundWaveSource> active;
-    for (const SoundWaveSource& s : m_sources)
-        if (s.active(time) && int(active.size()) < kMaxSoundSources) active.push_back(s);
-    stats.soundSources = int(active.size());
-    bool sound = !active.empty();
-    if (sound && m_soundMode == SoundWaveMode::Culled) {
-        m_soundGrid.build(active, time, sceneMin, sceneMax, m_soundCellSize);
-        stats.soundGridEntries = int(m_soundGrid.entries.size());
-    }
-
-    // Light uniforms, shared by every lit program: points, then boxes, then directionals, each
-    // type padded with black lights up to its budget (lighting.glsl compiles the loops with
-    // these counts; budgets come in a few sizes so lights coming and going rarely compile).
-    std::vector<glm::vec4> lightPosition, lightColour, lightShape;
-    glm::ivec3 lightCounts(0), lightBudget(0);
-    int realLights = 0;
-    for (LightType type : {LightType::Point, LightType::Box, LightType::Directional}) {
-        int index = type == LightType::Point ? 0 : type == LightType::Box ? 1 : 2;
-        for (const Light& l : m_lights) {
-            if (l.type != type || realLights == kMaxLights) continue;
-            lightPosition.emplace_back(l.position, 0);
-            lightColour.emplace_back(l.colour * l.intensity, 1.0f / std::max(1e-4f, l.range));
-            if (type == LightType::Directional) {
-                glm::vec3 d = glm::length(l.direction) > 0 ? -glm::normalize(l.direction)
-                                                           : glm::vec3(0, 1, 0);
-                lightShape.emplace_back(d, 0);
-            } else {
-                lightShape.emplace_back(l.extents, l.halo ? 1.f : 0.f);
-            }
-            ++lightCounts[index];
-            ++realLights;
-        }
-        lightBudget[index] = lightBudgetFor(lightCounts[index]);
-        for (int pad = lightCounts[index]; pad < lightBudget[index]; ++pad) {
-            lightPosition.emplace_back(0, 1e6f, 0, 0);
-            lightColour.emplace_back(0, 0, 0, 1);
-            lightShape.emplace_back(type == LightType::Directional ? glm::vec4(0, 1, 0, 0)
-                                                                   : glm::vec4(1, 1, 1, 0));
-        }
-    }
-    const ShaderDefines lightDefines{{"KAGE_POINT_LIGHTS", std::to_string(lightBudget.x)},
-                                     {"KAGE_BOX_LIGHTS", std::to_string(lightBudget.y)},
-                                     {"KAGE_DIRECTIONAL_LIGHTS", std::to_string(lightBudget.z)}};
-    stats.lights = realLights;
-    std::vector<glm::vec4> soundSource, soundShape;
-    if (sound) updateWaveforms(active, diagnostics);
-    for (const SoundWaveSource& s : active) {
-        soundSource.emplace_back(s.position, s.front(time));
-        float width = std::max(1e-4f, s.speed * s.duration);
-        auto layer = m_waveformLayers.find(s.waveform.empty() ? m_waveformPath : s.waveform);
-        float row = layer == m_waveformLayers.end() ? 0.0f : float(layer->second);
-        soundShape.emplace_back(1.0f / width, 1.0f / std::max(1e-4f, s.range), row, s.intensity);
-    }
-
-    if (sound && m_soundMode == SoundWaveMode::Culled) uploadSoundWaves(soundSource, soundShape);
-
-    float aspect = float(m_width) / float(m_height);
-    glm::mat4 viewProjection = camera.projection(aspect) * camera.view();
-    m_textures->get("Base/textures/box_attenuation.png", diagnostics)->bind(kUnitBoxAttenuation);
-    m_textures->get("Base/textures/halo.png", diagnostics)->bind(kUnitHalo);
-    m_textures->get("Base/textures/box_falloff.png", diagnostics)->bind(kUnitFalloff);
-    if (sound) {
-        glActiveTexture(GL_TEXTURE0 + kUnitWaveform);
-        glBindTexture(GL_TEXTURE_1D_ARRAY, m_waveformTexture);
-        glActiveTexture(GL_TEXTURE0 + kUnitGrid);
-        glBindTexture(GL_TEXTURE_2D, m_gridTexture);
-        glActiveTexture(GL_TEXTURE0 + kUnitEntries);
-        glBindTexture(GL_TEXTURE_2D, m_entriesTexture);
-    }
-
-    m_statistics.drawCalls = 0;
-    m_statistics.trianglesDrawn = 0;
-    if (!m_skyMaterial.empty())
-        drawScreenPasses(m_skyMaterial, glm::inverse(viewProjection), nullptr, time, diagnostics);
-
-    Program* current = nullptr;
-    const Material* boundMaterial = nullptr;
-    for (const Draw& draw : draws) {
-        const Material& material = *draw.material;
-        applyStates(material.states);
-        const GpuMesh& mesh = *m_meshes[std::size_t(draw.item->mesh)];
-        for (const MaterialPass& pass : material.passes) {
-            ShaderDefines extra;
-            if (pass.lighting) {
-                extra = lightDefines;
-                ShaderDefines textures = textureDefines(material, diagnostics);
-                extra.insert(extra.end(), textures.begin(), textures.end());
-            }
-            Program* p = program(pass, pass.lighting && sound, diagnostics, extra);
-            if (!p) continue;
-            if (m_glow) {
-                if (pass.lighting)
-                    glDrawBuffers(2, kColourAndGlow);
-                else
-                    glDrawBuffers(1, kColourOnly);
-            }
-            ShaderProgram& s = *p->shader;
-            if (p != current) {
-                s.use();
-                current = p;
-                boundMaterial = nullptr;
-                glUniformMatrix4fv(s.uniform("uViewProjection"), 1, GL_FALSE,
-                                   glm::value_ptr(viewProjection));
-                glUniform3fv(s.uniform("uCameraPosition"), 1, glm::value_ptr(camera.position));
-                glUniform3fv(s.uniform("uAmbient"), 1, glm::value_ptr(m_ambient));
-                if (!lightPosition.empty()) {
-                    glUniform4fv(s.uniform("uLightPosition[0]"), GLsizei(lightPosition.size()),
-                                 glm::value_ptr(lightPosition[0]));
-                    glUniform4fv(s.uniform("uLightColour[0]"), GLsizei(lightColour.size()),
-                                 glm::value_ptr(lightColour[0]));
-                    glUniform4fv(s.uniform("uLightShape[0]"), GLsizei(lightShape.size()),
-                                 glm::value_ptr(lightShape[0]));
-                }
-                glUniform1i(s.uniform("uBoxAttenuation"), kUnitBoxAttenuation);
-                glUniform1i(s.uniform("uHaloAttenuation"), kUnitHalo);
-                glUniform1i(s.uniform("uBoxFalloff"), kUnitFalloff);
-                if (p->sound) {
-                    glUniform1i(s.uniform("uSoundCount"), GLint(soundSource.size()));
-                    glUniform4fv(s.uniform("uSoundSource[0]"), GLsizei(soundSource.size()),
-                                 glm::value_ptr(soundSource[0]));
-                    glUniform4fv(s.uniform("uSoundShape[0]"), GLsizei(soundShape.size()),
-                                 glm::value_ptr(soundShape[0]));
-                    glUniform3fv(s.uniform("uSoundColour"), 1, glm::value_ptr(m_soundColour));
-                    glUniform1i(s.uniform("uSoundWaveforms"), kUnitWaveform);
-                    glUniform1i(s.uniform("uSoundGrid"), kUnitGrid);
-                    glUniform1i(s.uniform("uSoundEntries"), kUnitEntries);
-                    glUniform4f(
-                        s.uniform("uSoundGridTransform"), m_soundGrid.origin.x,
-                        m_soundGrid.origin.z,
-                        1.0f / (m_soundGrid.cellSize * float(std::max(1, m_soundGrid.width))),
-                        1.0f / (m_soundGrid.cellSize * float(std::max(1, m_soundGrid.height))));
-                    glUniform1f(s.uniform("uSoundEntryStep"), 1.0f / float(kEntriesWidth));
-                }
-            }
-            if (boundMaterial != &material) {
-                bindMaterial(*p, material, time, diagnostics);
-                boundMaterial = &material;
-            }
-            for (const char* alias : {"diffuse", "map"}) {
-                const MaterialTexture* t = material.texture(alias);
-                if (!t || t->frames <= 1) continue;
-                // Frames stacked top to bottom; v runs bottom to top: frame k is row frames - 1 -
-                // k.
-                int frame = flipbookFrame(*t, draw.item->animationStart, time);
-                glUniform2f(s.uniform(alias[0] == 'd' ? "uDiffuseFlipbook" : "uMapFlipbook"),
-                            float(t->frames), float(t->frames - 1 - frame));
-            }
-            glUniformMatrix4fv(s.uniform("uModel"), 1, GL_FALSE, glm::value_ptr(draw.item->model));
-            glm::mat3 normalMatrix = glm::inverseTranspose(glm::mat3(draw.item->model));
-            glUniformMatrix3fv(s.uniform("uNormalMatrix"), 1, GL_FALSE,
-                               glm::value_ptr(normalMatrix));
-            glBindVertexArray(mesh.vao);
-            if (!mesh.hasColours) glVertexAttrib4f(4, 1, 1, 1, 1);
-            glDrawElements(GL_TRIANGLES, mesh.indexCount, GL_UNSIGNED_INT, nullptr);
-            ++stats.drawCalls;
-            stats.trianglesDrawn += mesh.indexCount / 3;
-        }
-    }
-    glBindVertexArray(0);
-    if (m_glow) glDrawBuffers(1, kColourOnly);
-    if (!m_particles.empty()) drawParticles(camera, viewProjection, time, diagnostics);
-    if (m_glow) compositeGlow(host, time, diagnostics);
-    if (!m_overlays.empty()) drawScreenPasses("", glm::mat4(1), &m_overlays, time, diagnostics);
+    const glm::mat4 viewProjection =
+        camera.projection(float(m_width) / float(m_height)) * camera.view();
+    const Frame frame{.camera = camera,
+                      .viewProjection = viewProjection,
+                      .time = time,
+                      .width = m_width,
+                      .height = m_height,
+                      .glow = m_glow,
+                      .context = passes.context,
+                      .statistics = stats,
+                      .diagnostics = diagnostics};
+    passes.lit.bindTextures(frame);
+    passes.soundWaves.bindTextures();
+    if (!m_skyMaterial.empty()) drawSkydome(frame, m_skyMaterial);
+    passes.lit.draw(frame, m_ambient, passes.soundWaves);
+    if (m_glow) GlowPass::drawColourOnly();
+    if (!m_particles.empty()) passes.particles.draw(frame, m_particles);
+    if (m_glow) passes.glow.composite(frame, GLuint(host), m_glowIntensity);
+    if (!m_overlays.empty()) drawOverlays(frame, m_overlays);
     glDisable(GL_BLEND);
     glDepthMask(GL_TRUE);
-    stats.drawCalls += m_statistics.drawCalls;
-    stats.trianglesDrawn += m_statistics.trianglesDrawn;
     m_statistics = stats;
 }
 

@@ -32,10 +32,8 @@ class Entity;
 
 namespace kage::render {
 
+struct GpuMesh;
 class ParticleSystem;
-class ShaderProgram;
-class Texture;
-class TextureCache;
 
 /** A viewpoint: position, looking along `forward`, with a vertical field of view in degrees. */
 struct Camera {
@@ -199,14 +197,14 @@ public:
      * `diagnostics`, once each. */
     void render(const Camera& camera, double time, core::Diagnostics& diagnostics);
 
-    void setSoundWaveMode(SoundWaveMode mode) { m_soundMode = mode; }
+    void setSoundWaveMode(SoundWaveMode mode);
     /** The waveform of sources that name none (an image whose first row is f over the sound's
      * duration). */
-    void setSoundWaveform(const std::string& packagePath) { m_waveformPath = packagePath; }
+    void setSoundWaveform(const std::string& packagePath);
     /** Smallest side of the wavefront culling grid's cells in metres (smaller: tighter lists, more
      * CPU work per frame). */
-    void setSoundGridCellSize(float metres) { m_soundCellSize = std::max(0.05f, metres); }
-    void setSoundColour(glm::vec3 colour) { m_soundColour = colour; }
+    void setSoundGridCellSize(float metres);
+    void setSoundColour(glm::vec3 colour);
     void setAmbient(glm::vec3 ambient) { m_ambient = ambient; }
     glm::vec3 ambient() const { return m_ambient; }
     /** The glow post-process: lit materials' `map` textures bloom (rendered offscreen, then
@@ -220,53 +218,25 @@ public:
     /** The bound framebuffer's colour as an image, top row first. */
     Image readPixels() const;
     const FrameStatistics& statistics() const { return m_statistics; }
-    const SoundWaveGrid& soundGrid() const { return m_soundGrid; }
+    const SoundWaveGrid& soundGrid() const;
 
 private:
-    struct GpuMesh;
-    struct Program;
-    /** The program of `pass` with `extra` defines (light budget, constant textures) and the sound
-     * variant when `sound`. */
-    Program* program(const MaterialPass& pass, bool sound, core::Diagnostics& diagnostics,
-                     const ShaderDefines& extra = {});
-    /** Defines that let a lit pass skip texture fetches that cannot change the picture (lit.frag).
-     */
-    ShaderDefines textureDefines(const Material& material, core::Diagnostics& diagnostics);
-    void uploadSoundWaves(const std::vector<glm::vec4>& source,
-                          const std::vector<glm::vec4>& shape);
-    void bindMaterial(Program& program, const Material& material, double time,
-                      core::Diagnostics& diagnostics);
-    void applyStates(const MaterialStates& states);
-    const Material* resolveMaterial(const std::string& path, core::Diagnostics& diagnostics);
-    void drawScreenPasses(const std::string& materialPath, const glm::mat4& inverseViewProjection,
-                          const std::vector<OverlayQuad>* overlays, double time,
-                          core::Diagnostics& diagnostics);
+    struct Passes;
 
     const io::PackageFileSystem& m_files;
     std::unique_ptr<MaterialLibrary> m_materials;
-    std::unique_ptr<TextureCache> m_textures;
+    /** The draw context and the passes, with their GL objects (see Renderer.cpp). */
+    std::unique_ptr<Passes> m_passes;
     std::vector<std::unique_ptr<GpuMesh>> m_meshes;
     std::map<std::string, MeshId> m_meshFiles;
-    std::map<std::string, std::unique_ptr<Program>> m_programs;
-    std::map<std::string, bool> m_reported;
+    std::map<std::pair<float, float>, MeshId> m_planes;
 
     std::vector<DrawItem> m_items;
     std::vector<Light> m_lights;
     std::vector<SoundWaveSource> m_sources;
     std::vector<OverlayQuad> m_overlays;
     std::vector<const ParticleSystem*> m_particles;
-    std::map<std::pair<float, float>, MeshId> m_planes;
-    unsigned m_particleVao = 0, m_particleBuffers[2] = {0, 0};
-    struct GlowTargets;
-    std::unique_ptr<GlowTargets> m_glowTargets;
-    bool m_glow = false;
-    float m_glowIntensity = 1.5f;
-    void ensureGlowTargets();
-    void compositeGlow(int hostFramebuffer, double time, core::Diagnostics& diagnostics);
-    void drawParticles(const Camera& camera, const glm::mat4& viewProjection, double time,
-                       core::Diagnostics& diagnostics);
     std::string m_skyMaterial;
-    unsigned m_quadVao = 0, m_quadBuffer = 0;
     /** What submitScene keeps per drawn entity between frames, by name: dropped in the first
      *  frame the entity is not there, and started afresh when the name belongs to another
      *  entity (a destroyed one's name is handed out again). */
@@ -279,22 +249,10 @@ private:
     std::map<std::string, EntityDrawState, std::less<>> m_drawState;
     std::uint64_t m_submitPass = 0;
 
-    SoundWaveMode m_soundMode = SoundWaveMode::Culled;
-    SoundWaveGrid m_soundGrid;
-    float m_soundCellSize = 0.5f;
-    std::string m_waveformPath = "Base/textures/waveform.png";
-    void updateWaveforms(const std::vector<SoundWaveSource>& active,
-                         core::Diagnostics& diagnostics);
-    unsigned m_waveformTexture = 0; // GL_TEXTURE_1D_ARRAY: one waveform per layer
-    std::string m_waveformKey;      // the paths it holds, in layer order
-    std::map<std::string, int> m_waveformLayers;
-    glm::vec3 m_soundColour{0.45f, 0.75f, 1.0f};
+    bool m_glow = false;
+    float m_glowIntensity = 1.5f;
     glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
     glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};
-    unsigned m_gridTexture = 0, m_entriesTexture = 0;
-    std::vector<glm::vec4> m_soundUploadGrid, m_soundUploadEntries; // reused each frame
-    glm::ivec2 m_soundGridTextureSize{1, 1};
-    int m_soundEntryRows = 0; // the entries texture starts 1 x 1: the first upload allocates
     int m_width = 1, m_height = 1;
     bool m_initialized = false;
     FrameStatistics m_statistics;
