@@ -163,7 +163,6 @@ bool Renderer::initialize(core::Diagnostics& diagnostics) {
         if (!m_passes->context.textures().get(t, diagnostics)) return false;
     m_passes->soundWaves.initialize();
     m_passes->context.initialize();
-    m_initialized = true;
     return true;
 }
 

@@ -254,7 +254,6 @@ private:
     glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
     glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};
     int m_width = 1, m_height = 1;
-    bool m_initialized = false;
     FrameStatistics m_statistics;
 };
 
