@@ -1,6 +1,7 @@
 #include "runtime/ai/SenseReactTable.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/io/File.h"
 #include "runtime/io/Schema.h"
 #include "runtime/io/Xml.h"
 
@@ -168,12 +169,8 @@ std::optional<SenseReactTable> loadTableText(std::string_view text, const std::s
 
 std::optional<SenseReactTable> loadTableFile(const std::string& path,
                                              core::Diagnostics& diagnostics) {
-    std::string error;
-    auto text = io::readTextFile(path, io::XmlLimits{}.maxBytes, &error);
-    if (!text) {
-        diagnostics.error({path, 0, 0}, error.empty() ? "cannot read the file" : error);
-        return std::nullopt;
-    }
+    auto text = io::readTextFile(path, io::XmlLimits{}.maxBytes, diagnostics);
+    if (!text) return std::nullopt;
     return loadTableText(*text, path, diagnostics);
 }
 

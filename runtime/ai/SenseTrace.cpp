@@ -1,7 +1,7 @@
 #include "runtime/ai/SenseTrace.h"
 
 #include "runtime/core/Text.h"
-#include "runtime/io/Xml.h"
+#include "runtime/io/File.h"
 
 #include <set>
 
@@ -124,12 +124,8 @@ std::optional<SenseTrace> readSenseTrace(std::string_view text, const std::strin
 
 std::optional<SenseTrace> readSenseTraceFile(const std::string& path, const Library& library,
                                              core::Diagnostics& diagnostics) {
-    std::string error;
-    auto text = io::readTextFile(path, 256u * 1024u * 1024u, &error);
-    if (!text) {
-        diagnostics.error({path, 0, 0}, error.empty() ? "cannot read the file" : error);
-        return std::nullopt;
-    }
+    auto text = io::readTextFile(path, 256u * 1024u * 1024u, diagnostics);
+    if (!text) return std::nullopt;
     return readSenseTrace(*text, path, library, diagnostics);
 }
 

@@ -1,6 +1,6 @@
 #include "runtime/geometry/MeshImport.h"
 
-#include "runtime/geometry/FileUtil.h"
+#include "runtime/io/File.h"
 
 #include <glm/gtc/type_ptr.hpp>
 #include <tiny_gltf.h>
@@ -39,12 +39,13 @@ struct GltfFiles {
             if (err) *err += "external file `" + path + "` is outside the glTF's folder\n";
             return false;
         }
-        std::string bytes;
-        if (std::string e = readFileCapped(path, bytes); !e.empty()) {
-            if (err) *err += path + ": " + e + "\n";
+        std::string error;
+        auto bytes = io::readTextFile(path, kMaxMeshFileBytes, &error);
+        if (!bytes) {
+            if (err) *err += path + ": " + error + "\n";
             return false;
         }
-        out->assign(bytes.begin(), bytes.end());
+        out->assign(bytes->begin(), bytes->end());
         return true;
     }
     static bool write(std::string* err, const std::string&, const std::vector<unsigned char>&,

@@ -1,10 +1,10 @@
 #include "runtime/geometry/MeshImport.h"
+#include "runtime/io/File.h"
 #include "runtime/io/PackageFileSystem.h"
 
 #include <cmath>
 
 #include "runtime/core/Text.h"
-#include "runtime/geometry/FileUtil.h"
 #include "runtime/geometry/ObjFormat.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
@@ -601,12 +601,9 @@ std::optional<ImportedModel> importModel(const std::filesystem::path& path,
                                             "` (supported: .obj, .ply, .off, .gltf, .glb)");
         return std::nullopt;
     }
-    std::string bytes;
-    if (std::string error = readFileCapped(path.string(), bytes); !error.empty()) {
-        diagnostics.error({file, 0, 0}, error);
-        return std::nullopt;
-    }
-    return importModelFromBytes(bytes, format, file, diagnostics, path.parent_path().string(),
+    auto bytes = io::readTextFile(path.string(), kMaxMeshFileBytes, diagnostics, {file, 0, 0});
+    if (!bytes) return std::nullopt;
+    return importModelFromBytes(*bytes, format, file, diagnostics, path.parent_path().string(),
                                 path.stem().string());
 }
 

@@ -5,12 +5,16 @@
 
 #include <glm/gtc/quaternion.hpp>
 
+#include <cstddef>
 #include <filesystem>
 #include <optional>
 #include <string>
 #include <vector>
 
 namespace kage::geometry {
+
+/** Largest mesh file the importers read (1 GiB); bigger inputs are refused, not attempted. */
+constexpr std::size_t kMaxMeshFileBytes = std::size_t(1) << 30;
 
 /** A material as the source file describes it; textures are kept as names (URIs) for the renderer.
  */
@@ -97,8 +101,8 @@ MeshFormat meshFormatOf(const std::filesystem::path& path);
  * Reads a mesh file of any supported format (OBJ, PLY, OFF, glTF 2.0 .gltf/.glb).
  * Never throws and never crashes on bad input: problems go to `diagnostics` as
  * `file:line:col: error: ...` (line for text formats where the reader knows it) and the
- * result is empty. Files above 1 GiB are refused. `displayName` replaces the path in
- * diagnostics (scenes pass the package path).
+ * result is empty. Files above kMaxMeshFileBytes (1 GiB) are refused. `displayName` replaces the
+ * path in diagnostics (scenes pass the package path).
  *
  * \code
  * core::Diagnostics d;

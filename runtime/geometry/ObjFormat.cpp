@@ -1,7 +1,7 @@
 #include "runtime/geometry/ObjFormat.h"
 
 #include "runtime/core/Text.h"
-#include "runtime/geometry/FileUtil.h"
+#include "runtime/io/File.h"
 
 #include <charconv>
 #include <cmath>
@@ -433,8 +433,8 @@ std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options) {
 
 bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics,
              const ObjWriteOptions& options) {
-    std::string error = writeFileAtomically(path, writeObj(mesh, options));
-    if (!error.empty()) {
+    std::string error;
+    if (!io::writeFileAtomically(path, writeObj(mesh, options), &error)) {
         diagnostics.error({path, 0, 0}, error);
         return false;
     }

@@ -43,7 +43,8 @@ struct ObjWriteOptions {
  * same positions, UVs and normals bit for bit.
  */
 std::string writeObj(const Mesh& mesh, const ObjWriteOptions& options = {});
-/** writeObj to a file, atomically (temporary file, then rename). False + diagnostic on failure. */
+/** writeObj to a file through io::writeFileAtomically (temporary file, fsync, rename). False +
+ * diagnostic on failure. */
 bool saveObj(const Mesh& mesh, const std::string& path, core::Diagnostics& diagnostics,
              const ObjWriteOptions& options = {});
 

@@ -1,6 +1,7 @@
 #include "runtime/io/KageFile.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/io/File.h"
 #include "runtime/io/Schema.h"
 
 #include <filesystem>
@@ -32,12 +33,8 @@ std::optional<XmlDocument> loadKageText(std::string_view text, const std::string
 
 std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_view expectedRoot,
                                         core::Diagnostics& diagnostics) {
-    std::string error;
-    auto text = readTextFile(path, XmlLimits{}.maxBytes, &error);
-    if (!text) {
-        diagnostics.error({path, 1, 1}, error);
-        return std::nullopt;
-    }
+    auto text = readTextFile(path, XmlLimits{}.maxBytes, diagnostics, {path, 1, 1});
+    if (!text) return std::nullopt;
     return loadKageText(*text, path, expectedRoot, diagnostics);
 }
 

@@ -1,16 +1,12 @@
 #include "runtime/io/Xml.h"
 
+#include "runtime/io/File.h"
+
 #include <tinyxml2.h>
 
 #include <algorithm>
 #include <cctype>
-#include <cerrno>
 #include <cstdio>
-#include <cstring>
-#include <fcntl.h>
-#include <filesystem>
-#include <sys/stat.h>
-#include <unistd.h>
 
 namespace kage::io {
 
@@ -485,48 +481,10 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
     return document;
 }
 
-std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes,
-                                        std::string* error) {
-    std::error_code ec;
-    if (std::filesystem::is_directory(path, ec)) {
-        if (error) *error = "is a directory";
-        return std::nullopt;
-    }
-    std::FILE* file = std::fopen(path.c_str(), "rb");
-    if (!file) {
-        if (error) *error = std::string("cannot open: ") + std::strerror(errno);
-        return std::nullopt;
-    }
-    std::string content;
-    char buffer[65536];
-    std::size_t n;
-    while ((n = std::fread(buffer, 1, sizeof buffer, file)) > 0) {
-        if (content.size() + n > maxBytes) {
-            std::fclose(file);
-            if (error)
-                *error = "the file is too large (the limit is " +
-                         std::to_string(maxBytes / (1024 * 1024)) + " MiB)";
-            return std::nullopt;
-        }
-        content.append(buffer, n);
-    }
-    bool failed = std::ferror(file);
-    std::fclose(file);
-    if (failed) {
-        if (error) *error = "read error";
-        return std::nullopt;
-    }
-    return content;
-}
-
 std::optional<XmlDocument> readXmlFile(const std::string& path, Diagnostics& diagnostics,
                                        const XmlLimits& limits) {
-    std::string error;
-    auto text = readTextFile(path, limits.maxBytes, &error);
-    if (!text) {
-        diagnostics.error({path, 1, 1}, error);
-        return std::nullopt;
-    }
+    auto text = readTextFile(path, limits.maxBytes, diagnostics, {path, 1, 1});
+    if (!text) return std::nullopt;
     return parseXml(*text, path, diagnostics, limits);
 }
 
@@ -609,54 +567,6 @@ std::string writeXml(const XmlDocument& document) {
         writeElement(out, comment, 0);
     writeElement(out, document.root, 0);
     return out;
-}
-
-bool writeFileAtomically(const std::string& path, std::string_view content, std::string* error) {
-    namespace fs = std::filesystem;
-    fs::path target(path);
-    fs::path directory = target.has_parent_path() ? target.parent_path() : fs::path(".");
-    std::string temporary =
-        (directory / ("." + target.filename().string() + ".kage-tmp-XXXXXX")).string();
-    int fd = ::mkstemp(temporary.data());
-    if (fd < 0) {
-        if (error) *error = std::string("cannot create a temporary file: ") + std::strerror(errno);
-        return false;
-    }
-    const char* data = content.data();
-    std::size_t left = content.size();
-    while (left > 0) {
-        ssize_t written = ::write(fd, data, left);
-        if (written < 0) {
-            if (errno == EINTR) continue;
-            if (error) *error = std::string("write failed: ") + std::strerror(errno);
-            ::close(fd);
-            ::unlink(temporary.c_str());
-            return false;
-        }
-        data += written;
-        left -= std::size_t(written);
-    }
-    struct stat existing {};
-    if (::stat(path.c_str(), &existing) == 0)
-        ::fchmod(fd, existing.st_mode & 07777);
-    else
-        ::fchmod(fd, 0644);
-    if (::fsync(fd) != 0 || ::close(fd) != 0) {
-        if (error) *error = std::string("flush failed: ") + std::strerror(errno);
-        ::unlink(temporary.c_str());
-        return false;
-    }
-    if (::rename(temporary.c_str(), path.c_str()) != 0) {
-        if (error) *error = std::string("rename failed: ") + std::strerror(errno);
-        ::unlink(temporary.c_str());
-        return false;
-    }
-    int dirFd = ::open(directory.c_str(), O_RDONLY | O_DIRECTORY);
-    if (dirFd >= 0) {
-        ::fsync(dirFd);
-        ::close(dirFd);
-    }
-    return true;
 }
 
 } // namespace kage::io

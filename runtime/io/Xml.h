@@ -1,6 +1,10 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+// Only for the files that still reach readTextFile/writeFileAtomically through this header
+// (editor/model/Autosave.cpp, Document.cpp, editor/ui/LodPanel.cpp,
+// tests/e2e/ShippedFilesTest.cpp): once they include File.h themselves, drop this line.
+#include "runtime/io/File.h"
 
 #include <cstddef>
 #include <optional>
@@ -77,7 +81,7 @@ struct XmlLimits {
 std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path,
                                     core::Diagnostics& diagnostics, const XmlLimits& limits = {});
 
-/** Reads a file (checking its size before reading it) and parses it. */
+/** Reads a file (io::readTextFile with the size limit) and parses it. */
 std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostics& diagnostics,
                                        const XmlLimits& limits = {});
 
@@ -88,17 +92,5 @@ std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostic
  * file reproduces it byte for byte.
  */
 std::string writeXml(const XmlDocument& document);
-
-/** Reads a whole file; nullopt (with `error`) when it cannot be read or is over `maxBytes`. */
-std::optional<std::string> readTextFile(const std::string& path, std::size_t maxBytes,
-                                        std::string* error = nullptr);
-
-/**
- * Replaces a file atomically: writes a temporary file beside it, flushes and fsyncs it, renames
- * it over the target and fsyncs the directory. Returns false with `error` on failure, leaving the
- * old file untouched.
- */
-bool writeFileAtomically(const std::string& path, std::string_view content,
-                         std::string* error = nullptr);
 
 } // namespace kage::io

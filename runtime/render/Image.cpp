@@ -1,6 +1,6 @@
 #include "runtime/render/Image.h"
 
-#include "runtime/io/Xml.h"
+#include "runtime/io/File.h"
 
 #define STB_IMAGE_IMPLEMENTATION
 #define STB_IMAGE_STATIC

@@ -1,6 +1,7 @@
 #include "runtime/render/Material.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/io/File.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/io/PackageFileSystem.h"
 #include "runtime/io/Xml.h"

@@ -1,7 +1,7 @@
 #include "runtime/render/Shader.h"
 
+#include "runtime/io/File.h"
 #include "runtime/io/PackageFileSystem.h"
-#include "runtime/io/Xml.h"
 #include "runtime/render/Gl.h"
 
 #include <algorithm>

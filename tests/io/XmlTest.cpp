@@ -119,13 +119,3 @@ TEST(Xml, FilesOverTheLimitAreRefusedBeforeReading) {
     EXPECT_NE(d.items().front().message.find("too large"), std::string::npos);
     std::filesystem::remove(path);
 }
-
-TEST(Xml, AtomicWriteReplacesTheFile) {
-    std::string path = testing::TempDir() + "kage-atomic.txt";
-    std::string error;
-    ASSERT_TRUE(io::writeFileAtomically(path, "one", &error)) << error;
-    ASSERT_TRUE(io::writeFileAtomically(path, "two", &error)) << error;
-    EXPECT_EQ(io::readTextFile(path, 100).value(), "two");
-    EXPECT_FALSE(io::writeFileAtomically("/nonexistent-dir/x.txt", "x", &error));
-    EXPECT_FALSE(error.empty());
-}

@@ -1,6 +1,7 @@
 // kage format [--check] PATH… — rewrite files in their canonical form.
 
 #include "runtime/app/Command.h"
+#include "runtime/io/File.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/io/Xml.h"
 
