@@ -225,6 +225,252 @@ int plyTypeSize(std::string_view type) {
     return 0;
 }
 
+/** What a PLY header declares, as far as the pre-check needs it. */
+struct PlyHeader {
+    bool ascii = false, binary = false, haveFormat = false;
+    long long nv = -1, nf = 0; // vertex and face counts
+    std::vector<std::string> elementOrder;
+    std::size_t vertexProperties = 0, faceProperties = 0, vertexBytes = 0, faceMinBytes = 0;
+    bool faceListFirst = false;
+    std::string current;  // the element that the next `property` line belongs to
+    std::size_t line = 1; // index of the `end_header` line once the header is read
+};
+
+/** A `format` line: ascii, binary_little_endian or binary_big_endian, version 1.0. */
+bool readPlyFormat(const std::vector<std::string_view>& tokens, int lineNumber,
+                   const std::string& file, core::Diagnostics& d, PlyHeader& h) {
+    if (tokens.size() != 3 || tokens[2] != "1.0" ||
+        (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" &&
+         tokens[1] != "binary_big_endian")) {
+        d.error({file, lineNumber, 1},
+                "expected `format ascii 1.0` (or binary_little_endian / binary_big_endian "
+                "1.0)");
+        return false;
+    }
+    h.ascii = tokens[1] == "ascii";
+    h.binary = !h.ascii;
+    h.haveFormat = true;
+    return true;
+}
+
+/** An `element NAME COUNT` line: only `vertex` and `face`, each once, with a plausible count. */
+bool readPlyElement(const std::vector<std::string_view>& tokens, std::string_view rawLine,
+                    int lineNumber, std::size_t fileSize, const std::string& file,
+                    core::Diagnostics& d, PlyHeader& h) {
+    long long count = 0;
+    if (tokens.size() < 3 || !isInteger(tokens[2], count) || count < 0) {
+        d.error({file, lineNumber, 1}, "expected `element NAME COUNT`");
+        return false;
+    }
+    // Each element takes at least a byte: a count above the file size cannot be honest.
+    if (static_cast<std::size_t>(count) > fileSize) {
+        d.error({file, lineNumber, columnOf(rawLine, tokens[2])},
+                "element count " + std::to_string(count) + " is larger than the file");
+        return false;
+    }
+    h.current = std::string(tokens[1]);
+    if (h.current != "vertex" && h.current != "face") {
+        d.error({file, lineNumber, columnOf(rawLine, tokens[1])},
+                "unsupported PLY element `" + h.current.substr(0, 40) +
+                    "` (Kage reads `vertex` and `face`)");
+        return false;
+    }
+    if (std::find(h.elementOrder.begin(), h.elementOrder.end(), h.current) !=
+        h.elementOrder.end()) {
+        d.error({file, lineNumber, 1}, "element `" + h.current + "` declared twice");
+        return false;
+    }
+    h.elementOrder.push_back(h.current);
+    if (h.current == "vertex") h.nv = count;
+    if (h.current == "face") h.nf = count;
+    return true;
+}
+
+/**
+ * A `property` line. OpenMesh's reader trusts the header (a property outside an element crashes
+ * it), so only well-formed vertex and face properties of known types get through.
+ */
+bool readPlyProperty(const std::vector<std::string_view>& tokens, std::string_view rawLine,
+                     int lineNumber, const std::string& file, core::Diagnostics& d, PlyHeader& h) {
+    int column = columnOf(rawLine, tokens[0]);
+    if (h.current.empty()) {
+        d.error({file, lineNumber, column}, "`property` before any `element`");
+        return false;
+    }
+    bool list = tokens.size() >= 2 && tokens[1] == "list";
+    std::size_t expected = list ? 5 : 3;
+    if (tokens.size() != expected) {
+        d.error({file, lineNumber, column},
+                list ? "expected `property list COUNT_TYPE ITEM_TYPE NAME`"
+                     : "expected `property TYPE NAME`");
+        return false;
+    }
+    for (std::size_t k = list ? 2 : 1; k + 1 < expected; ++k) {
+        int size = plyTypeSize(tokens[k]);
+        if (size == 0 || (list && k == 2 && tokens[k].find("float") != std::string_view::npos) ||
+            (list && k == 2 && tokens[k] == "double")) {
+            d.error({file, lineNumber, columnOf(rawLine, tokens[k])},
+                    "unknown PLY type `" + std::string(tokens[k].substr(0, 40)) + "`");
+            return false;
+        }
+    }
+    if (h.current == "vertex") {
+        if (list) {
+            d.error({file, lineNumber, column}, "list properties on vertices are not supported");
+            return false;
+        }
+        ++h.vertexProperties;
+        h.vertexBytes += static_cast<std::size_t>(plyTypeSize(tokens[1]));
+    }
+    if (h.current == "face") {
+        if (list) {
+            h.faceListFirst = h.faceListFirst || h.faceProperties == 0;
+            h.faceMinBytes += static_cast<std::size_t>(plyTypeSize(tokens[2]));
+        } else {
+            h.faceMinBytes += static_cast<std::size_t>(plyTypeSize(tokens[1]));
+        }
+        ++h.faceProperties;
+    }
+    return true;
+}
+
+/** Reads the header up to `end_header`, checking each line; h.line ends on `end_header`. */
+bool readPlyHeader(const TextLines& t, std::size_t fileSize, const std::string& file,
+                   core::Diagnostics& d, PlyHeader& h) {
+    if (t.lines.empty() || core::trim(t.lines[0]) != "ply") {
+        d.error({file, 1, 1}, "expected `ply` on the first line");
+        return false;
+    }
+    for (h.line = 1; h.line < t.lines.size(); ++h.line) {
+        std::string_view l = core::trim(t.lines[h.line]);
+        auto tokens = core::splitTokens(l);
+        if (tokens.empty()) continue;
+        if (tokens[0] == "end_header") break;
+        if (tokens[0] == "comment" || tokens[0] == "obj_info") continue;
+        const int lineNumber = static_cast<int>(h.line + 1);
+        for (char c : l)
+            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') {
+                d.error({file, lineNumber, 1}, "control character in the PLY header");
+                return false;
+            }
+        bool ok = true;
+        if (tokens[0] == "format") {
+            ok = readPlyFormat(tokens, lineNumber, file, d, h);
+        } else if (tokens[0] == "element") {
+            ok = readPlyElement(tokens, t.lines[h.line], lineNumber, fileSize, file, d, h);
+        } else if (tokens[0] == "property") {
+            ok = readPlyProperty(tokens, t.lines[h.line], lineNumber, file, d, h);
+        } else {
+            d.error({file, lineNumber, 1},
+                    "unknown PLY header keyword `" + std::string(tokens[0].substr(0, 40)) + "`");
+            ok = false;
+        }
+        if (!ok) return false;
+    }
+    if (h.line >= t.lines.size()) {
+        d.error({file, static_cast<int>(t.lines.size()), 1}, "missing `end_header`");
+        return false;
+    }
+    return true;
+}
+
+/** The header as a whole: a format, vertices with x y z, faces led by their index list. */
+bool checkPlyElements(const PlyHeader& h, const std::string& file, core::Diagnostics& d) {
+    const int lineNumber = static_cast<int>(h.line + 1);
+    if (!h.haveFormat || h.nv < 0) {
+        d.error({file, lineNumber, 1}, h.haveFormat ? "no `element vertex` in the header"
+                                                    : "no `format` line in the header");
+        return false;
+    }
+    if (h.vertexProperties < 3) {
+        d.error({file, lineNumber, 1}, "vertices need at least x, y and z properties");
+        return false;
+    }
+    if (h.nf > 0 && !h.faceListFirst) {
+        d.error({file, lineNumber, 1}, "faces need a `property list ... vertex_indices` first");
+        return false;
+    }
+    return true;
+}
+
+/**
+ * A binary body must at least hold every vertex and every face's fixed part: a shorter one is
+ * truncated.
+ */
+bool checkPlyBinaryBodySize(std::string_view text, const TextLines& t, const PlyHeader& h,
+                            const std::string& file, core::Diagnostics& d) {
+    std::size_t bodyStart = 0;
+    for (std::size_t l = 0; l <= h.line; ++l)
+        bodyStart += t.lines[l].size() + 1;
+    std::size_t body = text.size() > bodyStart ? text.size() - bodyStart : 0;
+    unsigned long long need = static_cast<unsigned long long>(h.nv) * h.vertexBytes +
+                              static_cast<unsigned long long>(h.nf) * h.faceMinBytes;
+    if (need > body) {
+        d.error({file, static_cast<int>(h.line + 1), 1},
+                "binary body is truncated: " + std::to_string(body) + " bytes for at least " +
+                    std::to_string(need) + " needed");
+        return false;
+    }
+    return true;
+}
+
+/** An ASCII body with vertices then faces: every vertex value a number, every face index in
+ *  range. */
+bool checkPlyAsciiBody(const TextLines& t, const PlyHeader& h, const std::string& file,
+                       core::Diagnostics& d) {
+    const long long nv = h.nv, nf = h.nf;
+    std::size_t body = h.line + 1;
+    std::size_t faceStart = body + static_cast<std::size_t>(nv);
+    if (faceStart + static_cast<std::size_t>(nf) > t.lines.size() + 1) {
+        d.error({file, static_cast<int>(t.lines.size()), 1},
+                "file ends before its " + std::to_string(nv) + " vertices and " +
+                    std::to_string(nf) + " faces");
+        return false;
+    }
+    for (std::size_t v = body; v < faceStart; ++v) {
+        auto tokens = core::splitTokens(t.lines[v]);
+        if (tokens.size() < h.vertexProperties) {
+            d.error({file, static_cast<int>(v + 1), 1},
+                    "vertex has " + std::to_string(tokens.size()) + " of its " +
+                        std::to_string(h.vertexProperties) + " values");
+            return false;
+        }
+        for (std::string_view tok : tokens)
+            if (!isNumber(tok)) {
+                d.error({file, static_cast<int>(v + 1), columnOf(t.lines[v], tok)},
+                        "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
+                return false;
+            }
+    }
+    for (long long f = 0; f < nf; ++f) {
+        std::size_t l = faceStart + static_cast<std::size_t>(f);
+        if (l >= t.lines.size()) {
+            d.error({file, static_cast<int>(t.lines.size()), 1}, "file ends after " +
+                                                                     std::to_string(f) + " of " +
+                                                                     std::to_string(nf) + " faces");
+            return false;
+        }
+        auto tokens = core::splitTokens(t.lines[l]);
+        long long n = 0;
+        if (tokens.empty() || !isInteger(tokens[0], n) || n < 3 ||
+            static_cast<long long>(tokens.size()) < n + 1) {
+            d.error({file, static_cast<int>(l + 1), 1},
+                    "a face is its corner count (3 or more) followed by that many vertex indices");
+            return false;
+        }
+        for (long long k = 1; k <= n; ++k) {
+            long long index = 0;
+            if (!isInteger(tokens[k], index) || index < 0 || index >= nv) {
+                d.error({file, static_cast<int>(l + 1), columnOf(t.lines[l], tokens[k])},
+                        "vertex index `" + std::string(tokens[k].substr(0, 40)) +
+                            "` is out of range (" + std::to_string(nv) + " vertices)");
+                return false;
+            }
+        }
+    }
+    return true;
+}
+
 /**
  * Checks a PLY header (and an ASCII body's face indices) before OpenMesh reads it: OpenMesh
  * trusts element counts (a huge count is a huge allocation) and skips bad faces silently.
@@ -232,211 +478,14 @@ int plyTypeSize(std::string_view type) {
 bool precheckPly(std::string_view text, const std::string& file, core::Diagnostics& d,
                  long long& expectedFaces) {
     TextLines t(text);
-    if (t.lines.empty() || core::trim(t.lines[0]) != "ply") {
-        d.error({file, 1, 1}, "expected `ply` on the first line");
-        return false;
-    }
-    bool ascii = false, haveFormat = false;
-    long long nv = -1, nf = 0;
-    std::size_t line = 1;
-    std::vector<std::string> elementOrder;
-    std::size_t vertexProperties = 0, faceProperties = 0, vertexBytes = 0, faceMinBytes = 0;
-    std::string current;
-    bool faceListFirst = false, binary = false;
-    for (; line < t.lines.size(); ++line) {
-        std::string_view l = core::trim(t.lines[line]);
-        auto tokens = core::splitTokens(l);
-        if (tokens.empty()) continue;
-        if (tokens[0] == "end_header") break;
-        if (tokens[0] == "comment" || tokens[0] == "obj_info") continue;
-        for (char c : l)
-            if (static_cast<unsigned char>(c) < 0x20 && c != '\t' && c != '\r') {
-                d.error({file, static_cast<int>(line + 1), 1},
-                        "control character in the PLY header");
-                return false;
-            }
-        if (tokens[0] == "format") {
-            if (tokens.size() != 3 || tokens[2] != "1.0" ||
-                (tokens[1] != "ascii" && tokens[1] != "binary_little_endian" &&
-                 tokens[1] != "binary_big_endian")) {
-                d.error({file, static_cast<int>(line + 1), 1},
-                        "expected `format ascii 1.0` (or binary_little_endian / binary_big_endian "
-                        "1.0)");
-                return false;
-            }
-            ascii = tokens[1] == "ascii";
-            binary = !ascii;
-            haveFormat = true;
-        } else if (tokens[0] == "element") {
-            long long count = 0;
-            if (tokens.size() < 3 || !isInteger(tokens[2], count) || count < 0) {
-                d.error({file, static_cast<int>(line + 1), 1}, "expected `element NAME COUNT`");
-                return false;
-            }
-            // Each element takes at least a byte: a count above the file size cannot be honest.
-            if (static_cast<std::size_t>(count) > text.size()) {
-                d.error({file, static_cast<int>(line + 1), columnOf(t.lines[line], tokens[2])},
-                        "element count " + std::to_string(count) + " is larger than the file");
-                return false;
-            }
-            current = std::string(tokens[1]);
-            if (current != "vertex" && current != "face") {
-                d.error({file, static_cast<int>(line + 1), columnOf(t.lines[line], tokens[1])},
-                        "unsupported PLY element `" + current.substr(0, 40) +
-                            "` (Kage reads `vertex` and `face`)");
-                return false;
-            }
-            if (std::find(elementOrder.begin(), elementOrder.end(), current) !=
-                elementOrder.end()) {
-                d.error({file, static_cast<int>(line + 1), 1},
-                        "element `" + current + "` declared twice");
-                return false;
-            }
-            elementOrder.push_back(current);
-            if (current == "vertex") nv = count;
-            if (current == "face") nf = count;
-        } else if (tokens[0] == "property") {
-            // OpenMesh's reader trusts the header (a property outside an element crashes it), so
-            // only well-formed vertex and face properties of known types get through.
-            int column = columnOf(t.lines[line], tokens[0]);
-            if (current.empty()) {
-                d.error({file, static_cast<int>(line + 1), column},
-                        "`property` before any `element`");
-                return false;
-            }
-            bool list = tokens.size() >= 2 && tokens[1] == "list";
-            std::size_t expected = list ? 5 : 3;
-            if (tokens.size() != expected) {
-                d.error({file, static_cast<int>(line + 1), column},
-                        list ? "expected `property list COUNT_TYPE ITEM_TYPE NAME`"
-                             : "expected `property TYPE NAME`");
-                return false;
-            }
-            for (std::size_t k = list ? 2 : 1; k + 1 < expected; ++k) {
-                int size = plyTypeSize(tokens[k]);
-                if (size == 0 ||
-                    (list && k == 2 && tokens[k].find("float") != std::string_view::npos) ||
-                    (list && k == 2 && tokens[k] == "double")) {
-                    d.error({file, static_cast<int>(line + 1), columnOf(t.lines[line], tokens[k])},
-                            "unknown PLY type `" + std::string(tokens[k].substr(0, 40)) + "`");
-                    return false;
-                }
-            }
-            if (current == "vertex") {
-                if (list) {
-                    d.error({file, static_cast<int>(line + 1), column},
-                            "list properties on vertices are not supported");
-                    return false;
-                }
-                ++vertexProperties;
-                vertexBytes += static_cast<std::size_t>(plyTypeSize(tokens[1]));
-            }
-            if (current == "face") {
-                if (list) {
-                    faceListFirst = faceListFirst || faceProperties == 0;
-                    faceMinBytes += static_cast<std::size_t>(plyTypeSize(tokens[2]));
-                } else {
-                    faceMinBytes += static_cast<std::size_t>(plyTypeSize(tokens[1]));
-                }
-                ++faceProperties;
-            }
-        } else {
-            d.error({file, static_cast<int>(line + 1), 1},
-                    "unknown PLY header keyword `" + std::string(tokens[0].substr(0, 40)) + "`");
-            return false;
-        }
-    }
-    if (line >= t.lines.size()) {
-        d.error({file, static_cast<int>(t.lines.size()), 1}, "missing `end_header`");
-        return false;
-    }
-    if (!haveFormat || nv < 0) {
-        d.error({file, static_cast<int>(line + 1), 1}, haveFormat
-                                                           ? "no `element vertex` in the header"
-                                                           : "no `format` line in the header");
-        return false;
-    }
-    if (vertexProperties < 3) {
-        d.error({file, static_cast<int>(line + 1), 1},
-                "vertices need at least x, y and z properties");
-        return false;
-    }
-    if (nf > 0 && !faceListFirst) {
-        d.error({file, static_cast<int>(line + 1), 1},
-                "faces need a `property list ... vertex_indices` first");
-        return false;
-    }
-    if (binary) {
-        // The body must at least hold every vertex and every face's fixed part: a shorter one is
-        // truncated.
-        std::size_t bodyStart = 0;
-        for (std::size_t l = 0; l <= line; ++l)
-            bodyStart += t.lines[l].size() + 1;
-        std::size_t body = text.size() > bodyStart ? text.size() - bodyStart : 0;
-        unsigned long long need = static_cast<unsigned long long>(nv) * vertexBytes +
-                                  static_cast<unsigned long long>(nf) * faceMinBytes;
-        if (need > body) {
-            d.error({file, static_cast<int>(line + 1), 1},
-                    "binary body is truncated: " + std::to_string(body) + " bytes for at least " +
-                        std::to_string(need) + " needed");
-            return false;
-        }
-    }
-    expectedFaces = nf;
+    PlyHeader h;
+    if (!readPlyHeader(t, text.size(), file, d, h) || !checkPlyElements(h, file, d)) return false;
+    if (h.binary && !checkPlyBinaryBodySize(text, t, h, file, d)) return false;
+    expectedFaces = h.nf;
     // ASCII body with vertices then faces (the common layout): check every face index.
-    if (ascii && faceListFirst && elementOrder.size() >= 2 && elementOrder[0] == "vertex" &&
-        elementOrder[1] == "face") {
-        std::size_t body = line + 1;
-        std::size_t faceStart = body + static_cast<std::size_t>(nv);
-        if (faceStart + static_cast<std::size_t>(nf) > t.lines.size() + 1) {
-            d.error({file, static_cast<int>(t.lines.size()), 1},
-                    "file ends before its " + std::to_string(nv) + " vertices and " +
-                        std::to_string(nf) + " faces");
-            return false;
-        }
-        for (std::size_t v = body; v < faceStart; ++v) {
-            auto tokens = core::splitTokens(t.lines[v]);
-            if (tokens.size() < vertexProperties) {
-                d.error({file, static_cast<int>(v + 1), 1},
-                        "vertex has " + std::to_string(tokens.size()) + " of its " +
-                            std::to_string(vertexProperties) + " values");
-                return false;
-            }
-            for (std::string_view tok : tokens)
-                if (!isNumber(tok)) {
-                    d.error({file, static_cast<int>(v + 1), columnOf(t.lines[v], tok)},
-                            "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
-                    return false;
-                }
-        }
-        for (long long f = 0; f < nf; ++f) {
-            std::size_t l = faceStart + static_cast<std::size_t>(f);
-            if (l >= t.lines.size()) {
-                d.error({file, static_cast<int>(t.lines.size()), 1},
-                        "file ends after " + std::to_string(f) + " of " + std::to_string(nf) +
-                            " faces");
-                return false;
-            }
-            auto tokens = core::splitTokens(t.lines[l]);
-            long long n = 0;
-            if (tokens.empty() || !isInteger(tokens[0], n) || n < 3 ||
-                static_cast<long long>(tokens.size()) < n + 1) {
-                d.error(
-                    {file, static_cast<int>(l + 1), 1},
-                    "a face is its corner count (3 or more) followed by that many vertex indices");
-                return false;
-            }
-            for (long long k = 1; k <= n; ++k) {
-                long long index = 0;
-                if (!isInteger(tokens[k], index) || index < 0 || index >= nv) {
-                    d.error({file, static_cast<int>(l + 1), columnOf(t.lines[l], tokens[k])},
-                            "vertex index `" + std::string(tokens[k].substr(0, 40)) +
-                                "` is out of range (" + std::to_string(nv) + " vertices)");
-                    return false;
-                }
-            }
-        }
-    }
+    if (h.ascii && h.faceListFirst && h.elementOrder.size() >= 2 && h.elementOrder[0] == "vertex" &&
+        h.elementOrder[1] == "face")
+        return checkPlyAsciiBody(t, h, file, d);
     return true;
 }
 
