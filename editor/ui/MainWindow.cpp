@@ -1,6 +1,7 @@
 #include "editor/ui/MainWindow.h"
 
 #include "editor/model/SceneConsole.h"
+#include "editor/model/Text.h"
 #include "editor/ui/CommandPalette.h"
 #include "editor/ui/ConsoleView.h"
 #include "editor/ui/Inspector.h"
@@ -9,11 +10,9 @@
 #include "editor/ui/Outliner.h"
 #include "editor/ui/ProjectBrowser.h"
 #include "editor/ui/TemplateEditor.h"
+#include "editor/viewport/SceneViewport.h"
 
 #include "runtime/core/Log.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
-#include "editor/viewport/SceneViewport.h"
-#endif
 
 #include <QAction>
 #include <QApplication>
@@ -22,7 +21,6 @@
 #include <QDockWidget>
 #include <QFileDialog>
 #include <QFileInfo>
-#include <QLabel>
 #include <QLineEdit>
 #include <QMenuBar>
 #include <QMessageBox>
@@ -63,14 +61,8 @@ template <class View> bool setLodPreviewOf(View* view, std::optional<double> dis
 MainWindow::MainWindow(QWidget* parent) : QMainWindow(parent) {
     setObjectName("KageStudioMainWindow");
     setDockOptions(AnimatedDocks | AllowNestedDocks | AllowTabbedDocks);
-#if KAGE_STUDIO_HAS_VIEWPORT
     m_viewport = new viewport::SceneViewport(m_document, this);
     setCentralWidget(m_viewport);
-#else
-    auto* placeholder = new QLabel(tr("The 3D viewport is not part of this build."), this);
-    placeholder->setAlignment(Qt::AlignCenter);
-    setCentralWidget(placeholder);
-#endif
     m_autosave = std::make_unique<model::Autosave>(m_document);
     connect(m_autosave.get(), &model::Autosave::autosaved, this, [this](const QString& file) {
         statusBar()->showMessage(tr("Autosaved to %1").arg(file), 3000);
@@ -126,12 +118,10 @@ void MainWindow::createDocks() {
     m_browser = new ProjectBrowser(m_document, this);
     m_templateEditor = new TemplateEditor(m_document, this);
     m_lod = new LodPanel(m_document, this);
-#if KAGE_STUDIO_HAS_VIEWPORT
     m_lod->setPreviewHandler([this](std::optional<double> distance) {
         if (!setLodPreviewOf(m_viewport, distance))
             statusBar()->showMessage(tr("The viewport has no LOD preview in this build"), 3000);
     });
-#endif
     QDockWidget* outliner =
         dock(tr("Outliner"), "outlinerDock", m_outliner, Qt::LeftDockWidgetArea);
     QDockWidget* project = dock(tr("Project"), "projectDock", m_browser, Qt::LeftDockWidgetArea);
@@ -231,11 +221,7 @@ void MainWindow::createActions() {
     m_viewMenu = menuBar()->addMenu(tr("&View"));
     QAction* focus = m_viewMenu->addAction(tr("&Focus Selection"));
     focus->setShortcut(QKeySequence(Qt::Key_F));
-#if KAGE_STUDIO_HAS_VIEWPORT
     connect(focus, &QAction::triggered, m_viewport, &viewport::SceneViewport::focusSelection);
-#else
-    focus->setEnabled(false);
-#endif
     QAction* palette =
         m_viewMenu->addAction(tr("Command &Palette…"), this, &MainWindow::showCommandPalette);
     palette->setShortcut(QKeySequence(QStringLiteral("Ctrl+P")));
@@ -269,13 +255,11 @@ void MainWindow::createActions() {
     tools->addAction(duplicate);
     tools->addAction(remove);
     tools->addAction(focus);
-#if KAGE_STUDIO_HAS_VIEWPORT
     if (QList<QAction*> viewTools = toolActionsOf(m_viewport); !viewTools.isEmpty()) {
         tools->addSeparator();
         for (QAction* action : viewTools)
             tools->addAction(action);
     }
-#endif
     tools->addSeparator();
     tools->addAction(m_play);
     m_tools = tools;
@@ -347,12 +331,10 @@ void MainWindow::showCommandPalette() {
         entries.push_back({tr("Create %1").arg(name), tr("Template"),
                            [this, name] { createFromTemplate(name); }});
     for (const std::string& name : m_document.scene().entityNames()) {
-        QString entity = QString::fromStdString(name);
+        QString entity = toQt(name);
         entries.push_back({tr("Select %1").arg(entity), tr("Entity"), [this, entity] {
                                m_document.setSelection({entity});
-#if KAGE_STUDIO_HAS_VIEWPORT
                                m_viewport->focusSelection();
-#endif
                            }});
     }
     // Console lines for the selected entity: read a property, run a command without arguments.
@@ -360,21 +342,18 @@ void MainWindow::showCommandPalette() {
         model::SceneConsole console(m_document);
         model::ConsoleOutput output = console.execute(line);
         core::log(output.ok ? core::LogLevel::Info : core::LogLevel::Warning, "console",
-                  line.toStdString() +
-                      (output.text.isEmpty() ? "" : ": " + output.text.toStdString()));
+                  toStd(line) + (output.text.isEmpty() ? "" : ": " + toStd(output.text)));
         statusBar()->showMessage(output.text.isEmpty() ? line : output.text, 5000);
     };
     QString current = m_document.currentEntity();
     for (const model::ComponentInfo& c : m_document.components(current)) {
         if (!c.type) continue;
         for (const scene::PropertyDesc& p : c.type->properties) {
-            QString line =
-                QStringLiteral("%1.%2.%3").arg(current, c.name, QString::fromStdString(p.name));
+            QString line = QStringLiteral("%1.%2.%3").arg(current, c.name, toQt(p.name));
             entries.push_back({line, tr("Console"), [runLine, line] { runLine(line); }});
         }
         for (const scene::CommandDesc& command : c.type->commands) {
-            QString line = QStringLiteral("%1.%2.%3")
-                               .arg(current, c.name, QString::fromStdString(command.name));
+            QString line = QStringLiteral("%1.%2.%3").arg(current, c.name, toQt(command.name));
             if (command.args.empty())
                 entries.push_back(
                     {line, tr("Console command"), [runLine, line] { runLine(line); }});
@@ -437,7 +416,7 @@ void MainWindow::offerRecovery() {
     auto kept = m_autosave->readRecovery();
     if (!kept) {
         core::log(core::LogLevel::Warning, "studio",
-                  "the autosave " + m_autosave->recoveryFile().toStdString() +
+                  "the autosave " + toStd(m_autosave->recoveryFile()) +
                       " cannot be read; it is left where it is");
         return;
     }
@@ -464,7 +443,7 @@ void MainWindow::offerRecovery() {
     if (!accept) {
         m_autosave->discardRecovery();
         core::log(core::LogLevel::Info, "studio",
-                  "recovery of " + m_document.scenePackagePath().toStdString() + " declined");
+                  "recovery of " + toStd(m_document.scenePackagePath()) + " declined");
         return;
     }
     QString error;
@@ -477,15 +456,14 @@ void MainWindow::offerRecovery() {
     }
     m_autosave->adoptRecovery();
     core::log(core::LogLevel::Info, "studio",
-              "recovered autosaved changes of " + m_document.scenePackagePath().toStdString() +
-                  " from " + m_autosave->recoveryFile().toStdString());
+              "recovered autosaved changes of " + toStd(m_document.scenePackagePath()) + " from " +
+                  toStd(m_autosave->recoveryFile()));
     statusBar()->showMessage(tr("Recovered autosaved changes; save to keep them"), 8000);
 }
 
 void MainWindow::updateTitle() {
     QString scene = m_document.isOpen() ? m_document.scenePackagePath() : tr("no scene");
-    QString project =
-        m_document.isOpen() ? QString::fromStdString(m_document.project().name) : QString();
+    QString project = m_document.isOpen() ? toQt(m_document.project().name) : QString();
     setWindowTitle(QStringLiteral("%1[*] — %2 — Kage Studio").arg(scene, project));
     setWindowModified(m_document.isModified());
 }
@@ -529,7 +507,6 @@ QImage MainWindow::screenshot() {
     QCoreApplication::sendPostedEvents();
     QCoreApplication::processEvents();
     QImage image = grab().toImage();
-#if KAGE_STUDIO_HAS_VIEWPORT
     // The GL view drawn from its own framebuffer, where the window grab might leave it blank.
     QImage view = m_viewport->grabFrame();
     if (!view.isNull()) {
@@ -537,7 +514,6 @@ QImage MainWindow::screenshot() {
         QPoint at = m_viewport->renderWidget()->mapTo(this, QPoint(0, 0));
         painter.drawImage(QRect(at, m_viewport->renderWidget()->size()), view);
     }
-#endif
     return image;
 }
 

@@ -1,9 +1,8 @@
 #include "editor/ui/Studio.h"
 
+#include "editor/model/Text.h"
 #include "editor/ui/MainWindow.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
-#endif
 
 #include "runtime/io/Schema.h"
 
@@ -25,11 +24,7 @@ bool waitUntilRendered(QApplication& app, MainWindow& window) {
     clock.start();
     auto ready = [&] {
         bool exposed = window.windowHandle() && window.windowHandle()->isExposed();
-#if KAGE_STUDIO_HAS_VIEWPORT
         return exposed && window.sceneViewport()->hasRendered();
-#else
-        return exposed;
-#endif
     };
     while (!ready()) {
         if (clock.elapsed() > 30000) return false;
@@ -71,7 +66,7 @@ int runStudio(QApplication& app) {
         return 2;
     }
     QString project = parser.positionalArguments().value(
-        0, QString::fromStdString(io::dataRoot()) + QStringLiteral("/projects/SilenceOfNight"));
+        0, toQt(io::dataRoot()) + QStringLiteral("/projects/SilenceOfNight"));
 
     // A screenshot run neither asks about nor touches a recovery file the user may have.
     if (parser.isSet(screenshot) && qEnvironmentVariableIsEmpty("KAGE_STUDIO_RECOVERY"))

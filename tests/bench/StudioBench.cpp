@@ -4,9 +4,7 @@
 //   xvfb-run -a taskset -c 0 bin/bench/studio_bench [ENTITIES] [REPETITIONS]
 #include "editor/ui/Inspector.h"
 #include "editor/ui/MainWindow.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
-#endif
 
 #include "runtime/io/Schema.h"
 
@@ -85,9 +83,7 @@ double median(std::vector<double> values) {
 } // namespace
 
 int main(int argc, char** argv) {
-#if KAGE_STUDIO_HAS_VIEWPORT
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
-#endif
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName("KageStudioBench");
     qputenv("KAGE_STUDIO_RECOVERY", "ignore");
@@ -133,11 +129,7 @@ int main(int argc, char** argv) {
         window->show();
         auto ready = [&] {
             bool exposed = window->windowHandle() && window->windowHandle()->isExposed();
-#if KAGE_STUDIO_HAS_VIEWPORT
             return exposed && window->sceneViewport()->hasRendered();
-#else
-            return exposed;
-#endif
         };
         while (!ready()) {
             if (clock.elapsed() > 120000) {

@@ -6,9 +6,7 @@
 #include "editor/ui/LogView.h"
 #include "editor/ui/Outliner.h"
 #include "editor/ui/PropertyEditors.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
-#endif
 
 #include "runtime/io/Schema.h"
 
@@ -353,7 +351,6 @@ private Q_SLOTS:
         QCOMPARE(m_window->document().valueText("Guard2", "Health", "maxHealth"), QString("80"));
     }
 
-#if KAGE_STUDIO_HAS_VIEWPORT
     void viewportShowsTheMeshesSharingGeometry() {
         auto* view = m_window->sceneViewport();
         QVERIFY(view);
@@ -413,7 +410,6 @@ private Q_SLOTS:
         m_window->document().undoStack().undo();
         QCOMPARE(view->entityCentre("Guard1")->x(), -6.0f);
     }
-#endif
 
     void layoutIsRemembered() {
         m_window->document().undoStack().setClean();
@@ -432,9 +428,7 @@ private Q_SLOTS:
 };
 
 int main(int argc, char** argv) {
-#if KAGE_STUDIO_HAS_VIEWPORT
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
-#endif
     QApplication app(argc, argv);
     MainWindowTest test;
     return QTest::qExec(&test, argc, argv);

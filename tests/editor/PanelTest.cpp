@@ -10,9 +10,7 @@
 #include "editor/ui/ProjectBrowser.h"
 #include "editor/ui/PropertyEditors.h"
 #include "editor/ui/TemplateEditor.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
-#endif
 
 #include "runtime/geometry/ObjFormat.h"
 #include "runtime/geometry/Primitives.h"
@@ -1093,9 +1091,7 @@ int crashSession(const QString& project, bool editTemplate) {
 }
 
 int main(int argc, char** argv) {
-#if KAGE_STUDIO_HAS_VIEWPORT
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
-#endif
     QApplication app(argc, argv);
     if ((argc == 3 || argc == 4) && QByteArray(argv[1]) == "--crash-session")
         return crashSession(QString::fromLocal8Bit(argv[2]), argc == 4);
