@@ -2,7 +2,7 @@
 # viewport.
 find_package(Qt5 5.15 REQUIRED COMPONENTS Concurrent) # the LOD panel's background jobs
 kage_library(kage_studio_ui
-    SOURCES MainWindow.cpp Outliner.cpp Inspector.cpp PropertyEditors.cpp LogView.cpp ConsoleView.cpp Studio.cpp
-            ProjectBrowser.cpp TemplateEditor.cpp LodPanel.cpp CommandPalette.cpp
+    SOURCES MainWindow.cpp Outliner.cpp Inspector.cpp ComponentForm.cpp PropertyEditors.cpp LogView.cpp
+            ConsoleView.cpp Studio.cpp ProjectBrowser.cpp TemplateEditor.cpp LodPanel.cpp CommandPalette.cpp
     PUBLIC kage_studio_model kage_studio_viewport kage_geometry Qt5::Widgets Qt5::Concurrent)
 set_target_properties(kage_studio_ui PROPERTIES AUTOMOC ON)

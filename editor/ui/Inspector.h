@@ -1,6 +1,7 @@
 #pragma once
 
 #include "editor/model/Document.h"
+#include "editor/ui/ComponentForm.h"
 
 #include <QString>
 #include <QStringList>
@@ -8,11 +9,8 @@
 
 #include <vector>
 
-class QLabel;
 class QLineEdit;
 class QPushButton;
-class QToolButton;
-class QVBoxLayout;
 
 namespace kage::studio::ui {
 
@@ -27,7 +25,8 @@ class PropertyEditor;
  * on all of them as one undo step. A component's commands are buttons with argument fields; they
  * run through the same path as the console (model::SceneConsole), so what they change is an
  * undoable edit. The view is rebuilt when the selection or an entity's components change, and
- * only refreshed (editors keep focus) when values change.
+ * only refreshed (editors keep focus) when values change. The form itself is a ComponentForm,
+ * shared with the template editor.
  */
 class Inspector : public QWidget {
     Q_OBJECT
@@ -49,37 +48,27 @@ Q_SIGNALS:
     void statusMessage(const QString& message);
 
 private:
-    struct Row {
-        QString component;
-        QString property;
-        PropertyEditor* editor = nullptr;
-        QLabel* origin = nullptr;
-        QToolButton* reset = nullptr;
-    };
-    struct CommandRow {
-        QString component;
-        QString command;
-        QPushButton* button = nullptr;
-        QList<QLineEdit*> arguments;
-    };
     void rebuild();
+    void addHeader();
     /** Rebuilds once control is back in the event loop: the button or field whose signal made
      * the change must outlive it. Accessors flush a pending rebuild. */
     void scheduleRebuild();
     void flushRebuild() const;
     void refresh();
+    /** The row of `component.property`: every shown entity's value, the first one's origin. */
+    ComponentForm::PropertyState propertyState(const QString& component,
+                                               const QString& property) const;
+    /** What the form shows of the shown entities and how an edit reaches all of them. */
+    ComponentForm::Host formHost();
     QStringList componentSignature() const;
     /** Components every shown entity has (same name and type), in the first one's order. */
     std::vector<model::ComponentInfo> sharedComponents() const;
     void runCommand(const QString& component, const QString& command, const QStringList& arguments);
 
     model::Document& m_document;
-    QWidget* m_content = nullptr;
-    QVBoxLayout* m_layout = nullptr;
+    ComponentForm* m_form = nullptr;
     QStringList m_entities;
     QStringList m_signature;
-    std::vector<Row> m_rows;
-    std::vector<CommandRow> m_commands;
     bool m_rebuildPending = false;
 };
 

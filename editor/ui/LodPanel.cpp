@@ -1,6 +1,7 @@
 #include "editor/ui/LodPanel.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 
 #include "runtime/core/Log.h"
 #include "runtime/geometry/MeshImport.h"
@@ -27,10 +28,6 @@ namespace kage::studio::ui {
 
 namespace {
 
-QString qs(const std::string& text) {
-    return QString::fromStdString(text);
-}
-
 /** The camera the suggested switch distances assume: 60° vertical field of view, 1080 pixels high.
  */
 constexpr float kFovDegrees = 60.0f;
@@ -40,15 +37,15 @@ constexpr int kProgressSteps = 1000;
 
 std::shared_ptr<geometry::Mesh> loadMesh(const model::Document& document,
                                          const QString& packagePath, QString* error) {
-    auto file = document.files().tryResolve(packagePath.toStdString());
+    auto file = document.files().tryResolve(toStd(packagePath));
     if (!file) {
         if (error) *error = QObject::tr("%1 is not in the project's packages").arg(packagePath);
         return nullptr;
     }
     core::Diagnostics diagnostics;
-    auto mesh = geometry::importMesh(*file, diagnostics, packagePath.toStdString());
+    auto mesh = geometry::importMesh(*file, diagnostics, toStd(packagePath));
     if (!mesh) {
-        if (error) *error = qs(diagnostics.toString()).trimmed();
+        if (error) *error = toQt(diagnostics.toString()).trimmed();
         return nullptr;
     }
     return std::make_shared<geometry::Mesh>(std::move(*mesh));
@@ -208,14 +205,14 @@ void LodPanel::analyse() {
     }
     m_reanalyse = false;
     if (component.isEmpty() || m_basePath.isEmpty() || !isVisible()) return;
-    auto file = m_document.files().tryResolve(m_basePath.toStdString());
+    auto file = m_document.files().tryResolve(toStd(m_basePath));
     if (!file) return;
     std::vector<std::pair<QString, std::string>> levels; // package path, file
     for (int level = 1; level <= 3; ++level) {
         QString path =
             m_document.valueText(m_entity, component, QStringLiteral("lod%1Mesh").arg(level));
         if (path.isEmpty()) continue;
-        if (auto levelFile = m_document.files().tryResolve(path.toStdString()))
+        if (auto levelFile = m_document.files().tryResolve(toStd(path)))
             levels.push_back({path, *levelFile});
     }
     std::shared_ptr<geometry::Mesh> known = m_base;
@@ -225,15 +222,15 @@ void LodPanel::analyse() {
         Analysis analysis{entity, basePath, known, {}, {}};
         core::Diagnostics diagnostics;
         if (!analysis.base) {
-            if (auto mesh = geometry::importMesh(baseFile, diagnostics, basePath.toStdString()))
+            if (auto mesh = geometry::importMesh(baseFile, diagnostics, toStd(basePath)))
                 analysis.base = std::make_shared<geometry::Mesh>(std::move(*mesh));
             else
                 analysis.error = QObject::tr("Cannot load %1: %2")
-                                     .arg(basePath, qs(diagnostics.toString()).trimmed());
+                                     .arg(basePath, toQt(diagnostics.toString()).trimmed());
         }
         for (const auto& [path, levelFile] : levels) {
             core::Diagnostics levelDiagnostics;
-            auto mesh = geometry::importMesh(levelFile, levelDiagnostics, path.toStdString());
+            auto mesh = geometry::importMesh(levelFile, levelDiagnostics, toStd(path));
             if (!mesh) continue;
             float error =
                 analysis.base ? geometry::hausdorffDistance(*analysis.base, *mesh, 20000) : -1.0f;
@@ -351,7 +348,8 @@ bool LodPanel::generate() {
                 result.cancelled = true;
                 break;
             }
-            geometry::LodOptions options{.ratio = ratios[i]};
+            geometry::LodOptions options{};
+            options.ratio = ratios[i];
             options.progress = [&](float fraction) {
                 progress->store(int((double(i) + double(fraction)) / levels * kProgressSteps));
                 return !cancel->load();
@@ -388,31 +386,30 @@ bool LodPanel::apply(QString* error) {
     };
     if (m_generated.empty() || m_generatedFor != m_entity) return fail(tr("Generate levels first"));
     QString component = meshComponent();
-    auto file = m_document.files().tryResolve(m_basePath.toStdString());
+    auto file = m_document.files().tryResolve(toStd(m_basePath));
     auto packagePath = m_basePath;
     if (component.isEmpty() || !file) return fail(tr("%1 has no loadable mesh").arg(m_entity));
-    QFileInfo base(qs(*file));
+    QFileInfo base(toQt(*file));
     // Written into the project's own package (never a dependency such as Base), under names no
     // file has yet: an authored level is never overwritten.
     const std::vector<std::string>& packages = m_document.project().packages;
     if (packages.empty()) return fail(tr("The project has no package to write levels into"));
-    QString ownPackage = qs(packages.back());
+    QString ownPackage = toQt(packages.back());
     auto ownFolder = m_document.files().packageFolder(packages.back());
     if (!ownFolder) return fail(tr("No folder for package %1").arg(ownPackage));
     QString folderPath = ownPackage + QStringLiteral("/meshes");
-    QString folder = qs(*ownFolder) + QStringLiteral("/meshes");
+    QString folder = toQt(*ownFolder) + QStringLiteral("/meshes");
     std::vector<std::pair<QString, QString>> files;      // file, text
     std::vector<std::pair<QString, QString>> properties; // name, value
     for (std::size_t i = 0; i < m_generated.size(); ++i) {
         QString n = QString::number(i + 1);
         QString name = QStringLiteral("%1_lod%2.obj").arg(base.completeBaseName(), n);
-        for (int k = 2;
-             QFileInfo::exists(folder + QLatin1Char('/') + name) ||
-             m_document.files().exists((folderPath + QLatin1Char('/') + name).toStdString());
+        for (int k = 2; QFileInfo::exists(folder + QLatin1Char('/') + name) ||
+                        m_document.files().exists(toStd(folderPath + QLatin1Char('/') + name));
              ++k)
             name = QStringLiteral("%1_lod%2_%3.obj").arg(base.completeBaseName(), n).arg(k);
         files.push_back(
-            {folder + QLatin1Char('/') + name, qs(geometry::writeObj(m_generated[i].mesh))});
+            {folder + QLatin1Char('/') + name, toQt(geometry::writeObj(m_generated[i].mesh))});
         float distance = geometry::lodSwitchDistance(m_generated[i].geometricError, 1.0f,
                                                      glm::radians(kFovDegrees), kViewportPixels);
         // Distances must grow with the level; a coarse level with a tiny error still comes later.
@@ -426,8 +423,8 @@ bool LodPanel::apply(QString* error) {
     QDir().mkpath(folder);
     for (const auto& [path, text] : files) {
         std::string message;
-        if (!io::writeFileAtomically(path.toStdString(), text.toStdString(), &message))
-            return fail(tr("Cannot write %1: %2").arg(path, qs(message)));
+        if (!io::writeFileAtomically(toStd(path), toStd(text), &message))
+            return fail(tr("Cannot write %1: %2").arg(path, toQt(message)));
     }
     model::UndoStack& undo = m_document.undoStack();
     undo.beginMacro(tr("Apply %1 LOD levels to %2").arg(m_generated.size()).arg(m_entity));
@@ -452,7 +449,7 @@ bool LodPanel::apply(QString* error) {
     fillTable();
     core::log(core::LogLevel::Info, "studio",
               "wrote " + std::to_string(m_generated.size()) + " LOD levels of " +
-                  m_basePath.toStdString());
+                  toStd(m_basePath));
     Q_EMIT statusMessage(tr("Applied %1 LOD levels to %2").arg(m_generated.size()).arg(m_entity));
     return true;
 }

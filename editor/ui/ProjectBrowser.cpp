@@ -1,6 +1,7 @@
 #include "editor/ui/ProjectBrowser.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 
 #include "runtime/core/Log.h"
 #include "runtime/geometry/MeshImport.h"
@@ -15,10 +16,6 @@
 namespace kage::studio::ui {
 
 namespace {
-
-QString qs(const std::string& text) {
-    return QString::fromStdString(text);
-}
 
 struct Kind {
     const char* id; // the package folder
@@ -97,20 +94,20 @@ void ProjectBrowser::reload() {
     const io::PackageFileSystem& files = m_document.files();
     std::vector<std::string> templateNames = m_document.templates().names();
     for (const std::string& package : m_document.project().packages) {
-        auto* packageItem = new QTreeWidgetItem(m_tree, {qs(package)});
+        auto* packageItem = new QTreeWidgetItem(m_tree, {toQt(package)});
         packageItem->setFlags(Qt::ItemIsEnabled);
         QFont bold = packageItem->font(0);
         bold.setBold(true);
         packageItem->setFont(0, bold);
-        if (auto folder = files.packageFolder(package)) packageItem->setToolTip(0, qs(*folder));
+        if (auto folder = files.packageFolder(package)) packageItem->setToolTip(0, toQt(*folder));
         for (const Kind& kind : kinds()) {
             QStringList entries;
             if (QLatin1String(kind.id) == QLatin1String("templates")) {
                 for (const std::string& name : templateNames)
-                    if (name.substr(0, name.find('/')) == package) entries << qs(name);
+                    if (name.substr(0, name.find('/')) == package) entries << toQt(name);
             } else {
                 for (const std::string& path : files.list(package + "/" + kind.id, kind.extensions))
-                    entries << qs(path);
+                    entries << toQt(path);
             }
             if (entries.isEmpty()) continue;
             auto* kindItem = new QTreeWidgetItem(
@@ -125,10 +122,10 @@ void ProjectBrowser::reload() {
                 Qt::ItemFlags flags = Qt::ItemIsEnabled | Qt::ItemIsSelectable;
                 if (QLatin1String(kind.id) == QLatin1String("templates")) {
                     flags |= Qt::ItemIsDragEnabled;
-                    const scene::EntityTemplate* t =
-                        m_document.templates().find(path.toStdString());
+                    const scene::EntityTemplate* t = m_document.templates().find(toStd(path));
                     QString tip = path;
-                    if (t && !t->description.empty()) tip += QLatin1Char('\n') + qs(t->description);
+                    if (t && !t->description.empty())
+                        tip += QLatin1Char('\n') + toQt(t->description);
                     if (t && !t->complete) {
                         tip += tr("\n(a parent only: not placeable)");
                         item->setForeground(
@@ -137,15 +134,15 @@ void ProjectBrowser::reload() {
                         tip += tr("\nDrag into the viewport to place one; double-click to edit.");
                     }
                     item->setToolTip(0, tip);
-                } else if (auto file = files.tryResolve(path.toStdString())) {
-                    item->setToolTip(0, qs(*file));
+                } else if (auto file = files.tryResolve(toStd(path))) {
+                    item->setToolTip(0, toQt(*file));
                 }
                 item->setFlags(flags);
             }
         }
         packageItem->setExpanded(
             package == m_document.project().packages.back() ||
-            m_document.scenePackagePath().startsWith(qs(package) + QLatin1Char('/')));
+            m_document.scenePackagePath().startsWith(toQt(package) + QLatin1Char('/')));
     }
     applyFilter();
 }
@@ -181,9 +178,9 @@ void ProjectBrowser::applyFilter() {
 }
 
 QString ProjectBrowser::describe(const QString& packagePath, const QString& kind) const {
-    auto file = m_document.files().tryResolve(packagePath.toStdString());
+    auto file = m_document.files().tryResolve(toStd(packagePath));
     if (!file) return tr("%1: not found").arg(packagePath);
-    QFileInfo info(qs(*file));
+    QFileInfo info(toQt(*file));
     QString line = tr("%1 %2: %3, %4")
                        .arg(kind, packagePath, info.absoluteFilePath(),
                             QLocale().formattedDataSize(info.size()));
@@ -194,7 +191,7 @@ QString ProjectBrowser::describe(const QString& packagePath, const QString& kind
                         .arg(mesh->triangleCount())
                         .arg(mesh->vertexCount());
         else
-            line += tr(" (does not import: %1)").arg(qs(diagnostics.toString()).trimmed());
+            line += tr(" (does not import: %1)").arg(toQt(diagnostics.toString()).trimmed());
     }
     return line;
 }
@@ -213,7 +210,7 @@ void ProjectBrowser::activate(QTreeWidgetItem* item) {
         return;
     }
     QString line = describe(path, kind);
-    core::log(core::LogLevel::Info, "studio", line.toStdString());
+    core::log(core::LogLevel::Info, "studio", toStd(line));
     Q_EMIT statusMessage(line);
 }
 

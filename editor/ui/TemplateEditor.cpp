@@ -1,10 +1,10 @@
 #include "editor/ui/TemplateEditor.h"
 
 #include "editor/model/Document.h"
+#include "editor/model/Text.h"
 #include "editor/ui/PropertyEditors.h"
 
 #include <QCheckBox>
-#include <QComboBox>
 #include <QFormLayout>
 #include <QGroupBox>
 #include <QHBoxLayout>
@@ -16,22 +16,12 @@
 #include <QScrollArea>
 #include <QSplitter>
 #include <QTimer>
-#include <QToolButton>
 #include <QTreeWidget>
 #include <QVBoxLayout>
 
 #include <functional>
 
 namespace kage::studio::ui {
-
-namespace {
-QString qs(const std::string& text) {
-    return QString::fromStdString(text);
-}
-std::string ss(const QString& text) {
-    return text.toStdString();
-}
-} // namespace
 
 TemplateEditor::TemplateEditor(model::Document& document, QWidget* parent)
     : QWidget(parent), m_document(document) {
@@ -59,9 +49,13 @@ TemplateEditor::TemplateEditor(model::Document& document, QWidget* parent)
     splitter->addWidget(m_tree);
     auto* scroll = new QScrollArea(splitter);
     scroll->setWidgetResizable(true);
-    m_content = new QWidget(scroll);
-    m_layout = new QVBoxLayout(m_content);
-    scroll->setWidget(m_content);
+    m_form = new ComponentForm(m_document, scroll);
+    scroll->setWidget(m_form);
+    connect(m_form, &ComponentForm::statusMessage, this, &TemplateEditor::statusMessage);
+    connect(m_form, &ComponentForm::valueRefused, this, [this](const QString& error) {
+        Q_EMIT statusMessage(error);
+        refresh();
+    });
     splitter->addWidget(scroll);
     splitter->setStretchFactor(1, 2);
 
@@ -75,7 +69,7 @@ TemplateEditor::TemplateEditor(model::Document& document, QWidget* parent)
     });
     connect(&m_document, &model::Document::templatesChanged, this, [this] {
         reloadTree();
-        if (!m_document.templates().find(ss(m_template))) m_template.clear();
+        if (!m_document.templates().find(toStd(m_template))) m_template.clear();
         scheduleRebuild();
     });
     connect(&m_document, &model::Document::templateChanged, this, [this](const QString& name) {
@@ -106,13 +100,13 @@ void TemplateEditor::reloadTree() {
             if (depth > 32) return; // a cycle the library reports elsewhere
             for (const std::string& child : library.children(name)) {
                 const scene::EntityTemplate* t = library.find(child);
-                auto* item = new QTreeWidgetItem(parentItem, {qs(t->shortName())});
-                item->setData(0, Qt::UserRole, qs(child));
+                auto* item = new QTreeWidgetItem(parentItem, {toQt(t->shortName())});
+                item->setData(0, Qt::UserRole, toQt(child));
                 QStringList parents;
                 for (const std::string& p : t->parents)
-                    parents << qs(p);
+                    parents << toQt(p);
                 item->setText(1, parents.join(QStringLiteral(", ")));
-                item->setToolTip(0, qs(child));
+                item->setToolTip(0, toQt(child));
                 if (!t->complete)
                     item->setForeground(
                         0, m_tree->palette().brush(QPalette::Disabled, QPalette::Text));
@@ -122,9 +116,9 @@ void TemplateEditor::reloadTree() {
     for (const std::string& name : library.names()) {
         const scene::EntityTemplate* t = library.find(name);
         if (!t || !t->parents.empty()) continue;
-        auto* item = new QTreeWidgetItem(m_tree, {qs(name)});
-        item->setData(0, Qt::UserRole, qs(name));
-        item->setToolTip(0, qs(t->description));
+        auto* item = new QTreeWidgetItem(m_tree, {toQt(name)});
+        item->setData(0, Qt::UserRole, toQt(name));
+        item->setToolTip(0, toQt(t->description));
         if (!t->complete)
             item->setForeground(0, m_tree->palette().brush(QPalette::Disabled, QPalette::Text));
         addChildren(item, name, 0);
@@ -139,7 +133,7 @@ void TemplateEditor::reloadTree() {
 }
 
 void TemplateEditor::showTemplate(const QString& templateName) {
-    if (!m_document.templates().find(ss(templateName))) return;
+    if (!m_document.templates().find(toStd(templateName))) return;
     m_template = templateName;
     {
         QSignalBlocker block(m_tree);
@@ -168,16 +162,12 @@ void TemplateEditor::flushRebuild() const {
 
 PropertyEditor* TemplateEditor::editor(const QString& component, const QString& property) const {
     flushRebuild();
-    for (const Row& row : m_rows)
-        if (row.component == component && row.property == property) return row.editor;
-    return nullptr;
+    return m_form->editor(component, property);
 }
 
 QString TemplateEditor::originText(const QString& component, const QString& property) const {
     flushRebuild();
-    for (const Row& row : m_rows)
-        if (row.component == component && row.property == property) return row.origin->text();
-    return {};
+    return m_form->originText(component, property);
 }
 
 QString TemplateEditor::createTemplate(const QString& package, const QString& name,
@@ -195,7 +185,7 @@ void TemplateEditor::askNew(bool derive) {
     if (!m_document.isOpen() || (derive && m_template.isEmpty())) return;
     QStringList packages;
     for (const std::string& p : m_document.project().packages)
-        packages << qs(p);
+        packages << toQt(p);
     // The project's own package (the last) is where new work usually goes.
     QString defaultPackage =
         derive ? m_template.section('/', 0, 0) : packages.value(packages.size() - 1);
@@ -214,43 +204,40 @@ void TemplateEditor::askNew(bool derive) {
 
 void TemplateEditor::rebuild() {
     m_rebuildPending = false;
-    m_rows.clear();
     m_title = nullptr;
     m_parents = nullptr;
     m_description = nullptr;
     m_complete = nullptr;
     m_instances = nullptr;
-    while (QLayoutItem* item = m_layout->takeAt(0)) {
-        if (QWidget* widget = item->widget()) {
-            // Later: this may run inside one of its children's signals.
-            widget->hide();
-            widget->deleteLater();
-        }
-        delete item;
-    }
+    m_form->clear();
     m_signature.clear();
-    const scene::EntityTemplate* t = m_document.templates().find(ss(m_template));
+    const scene::EntityTemplate* t = m_document.templates().find(toStd(m_template));
     if (!t) {
-        auto* hint = new QLabel(
-            tr("Choose a template in the tree (or double-click one in the project browser)."),
-            m_content);
-        hint->setWordWrap(true);
-        hint->setEnabled(false);
-        m_layout->addWidget(hint);
-        m_layout->addStretch();
+        m_form
+            ->showHint(
+                tr("Choose a template in the tree (or double-click one in the project browser)."))
+            ->setWordWrap(true);
         return;
     }
     m_title = new QLabel(QStringLiteral("<b>%1</b><br><small>%2</small>")
-                             .arg(m_template.toHtmlEscaped(), qs(t->file).toHtmlEscaped()),
-                         m_content);
+                             .arg(m_template.toHtmlEscaped(), toQt(t->file).toHtmlEscaped()),
+                         m_form);
     m_title->setWordWrap(true);
-    m_layout->addWidget(m_title);
+    m_form->addWidget(m_title);
+    addGeneral(*t);
+    std::vector<model::ComponentInfo> components = m_document.templateComponents(m_template);
+    for (const model::ComponentInfo& component : components)
+        m_signature << component.name + component.typeName;
+    m_form->addComponents(components, formHost());
+    refresh();
+}
 
-    auto* general = new QGroupBox(tr("Template"), m_content);
+void TemplateEditor::addGeneral(const scene::EntityTemplate& shown) {
+    auto* general = new QGroupBox(tr("Template"), m_form);
     auto* form = new QFormLayout(general);
     QStringList parents;
-    for (const std::string& p : t->parents)
-        parents << qs(p);
+    for (const std::string& p : shown.parents)
+        parents << toQt(p);
     m_parents = new QLineEdit(parents.join(QStringLiteral(", ")), general);
     m_parents->setObjectName("templateParents");
     m_parents->setToolTip(
@@ -263,14 +250,14 @@ void TemplateEditor::rebuild() {
         if (!m_document.setTemplateParents(m_template, list, &error)) {
             Q_EMIT statusMessage(error);
             QStringList current;
-            if (const scene::EntityTemplate* now = m_document.templates().find(ss(m_template)))
+            if (const scene::EntityTemplate* now = m_document.templates().find(toStd(m_template)))
                 for (const std::string& p : now->parents)
-                    current << qs(p);
+                    current << toQt(p);
             m_parents->setText(current.join(QStringLiteral(", ")));
         }
     });
     form->addRow(tr("Parents"), m_parents);
-    m_description = new QLineEdit(qs(t->description), general);
+    m_description = new QLineEdit(toQt(shown.description), general);
     connect(m_description, &QLineEdit::editingFinished, this, [this] {
         QString error;
         if (!m_document.setTemplateDescription(m_template, m_description->text(), &error))
@@ -278,7 +265,7 @@ void TemplateEditor::rebuild() {
     });
     form->addRow(tr("Description"), m_description);
     m_complete = new QCheckBox(tr("placeable (complete)"), general);
-    m_complete->setChecked(t->complete);
+    m_complete->setChecked(shown.complete);
     connect(m_complete, &QCheckBox::toggled, this, [this](bool on) {
         QString error;
         if (!m_document.setTemplateComplete(m_template, on, &error)) Q_EMIT statusMessage(error);
@@ -287,110 +274,76 @@ void TemplateEditor::rebuild() {
     m_instances = new QLabel(general);
     m_instances->setObjectName("templateInstances");
     form->addRow(tr("Instances"), m_instances);
-    m_layout->addWidget(general);
+    m_form->addWidget(general);
+}
 
-    const scene::Registries& registries = m_document.registries();
+ComponentForm::Host TemplateEditor::formHost() {
+    ComponentForm::Host host;
+    host.editorName = QStringLiteral("templateEditor");
+    host.resetToolTip = tr("Inherit the value again");
+    host.title = [](const model::ComponentInfo& component) {
+        return QStringLiteral("%1 (%2)%3")
+            .arg(component.name, component.typeName,
+                 component.fromTemplate ? tr(" — inherited") : QString());
+    };
     // A template's reference names the instance's own components (@this) or a scene entity's.
     model::Document* document = &m_document;
     QString shown = m_template;
-    ReferenceSource references = [document, shown] {
+    host.references = [document, shown] {
         QStringList choices{QString()};
         for (const model::ComponentInfo& c : document->templateComponents(shown))
             choices << QStringLiteral("@this.") + c.name;
         for (const std::string& name : document->scene().entityNames())
-            for (const model::ComponentInfo& c : document->components(qs(name)))
-                choices << QStringLiteral("@%1.%2").arg(qs(name), c.name);
+            for (const model::ComponentInfo& c : document->components(toQt(name)))
+                choices << QStringLiteral("@%1.%2").arg(toQt(name), c.name);
         return choices;
     };
-    for (const model::ComponentInfo& component : m_document.templateComponents(m_template)) {
-        m_signature << component.name + component.typeName;
-        auto* box = new QGroupBox(QStringLiteral("%1 (%2)%3")
-                                      .arg(component.name, component.typeName,
-                                           component.fromTemplate ? tr(" — inherited") : QString()),
-                                  m_content);
-        auto* rows = new QFormLayout(box);
-        rows->setFieldGrowthPolicy(QFormLayout::AllNonFixedFieldsGrow);
-        if (!component.type) {
-            rows->addRow(
-                new QLabel(tr("Unknown component type `%1`.").arg(component.typeName), box));
-            m_layout->addWidget(box);
-            continue;
-        }
-        box->setToolTip(qs(component.type->doc));
-        for (const scene::PropertyDesc& desc : component.type->properties) {
-            Row row{component.name, qs(desc.name)};
-            row.editor = createPropertyEditor(desc, registries.propertyTypes, m_document.files(),
-                                              m_document.project().packages, box, references);
-            row.editor->setObjectName(
-                QStringLiteral("templateEditor:%1.%2").arg(row.component, row.property));
-            row.origin = new QLabel(box);
-            row.origin->setMinimumWidth(70);
-            row.reset = new QToolButton(box);
-            row.reset->setText(QStringLiteral("↺"));
-            row.reset->setToolTip(tr("Inherit the value again"));
-            auto* line = new QWidget(box);
-            auto* h = new QHBoxLayout(line);
-            h->setContentsMargins(0, 0, 0, 0);
-            h->addWidget(row.editor, 1);
-            h->addWidget(row.origin);
-            h->addWidget(row.reset);
-            auto* label = new QLabel(row.property, box);
-            label->setToolTip(QStringLiteral("%1 (%2)").arg(qs(desc.doc), qs(desc.type)));
-            rows->addRow(label, line);
-            QString componentName = row.component, property = row.property;
-            connect(row.editor, &PropertyEditor::edited, this,
-                    [this, componentName, property](const QString& text, bool merge) {
-                        QString error;
-                        if (!m_document.setTemplateValue(m_template, componentName, property, text,
-                                                         &error, merge)) {
-                            Q_EMIT statusMessage(error);
-                            refresh();
-                        }
-                    });
-            connect(row.reset, &QToolButton::clicked, this, [this, componentName, property] {
-                m_document.resetTemplateValue(m_template, componentName, property);
-            });
-            m_rows.push_back(row);
-        }
-        m_layout->addWidget(box);
-    }
+    host.state = [this](const QString& component, const QString& property) {
+        return propertyState(component, property);
+    };
+    host.setValue = [this](const QString& component, const QString& property, const QString& text,
+                           bool merge, QString* error) {
+        return m_document.setTemplateValue(m_template, component, property, text, error, merge);
+    };
+    host.reset = [this](const QString& component, const QString& property) {
+        m_document.resetTemplateValue(m_template, component, property);
+    };
+    host.addComponent = [this](const QString& name, const QString& type, QString* error) {
+        return m_document.addTemplateComponent(m_template, name, type, error);
+    };
+    return host;
+}
 
-    auto* add = new QGroupBox(tr("Add component"), m_content);
-    auto* h = new QHBoxLayout(add);
-    auto* types = new QComboBox(add);
-    for (const scene::ComponentType* type : registries.componentTypes.all())
-        types->addItem(qs(type->name));
-    auto* name = new QLineEdit(add);
-    name->setPlaceholderText(tr("name (default: the type)"));
-    auto* button = new QPushButton(tr("Add"), add);
-    h->addWidget(types, 1);
-    h->addWidget(name, 1);
-    h->addWidget(button);
-    connect(button, &QPushButton::clicked, this, [this, types, name] {
-        QString error;
-        QString componentName =
-            name->text().trimmed().isEmpty() ? types->currentText() : name->text().trimmed();
-        if (!m_document.addTemplateComponent(m_template, componentName, types->currentText(),
-                                             &error))
-            Q_EMIT statusMessage(error);
-    });
-    m_layout->addWidget(add);
-    m_layout->addStretch();
-    refresh();
+ComponentForm::PropertyState TemplateEditor::propertyState(const QString& component,
+                                                           const QString& property) const {
+    ComponentForm::PropertyState state;
+    state.values << m_document.templateValueText(m_template, component, property);
+    scene::ValueOrigin origin = m_document.templateValueOrigin(m_template, component, property);
+    bool own = origin.kind == scene::ValueOrigin::Kind::Template &&
+               toQt(origin.templateName) == m_template;
+    if (own)
+        state.origin = tr("<b>set here</b>");
+    else if (origin.kind == scene::ValueOrigin::Kind::Template)
+        state.origin = toQt(origin.templateName).section('/', -1).toHtmlEscaped();
+    else
+        state.origin = tr("<i>default</i>");
+    state.originToolTip = toQt(origin.describe());
+    state.resettable = own;
+    return state;
 }
 
 void TemplateEditor::refresh() {
-    const scene::EntityTemplate* t = m_document.templates().find(ss(m_template));
+    const scene::EntityTemplate* t = m_document.templates().find(toStd(m_template));
     if (t && m_parents && !m_parents->hasFocus()) {
         QStringList parents;
         for (const std::string& p : t->parents)
-            parents << qs(p);
+            parents << toQt(p);
         QSignalBlocker block(m_parents);
         m_parents->setText(parents.join(QStringLiteral(", ")));
     }
     if (t && m_description && !m_description->hasFocus()) {
         QSignalBlocker block(m_description);
-        m_description->setText(qs(t->description));
+        m_description->setText(toQt(t->description));
     }
     if (t && m_complete) {
         QSignalBlocker block(m_complete);
@@ -402,22 +355,7 @@ void TemplateEditor::refresh() {
                                                  : tr("%1 in this scene").arg(instances.size()));
         m_instances->setToolTip(instances.mid(0, 40).join(QLatin1Char('\n')));
     }
-    for (Row& row : m_rows) {
-        row.editor->setValueText(
-            m_document.templateValueText(m_template, row.component, row.property));
-        scene::ValueOrigin origin =
-            m_document.templateValueOrigin(m_template, row.component, row.property);
-        bool own = origin.kind == scene::ValueOrigin::Kind::Template &&
-                   qs(origin.templateName) == m_template;
-        if (own)
-            row.origin->setText(tr("<b>set here</b>"));
-        else if (origin.kind == scene::ValueOrigin::Kind::Template)
-            row.origin->setText(qs(origin.templateName).section('/', -1).toHtmlEscaped());
-        else
-            row.origin->setText(tr("<i>default</i>"));
-        row.origin->setToolTip(qs(origin.describe()));
-        row.reset->setEnabled(own);
-    }
+    m_form->refresh();
 }
 
 } // namespace kage::studio::ui

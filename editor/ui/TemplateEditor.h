@@ -1,22 +1,16 @@
 #pragma once
 
+#include "editor/ui/ComponentForm.h"
+
 #include <QString>
 #include <QStringList>
 #include <QWidget>
 
-#include <vector>
-
 class QCheckBox;
 class QLabel;
 class QLineEdit;
-class QToolButton;
 class QTreeWidget;
 class QTreeWidgetItem;
-class QVBoxLayout;
-
-namespace kage::studio::model {
-class Document;
-}
 
 namespace kage::studio::ui {
 
@@ -29,7 +23,8 @@ class PropertyEditor;
  * inspector. Each value shows whether the template sets it or inherits it (and from which
  * parent), with a reset. New templates are created at the top or derived from the chosen one.
  * Every edit is an undo step of the document; it reaches every instance that does not override
- * the value (the viewport redraws them), and saving writes the template's canonical file.
+ * the value (the viewport redraws them), and saving writes the template's canonical file. The
+ * component values are a ComponentForm, shared with the inspector.
  */
 class TemplateEditor : public QWidget {
     Q_OBJECT
@@ -52,26 +47,24 @@ Q_SIGNALS:
     void statusMessage(const QString& message);
 
 private:
-    struct Row {
-        QString component;
-        QString property;
-        PropertyEditor* editor = nullptr;
-        QLabel* origin = nullptr;
-        QToolButton* reset = nullptr;
-    };
     void reloadTree();
     void rebuild();
+    /** The template's own fields: parents, description, placeable, its instances. */
+    void addGeneral(const scene::EntityTemplate& shown);
     /** Rebuilds once control is back in the event loop: a signal of a widget the rebuild deletes
      * may be what asked for it. Accessors flush a pending rebuild. */
     void scheduleRebuild();
     void flushRebuild() const;
     void refresh();
+    ComponentForm::PropertyState propertyState(const QString& component,
+                                               const QString& property) const;
+    /** What the form shows of the template and how an edit reaches it. */
+    ComponentForm::Host formHost();
     void askNew(bool derive);
 
     model::Document& m_document;
     QTreeWidget* m_tree = nullptr;
-    QWidget* m_content = nullptr;
-    QVBoxLayout* m_layout = nullptr;
+    ComponentForm* m_form = nullptr;
     QLabel* m_title = nullptr;
     QLineEdit* m_parents = nullptr;
     QLineEdit* m_description = nullptr;
@@ -80,7 +73,6 @@ private:
     QString m_template;
     QStringList m_signature;
     bool m_rebuildPending = false;
-    std::vector<Row> m_rows;
 };
 
 } // namespace kage::studio::ui
