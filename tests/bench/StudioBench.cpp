@@ -5,12 +5,12 @@
 #include "editor/ui/Inspector.h"
 #include "editor/ui/MainWindow.h"
 #include "editor/viewport/SceneViewport.h"
+#include "tests/editor/StudioFixture.h"
 
 #include "runtime/io/Schema.h"
 
 #include <QApplication>
 #include <QDir>
-#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSettings>
@@ -23,18 +23,9 @@
 #include <random>
 #include <vector>
 
-namespace {
+using kage::studio::test::copyTree;
 
-bool copyTree(const QString& from, const QString& to) {
-    QDirIterator it(from, QDir::Files | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        QString file = it.next();
-        QString target = to + file.mid(from.size());
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        if (!QFile::copy(file, target)) return false;
-    }
-    return true;
-}
+namespace {
 
 /** A scene of `count` standard entities of five kinds on a 4 m grid, plus the demo's primary
  * entities. */

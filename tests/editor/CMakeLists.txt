@@ -27,7 +27,13 @@ set_tests_properties(studio_document_test PROPERTIES ENVIRONMENT
                      "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen;XDG_STATE_HOME=${CMAKE_BINARY_DIR}/test-state/studio_document_test;XDG_CONFIG_HOME=${CMAKE_BINARY_DIR}/test-config/studio_document_test")
 
 if(TARGET kage_studio_ui)
-    kage_studio_test(studio_window_test SOURCES MainWindowTest.cpp LIBS kage_studio_ui)
+    # The studio in a window as the window tests set it up (StudioFixture.h), compiled once.
+    add_library(kage_studio_test_fixture STATIC StudioFixture.cpp)
+    set_target_properties(kage_studio_test_fixture PROPERTIES AUTOMOC ON)
+    target_compile_options(kage_studio_test_fixture PRIVATE -Wall -Wextra)
+    target_link_libraries(kage_studio_test_fixture PUBLIC kage_studio_ui Qt5::Test)
+
+    kage_studio_test(studio_window_test SOURCES MainWindowTest.cpp LIBS kage_studio_test_fixture)
 endif()
 if(TARGET kage-studio)
     kage_studio_test(studio_screenshot_test SOURCES ScreenshotTest.cpp LIBS Qt5::Gui)

@@ -1,14 +1,14 @@
 // Kage Studio in a real window (xvfb-run): open the demo, select, edit in the inspector, save,
 // undo back to the same bytes, shortcuts, console, viewport picking.
-#include "editor/ui/MainWindow.h"
+#include "tests/editor/StudioFixture.h"
+
 #include "editor/ui/ConsoleView.h"
 #include "editor/ui/Inspector.h"
 #include "editor/ui/LogView.h"
+#include "editor/ui/MainWindow.h"
 #include "editor/ui/Outliner.h"
 #include "editor/ui/PropertyEditors.h"
 #include "editor/viewport/SceneViewport.h"
-
-#include "runtime/io/Schema.h"
 
 #include <glm/gtc/quaternion.hpp>
 
@@ -16,59 +16,32 @@
 #include <QApplication>
 #include <QCheckBox>
 #include <QDir>
-#include <QDirIterator>
 #include <QDockWidget>
 #include <QDoubleSpinBox>
-#include <QFile>
+#include <QFileInfo>
 #include <QLabel>
 #include <QLineEdit>
 #include <QMessageBox>
 #include <QPushButton>
-#include <QSettings>
 #include <QSortFilterProxyModel>
-#include <QTemporaryDir>
 #include <QTimer>
 #include <QToolButton>
 #include <QTreeView>
 #include <QtTest>
 
 using kage::studio::ui::MainWindow;
+using namespace kage::studio::test;
 
-namespace {
-
-bool copyTree(const QString& from, const QString& to) {
-    QDirIterator it(from, QDir::Files | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        QString file = it.next();
-        QString target = to + file.mid(from.size());
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        if (!QFile::copy(file, target)) return false;
-    }
-    return true;
-}
-
-QByteArray readAll(const QString& path) {
-    QFile file(path);
-    return file.open(QIODevice::ReadOnly) ? file.readAll() : QByteArray();
-}
-
-} // namespace
-
-class MainWindowTest : public QObject {
+class MainWindowTest : public StudioFixture {
     Q_OBJECT
 
-private:
-    QTemporaryDir
-        m_tree; // a copy of projects/ and packages/, so saving never touches the source tree
-    QString m_sceneFile;
-    QByteArray m_original;
-    std::unique_ptr<MainWindow> m_window;
+public:
+    MainWindowTest() : StudioFixture("KageStudioTest") {}
 
+private:
     QDoubleSpinBox* spinOf(const QString& component, const QString& property, int index = 0) {
-        auto* editor = m_window->inspector()->editor(component, property);
-        if (!editor) return nullptr;
-        auto spins = editor->findChildren<QDoubleSpinBox*>();
-        return index < spins.size() ? spins[index] : nullptr;
+        return kage::studio::test::spinOf(m_window->inspector()->editor(component, property),
+                                          index);
     }
     void shortcut(int key, Qt::KeyboardModifiers modifiers = Qt::NoModifier) {
         QApplication::setActiveWindow(m_window.get());
@@ -87,47 +60,17 @@ private:
                     return model->index(r, 0, model->index(g, 0));
         return {};
     }
-    void undoAll() {
-        while (m_window->document().undoStack().canUndo())
-            m_window->document().undoStack().undo();
-    }
 
 private Q_SLOTS:
     void initTestCase() {
-        QCoreApplication::setOrganizationName("KageStudioTest");
-        // Never the user's own settings (CTest sets XDG_CONFIG_HOME per test).
-        QVERIFY(qEnvironmentVariableIsSet("XDG_CONFIG_HOME"));
-        QVERIFY(QSettings().fileName().startsWith(qEnvironmentVariable("XDG_CONFIG_HOME")));
-        QSettings().clear();
-        QVERIFY(m_tree.isValid());
-        QString root = QString::fromStdString(kage::io::dataRoot());
-        QVERIFY(copyTree(root + "/projects", m_tree.path() + "/projects"));
-        QVERIFY(copyTree(root + "/packages", m_tree.path() + "/packages"));
-        m_sceneFile = m_tree.path() + "/packages/SilenceOfNight/scenes/Village.kscene";
-        m_original = readAll(m_sceneFile);
-        QVERIFY(!m_original.isEmpty());
-
-        m_window = std::make_unique<MainWindow>();
-        QString error;
-        QVERIFY2(m_window->openProject(m_tree.path() + "/projects/SilenceOfNight", &error),
-                 qPrintable(error));
-        m_window->resize(1400, 860);
-        m_window->show();
-        QVERIFY(QTest::qWaitForWindowExposed(m_window.get()));
+        StudioFixture::initTestCase();
+        if (QTest::currentTestFailed()) return;
         QApplication::setActiveWindow(m_window.get());
     }
 
     void cleanup() {
-        undoAll();
-        m_window->document().setSelection({});
+        StudioFixture::cleanup();
         m_window->outliner()->filter()->clear();
-    }
-
-    void cleanupTestCase() {
-        undoAll();
-        m_window->document().undoStack().setClean(); // close without the unsaved-changes prompt
-        m_window->close();
-        m_window.reset();
     }
 
     void opensTheDemo() {
@@ -427,10 +370,5 @@ private Q_SLOTS:
     }
 };
 
-int main(int argc, char** argv) {
-    kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
-    QApplication app(argc, argv);
-    MainWindowTest test;
-    return QTest::qExec(&test, argc, argv);
-}
+KAGE_STUDIO_TEST_MAIN(MainWindowTest)
 #include "MainWindowTest.moc"

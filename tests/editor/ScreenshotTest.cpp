@@ -1,4 +1,6 @@
 // kage-studio --screenshot: the PNG is written once the window has rendered, and shows a scene.
+#include "TestFolders.h"
+
 #include <QColor>
 #include <QFileInfo>
 #include <QImage>
@@ -23,6 +25,10 @@ class ScreenshotTest : public QObject {
     }
 
 private Q_SLOTS:
+    // The studios it starts keep their settings (recent projects, layout) in the test's own
+    // folders.
+    void initTestCase() { kage::studio::test::verifyOwnConfigAndState(); }
+
     void writesAPngOfTheRenderedWindow() {
         QTemporaryDir dir;
         QString file = dir.filePath("studio.png");
