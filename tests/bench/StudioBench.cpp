@@ -4,15 +4,13 @@
 //   xvfb-run -a taskset -c 0 bin/bench/studio_bench [ENTITIES] [REPETITIONS]
 #include "editor/ui/Inspector.h"
 #include "editor/ui/MainWindow.h"
-#if KAGE_STUDIO_HAS_VIEWPORT
 #include "editor/viewport/SceneViewport.h"
-#endif
+#include "tests/editor/StudioFixture.h"
 
 #include "runtime/io/Schema.h"
 
 #include <QApplication>
 #include <QDir>
-#include <QDirIterator>
 #include <QElapsedTimer>
 #include <QFile>
 #include <QSettings>
@@ -25,18 +23,9 @@
 #include <random>
 #include <vector>
 
-namespace {
+using kage::studio::test::copyTree;
 
-bool copyTree(const QString& from, const QString& to) {
-    QDirIterator it(from, QDir::Files | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        QString file = it.next();
-        QString target = to + file.mid(from.size());
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        if (!QFile::copy(file, target)) return false;
-    }
-    return true;
-}
+namespace {
 
 /** A scene of `count` standard entities of five kinds on a 4 m grid, plus the demo's primary
  * entities. */
@@ -85,9 +74,7 @@ double median(std::vector<double> values) {
 } // namespace
 
 int main(int argc, char** argv) {
-#if KAGE_STUDIO_HAS_VIEWPORT
     kage::studio::viewport::SceneViewport::setDefaultSurfaceFormat();
-#endif
     QApplication app(argc, argv);
     QCoreApplication::setOrganizationName("KageStudioBench");
     qputenv("KAGE_STUDIO_RECOVERY", "ignore");
@@ -133,11 +120,7 @@ int main(int argc, char** argv) {
         window->show();
         auto ready = [&] {
             bool exposed = window->windowHandle() && window->windowHandle()->isExposed();
-#if KAGE_STUDIO_HAS_VIEWPORT
             return exposed && window->sceneViewport()->hasRendered();
-#else
-            return exposed;
-#endif
         };
         while (!ready()) {
             if (clock.elapsed() > 120000) {
