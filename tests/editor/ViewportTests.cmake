@@ -7,6 +7,15 @@ if(TARGET kage_studio_viewport)
                                KAGE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/baselines")
 endif()
 
+# The viewport's VTK-free maths (rays, snapping, the gizmo's drag, box selection, waypoint
+# insertion): no VTK and no display, so it runs headless.
+if(TARGET kage_studio_viewport_math)
+    kage_studio_test(studio_viewport_math_test SOURCES ViewportMathTest.cpp
+                     LIBS kage_studio_viewport_math)
+    set_tests_properties(studio_viewport_math_test PROPERTIES ENVIRONMENT
+                         "KAGE_ROOT=${PROJECT_SOURCE_DIR};QT_QPA_PLATFORM=offscreen")
+endif()
+
 # The viewport's share of a 10,000-entity scene (bin/bench/studio_viewport_bench); CTest runs it
 # small as a smoke test, numbers come from a manual pinned run.
 if(TARGET kage_studio_viewport)
