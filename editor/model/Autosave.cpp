@@ -4,7 +4,7 @@
 #include "editor/model/Text.h"
 
 #include "runtime/core/Log.h"
-#include "runtime/io/Xml.h"
+#include "runtime/io/File.h"
 
 #include <QCryptographicHash>
 #include <QDir>

@@ -5,7 +5,7 @@
 
 #include "runtime/core/Property.h"
 #include "runtime/core/Text.h"
-#include "runtime/render/LevelOfDetail.h"
+#include "runtime/geometry/LevelOfDetail.h"
 
 #include <algorithm>
 #include <cmath>
@@ -270,7 +270,7 @@ LodSwitching lodSwitching(const std::function<std::string(const std::string& pro
 
 int lodLevel(const LodSwitching& lod, double distance) {
     // From level 0 the hysteresis never applies: it only holds a coarser level on the way back.
-    return render::selectLevelOfDetail(float(distance), 0, lod.distances, lod.levels, 0.0f);
+    return geometry::selectLevelOfDetail(float(distance), 0, lod.distances, lod.levels, 0.0f);
 }
 
 int lodLevel(const Document& document, const QString& entity, double distance) {

@@ -95,7 +95,7 @@ struct LodSwitching {
 LodSwitching lodSwitching(const std::function<std::string(const std::string& property)>& text);
 /**
  * The level (0 = the full mesh, up to 3) drawn at `distance` metres: the runtime's
- * render::selectLevelOfDetail for a camera coming from nearer (levels walked in order from 0).
+ * geometry::selectLevelOfDetail for a camera coming from nearer (levels walked in order from 0).
  */
 int lodLevel(const LodSwitching& lod, double distance);
 /** lodLevel of an entity's Mesh component; -1 when the entity has none. */

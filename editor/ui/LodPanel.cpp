@@ -6,7 +6,7 @@
 #include "runtime/core/Log.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/geometry/ObjFormat.h"
-#include "runtime/io/Xml.h"
+#include "runtime/io/File.h"
 
 #include <QCheckBox>
 #include <QDir>

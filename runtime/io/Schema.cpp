@@ -8,6 +8,7 @@
 #include <algorithm>
 #include <cstdlib>
 #include <filesystem>
+#include <map>
 
 #ifndef KAGE_SOURCE_DIR
 #define KAGE_SOURCE_DIR "."
@@ -27,22 +28,55 @@ struct SchemaSet::Compiled {
 
 namespace {
 
+/**
+ * Turns libxml2's schema errors into located diagnostics. A flood stays cheap and readable:
+ * lines are found through an index built once (not by scanning from the top per error), errors
+ * of one kind on one element are summarised after kPerElement, and a file's errors after
+ * kPerFile.
+ */
 struct ErrorCollector {
+    static constexpr int kPerElement = 3;
+    static constexpr int kPerFile = 100;
+
     const std::string* path;
     core::Diagnostics* diagnostics;
     std::string_view text = {};
-};
+    std::vector<std::size_t> lineStarts = {};
+    std::map<std::pair<const void*, int>, int> perElement = {}; // (node, error code) → count
+    int shown = 0;
+    int suppressedForFile = 0;
+    struct Summary {
+        core::SourceLocation where;
+        std::string element;
+        int more = 0;
+    };
+    std::map<std::pair<const void*, int>, Summary> summaries = {};
 
-std::string_view lineOf(std::string_view text, int line) {
-    std::size_t start = 0;
-    for (int l = 1; l < line; ++l) {
-        start = text.find('\n', start);
-        if (start == std::string_view::npos) return {};
-        ++start;
+    std::string_view lineOf(int line) {
+        if (lineStarts.empty()) {
+            lineStarts.push_back(0);
+            for (std::size_t i = 0; i < text.size(); ++i)
+                if (text[i] == '\n') lineStarts.push_back(i + 1);
+        }
+        if (line < 1 || std::size_t(line) > lineStarts.size()) return {};
+        std::size_t start = lineStarts[std::size_t(line) - 1];
+        std::size_t end =
+            std::size_t(line) < lineStarts.size() ? lineStarts[std::size_t(line)] - 1 : text.size();
+        return text.substr(start, end - start);
     }
-    std::size_t end = text.find('\n', start);
-    return text.substr(start, end == std::string_view::npos ? std::string_view::npos : end - start);
-}
+
+    /** Adds the summaries of what was held back; called once after validation. */
+    void finish() {
+        for (const auto& [key, summary] : summaries)
+            diagnostics->note(summary.where, "… and " + std::to_string(summary.more) +
+                                                 " more errors of the same kind on element `" +
+                                                 summary.element + "`");
+        if (suppressedForFile > 0)
+            diagnostics->note({*path, 1, 1}, "… and " + std::to_string(suppressedForFile) +
+                                                 " more schema errors in this file (the first " +
+                                                 std::to_string(kPerFile) + " are shown)");
+    }
+};
 
 std::string quoted(const std::string& message, const std::string& word) {
     std::size_t at = message.find(word + " '");
@@ -53,8 +87,7 @@ std::string quoted(const std::string& message, const std::string& word) {
 }
 
 /** libxml2 gives no column for schema errors: find the attribute or element on its line. */
-int findColumn(std::string_view text, int line, const std::string& message) {
-    std::string_view source = lineOf(text, line);
+int findColumn(std::string_view source, const std::string& message) {
     if (source.empty()) return 1;
     std::string attribute = quoted(message, "attribute");
     if (!attribute.empty()) {
@@ -76,9 +109,31 @@ void collectError(void* context, xmlErrorPtr error) {
     std::string message = error->message ? error->message : "schema violation";
     while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
         message.pop_back();
+    std::pair<const void*, int> key{error->node, error->code};
+    int seen = error->node ? ++collector->perElement[key] : 1;
+    if (seen > ErrorCollector::kPerElement || collector->shown >= ErrorCollector::kPerFile) {
+        if (seen > ErrorCollector::kPerElement) {
+            ErrorCollector::Summary& summary = collector->summaries[key];
+            ++summary.more;
+        } else {
+            ++collector->suppressedForFile;
+        }
+        return;
+    }
     // libxml2 names elements "Element 'x': ..."; keep its words, they are precise.
-    int column = error->int2 > 0 ? error->int2 : findColumn(collector->text, error->line, message);
-    collector->diagnostics->error({*collector->path, error->line, column}, message);
+    int column = error->int2 > 0
+                     ? error->int2
+                     : findColumn(collector->text.empty() ? std::string_view()
+                                                          : collector->lineOf(error->line),
+                                  message);
+    core::SourceLocation where{*collector->path, error->line, column};
+    collector->diagnostics->error(where, message);
+    ++collector->shown;
+    if (seen == ErrorCollector::kPerElement) {
+        ErrorCollector::Summary& summary = collector->summaries[key];
+        summary.where = where;
+        summary.element = quoted(message, "Element");
+    }
 }
 
 void ignoreGenericError(void*, const char*, ...) {}
@@ -161,6 +216,7 @@ bool SchemaSet::validate(std::string_view text, const std::string& path,
     xmlSchemaValidCtxtPtr context = xmlSchemaNewValidCtxt(it->second->schema);
     xmlSchemaSetValidStructuredErrors(context, collectError, &collector);
     int result = xmlSchemaValidateDoc(context, document);
+    collector.finish();
     xmlSchemaFreeValidCtxt(context);
     xmlFreeDoc(document);
     if (result != 0 && diagnostics.errorCount() == before)

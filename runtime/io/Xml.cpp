@@ -343,18 +343,42 @@ public:
         return int(at) + 1;
     }
 
-    /** Line and column of `name=` in the tag that starts at (line, column). */
+    /**
+     * Line and column of `name=` in the tag that starts at (line, column). Attributes are asked
+     * for in document order, so the search for the next one in the same tag starts after the
+     * last one found: linear in the tag, not quadratic in its attributes.
+     */
     Position attribute(int line, int column, const std::string& name) {
-        for (int l = line; l <= m_lines.lineCount() && l < line + 64; ++l) {
+        bool sameTag = line == m_tagLine && column == m_tagColumn;
+        if (!sameTag) {
+            m_tagLine = line;
+            m_tagColumn = column;
+            m_attributeLine = line;
+            m_attributeOffset = std::size_t(std::max(column, 1) - 1);
+        }
+        for (int l = m_attributeLine; l <= m_lines.lineCount() && l < line + 64; ++l) {
             std::string_view text = m_lines.lineText(l);
-            std::size_t from = (l == line) ? std::size_t(std::max(column, 1) - 1) : 0;
+            std::size_t from = (l == m_attributeLine) ? m_attributeOffset : 0;
             std::size_t at = text.find(name, from);
             while (at != std::string_view::npos) {
                 bool startOk = at == 0 || !isNameChar(text[at - 1]);
                 std::size_t after = at + name.size();
                 while (after < text.size() && (text[after] == ' ' || text[after] == '\t'))
                     ++after;
-                if (startOk && after < text.size() && text[after] == '=') return {l, int(at) + 1};
+                if (startOk && after < text.size() && text[after] == '=') {
+                    // Continue after this attribute's quoted value (when on the same line),
+                    // so a later name inside the value is not mistaken for the attribute.
+                    std::size_t next = after + 1;
+                    while (next < text.size() && (text[next] == ' ' || text[next] == '\t'))
+                        ++next;
+                    if (next < text.size() && (text[next] == '"' || text[next] == '\'')) {
+                        std::size_t close = text.find(text[next], next + 1);
+                        if (close != std::string_view::npos) next = close + 1;
+                    }
+                    m_attributeLine = l;
+                    m_attributeOffset = next;
+                    return {l, int(at) + 1};
+                }
                 at = text.find(name, at + 1);
             }
         }
@@ -369,6 +393,9 @@ private:
     const LineIndex& m_lines;
     int m_lastLine = 0;
     std::size_t m_lastOffset = 0;
+    int m_tagLine = 0, m_tagColumn = 0; // the tag whose attributes are being located
+    int m_attributeLine = 0;
+    std::size_t m_attributeOffset = 0; // just after the last attribute found in it
 };
 
 struct Converter {

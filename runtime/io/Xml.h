@@ -1,10 +1,6 @@
 #pragma once
 
 #include "runtime/core/Error.h"
-// Only for the files that still reach readTextFile/writeFileAtomically through this header
-// (editor/model/Autosave.cpp, Document.cpp, editor/ui/LodPanel.cpp,
-// tests/e2e/ShippedFilesTest.cpp): once they include File.h themselves, drop this line.
-#include "runtime/io/File.h"
 
 #include <cstddef>
 #include <optional>

@@ -1,11 +1,11 @@
 #include "runtime/render/Renderer.h"
 
+#include "runtime/geometry/LevelOfDetail.h"
 #include "runtime/geometry/Mesh.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/io/PackageFileSystem.h"
 #include "runtime/render/DrawContext.h"
 #include "runtime/render/GlowPass.h"
-#include "runtime/render/LevelOfDetail.h"
 #include "runtime/render/LitPass.h"
 #include "runtime/render/OverlayPass.h"
 #include "runtime/render/ParticlePass.h"
@@ -304,8 +304,9 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
             drawn.lastPass = pass;
             int& state = drawn.lod;
             float distance = glm::distance(camera.position, position);
-            state = selectLevelOfDetail(distance, state, distances, levels,
-                                        float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
+            state =
+                geometry::selectLevelOfDetail(distance, state, distances, levels,
+                                              float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
             if (!files[std::size_t(state)].empty()) {
                 MeshId id = meshFile(files[std::size_t(state)], diagnostics);
                 if (id >= 0) {

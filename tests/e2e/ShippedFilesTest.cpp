@@ -2,6 +2,7 @@
 // what the studio saves for an unchanged file is what is on disk.
 
 #include "runtime/engine/Engine.h"
+#include "runtime/io/File.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/scene/Scene.h"
 

@@ -8,8 +8,8 @@
 #include "editor/viewport/SceneViewport.h"
 
 #include "runtime/engine/Engine.h"
+#include "runtime/geometry/LevelOfDetail.h"
 #include "runtime/io/Schema.h"
-#include "runtime/render/LevelOfDetail.h"
 
 #include <QAction>
 #include <QApplication>
@@ -467,7 +467,7 @@ private Q_SLOTS:
         m_view->setLodPreview(10.0);
         QCOMPARE(m_view->previewLodLevel("House"), 0);
         // The level the runtime draws (Renderer::submitScene): only levels contiguous from lod1
-        // count, walked in order (render::selectLevelOfDetail). lod2 without lod1 is never drawn.
+        // count, walked in order (geometry::selectLevelOfDetail). lod2 without lod1 is never drawn.
         QVERIFY(m_document.setProperty("House", "Mesh", "lod1Mesh", ""));
         QVERIFY(m_document.setProperty("House", "Mesh", "lod2Mesh", "Base/meshes/unit_box.obj"));
         QVERIFY(m_document.setProperty("House", "Mesh", "lod2Distance", "40"));
@@ -486,7 +486,7 @@ private Q_SLOTS:
         QCOMPARE(m_view->previewLodLevel("House"), 2);
         for (float d = 0; d <= 120; d += 2.5f)
             QCOMPARE(model::lodLevel(m_document, "House", d),
-                     kage::render::selectLevelOfDetail(d, 0, {50, 30, 60}, 2, 0.1f));
+                     kage::geometry::selectLevelOfDetail(d, 0, {50, 30, 60}, 2, 0.1f));
         m_view->setLodPreview(std::nullopt);
         QCOMPARE(m_view->previewLodLevel("House"), -1);
     }

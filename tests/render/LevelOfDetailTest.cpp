@@ -1,10 +1,10 @@
 // LOD switching by distance with hysteresis.
 
-#include "runtime/render/LevelOfDetail.h"
+#include "runtime/geometry/LevelOfDetail.h"
 
 #include <gtest/gtest.h>
 
-using kage::render::selectLevelOfDetail;
+using kage::geometry::selectLevelOfDetail;
 
 TEST(LevelOfDetail, SwitchesCoarserAtTheDistanceAndFinerOnlyPastTheHysteresis) {
     std::array<float, 3> d{20, 40, 60};

@@ -2,7 +2,7 @@
 
 #include <array>
 
-namespace kage::render {
+namespace kage::geometry {
 
 /**
  * Picks the level of detail to draw from the camera distance, with hysteresis so a camera
@@ -29,4 +29,4 @@ inline int selectLevelOfDetail(float distance, int current,
     return current;
 }
 
-} // namespace kage::render
+} // namespace kage::geometry
