@@ -46,8 +46,9 @@ TEST(CutCommand, HollowBoxPiecesAreClosedAndAddUp) {
     EXPECT_NE(r.out.find("\"cap_loops\":2"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"holes\":1"), std::string::npos) << r.out;
     EXPECT_NE(r.out.find("\"ms\":"), std::string::npos);
-    EXPECT_NE(r.out.find("\"first_ms\":"),
-              std::string::npos); // the cold first cut, beside the steady one
+    // One cut without --bench: no first cut to tell from the steady ones.
+    EXPECT_EQ(r.out.find("\"first_ms\":"), std::string::npos) << r.out;
+    EXPECT_EQ(r.out.find("\"bench_cuts\":"), std::string::npos) << r.out;
     std::vector<double> volumes = numbersAfter(r.out, "volume");
     std::vector<double> input = numbersAfter(r.out, "input_volume");
     ASSERT_EQ(volumes.size(), 2u);
@@ -76,6 +77,47 @@ TEST(CutCommand, HollowBoxPiecesAreClosedAndAddUp) {
     }
     EXPECT_NEAR(sum, input[0], 1e-5 * input[0]);
     EXPECT_FALSE(std::filesystem::exists(out + "/piece_2.obj"));
+}
+
+TEST(CutCommand, BenchCutsNTimesAndReportsTheFirstAndTheMedian) {
+    std::string mesh = writeMesh(cutting::corpus::hollowBox(), "hollow_box_bench.obj");
+    std::string out = testing::TempDir() + "cut-bench";
+    std::string once = testing::TempDir() + "cut-bench-once";
+    std::filesystem::remove_all(out);
+    std::filesystem::remove_all(once);
+    const std::string args = " --plane 0,0.1,0,0,3,0 --fixed-point 0.5,-0.5,0.5 --report json";
+    test::RunResult bench = test::runKage("cut " + mesh + args + " --out " + out + " --bench 3");
+    ASSERT_EQ(bench.exitCode, 0) << bench.err;
+    EXPECT_EQ(numbersAfter(bench.out, "bench_cuts"), std::vector<double>{3}) << bench.out;
+    std::vector<double> ms = numbersAfter(bench.out, "ms");
+    std::vector<double> first = numbersAfter(bench.out, "first_ms");
+    ASSERT_EQ(ms.size(), 1u) << bench.out;
+    ASSERT_EQ(first.size(), 1u) << bench.out; // the cold first cut, beside the steady median
+    EXPECT_GE(ms[0], 0.0);
+    EXPECT_GE(first[0], 0.0);
+
+    // The pieces and figures are those of one cut.
+    test::RunResult single = test::runKage("cut " + mesh + args + " --out " + once);
+    ASSERT_EQ(single.exitCode, 0) << single.err;
+    EXPECT_EQ(numbersAfter(bench.out, "volume"), numbersAfter(single.out, "volume"));
+    for (int i = 0; i < 2; ++i) {
+        const std::string file = "/piece_" + std::to_string(i) + ".obj";
+        EXPECT_EQ(test::slurp(out + file), test::slurp(once + file)) << file;
+    }
+
+    // Without --report: one line with both times.
+    test::RunResult plain =
+        test::runKage("cut " + mesh + " --plane 0,0.1,0,0,3,0 --out " + out + " --bench 2");
+    ASSERT_EQ(plain.exitCode, 0) << plain.err;
+    EXPECT_NE(plain.out.find("2 cut(s): ms "), std::string::npos) << plain.out;
+    EXPECT_NE(plain.out.find("first_ms "), std::string::npos) << plain.out;
+
+    for (const char* bad : {"0", "-1", "x", "2.5", ""})
+        EXPECT_EQ(
+            test::runKage("cut " + mesh + " --plane 0,0.1,0,0,3,0 --out " + out + " --bench " + bad)
+                .exitCode,
+            2)
+            << "--bench " << bad;
 }
 
 TEST(CutCommand, MissNonManifoldAndUsage) {

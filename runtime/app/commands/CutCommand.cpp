@@ -1,5 +1,5 @@
 // `kage cut`: cut a mesh file by a plane into capped pieces written as OBJ. All the work is in
-// kage_cutting; this file parses, times the cut and prints.
+// kage_cutting; this file parses, cuts once (or N times with --bench), times it and prints.
 
 #include "runtime/app/Command.h"
 #include "runtime/core/Error.h"
@@ -23,7 +23,7 @@ namespace {
 
 const char* kUsage =
     R"(usage: kage cut MESH --plane px,py,pz,nx,ny,nz --out DIR [--uv-region u0,v0,u1,v1]
-                [--fixed-point x,y,z] [--report json]
+                [--fixed-point x,y,z] [--report json] [--bench N]
 
 Cuts MESH (.obj .ply .off .gltf .glb) by the infinite plane through point (px,py,pz) with
 normal (nx,ny,nz) (any non-zero length), both in the mesh's coordinates, and writes every
@@ -37,12 +37,18 @@ faces outward on both sides and takes its UVs from the reserved texture rectangl
   --fixed-point x,y,z      the object's fixed point: the piece holding it stays static
   --report json            print one JSON object: pieces (triangles, vertices, closed,
                            volume, mass, holds_fixed_point, side), input_volume, cap_loops,
-                           holes, open_chains, ms (the steady time of the cut in memory:
-                           median of repeated cuts after a warm-up one, file I/O excluded)
-                           and first_ms (the first cut, with its cold allocations)
+                           holes, open_chains and ms (the time of the cut in memory, file
+                           I/O excluded)
+  --bench N                cut N times (N >= 1) with one cutter, to time the cut; the
+                           report's ms is then the steady time (median of the cuts after
+                           the first; the first when N is 1), first_ms the first cut (with
+                           its cold allocations) and bench_cuts N (without --report, one
+                           line with ms and first_ms). The pieces written are those of the
+                           first cut (every cut gives the same)
 
-A plane that misses the mesh gives one piece, the input. A mesh that cannot be cut (for
-example a non-manifold edge) gives file: error: message and exit 1; bad usage exit 2.
+The mesh is cut once unless --bench is given. A plane that misses the mesh gives one piece,
+the input. A mesh that cannot be cut (for example a non-manifold edge) gives
+file: error: message and exit 1; bad usage exit 2.
 )";
 
 std::vector<double> parseList(const std::string& text, std::size_t count, const char* option) {
@@ -65,19 +71,21 @@ std::vector<double> parseList(const std::string& text, std::size_t count, const 
 /**
  * What `ms` in the report measures: the cut of the mesh in memory to render-ready pieces (caps,
  * piece separation and mass properties included; file I/O and the adjacency index, which a
- * cuttable object builds once, excluded), as a game sees it on every cut after the first: the
- * median of a few cuts by one PlaneCutter after one warm-up cut. The first cut of a process
- * also pays for first-touch page faults of the cutter's scratch buffers and the allocator
- * growing its heap; that time is `first_ms`.
+ * cuttable object builds once, excluded). Without --bench that is the one cut the command does.
+ * With --bench N it is the time a game sees on every cut after the first: the median of the
+ * cuts by one PlaneCutter after the first. The first cut of a process also pays for first-touch
+ * page faults of the cutter's scratch buffers and the allocator growing its heap; that time is
+ * `first_ms`.
  */
 struct CutTiming {
     cutting::CutResult result;
     double firstMs = 0;
-    double steadyMs = 0;
+    double steadyMs = 0; // firstMs when there is one cut
 };
 
 CutTiming timeCut(const geometry::Mesh& mesh, const geometry::Topology& topology,
-                  const cutting::CutPlane& plane, const cutting::CutOptions& options) {
+                  const cutting::CutPlane& plane, const cutting::CutOptions& options,
+                  long long cuts) {
     using Clock = std::chrono::steady_clock;
     auto msSince = [](Clock::time_point start) {
         return std::chrono::duration<double, std::milli>(Clock::now() - start).count();
@@ -86,12 +94,11 @@ CutTiming timeCut(const geometry::Mesh& mesh, const geometry::Topology& topology
     CutTiming timing;
     Clock::time_point start = Clock::now();
     timing.result = cutter.cut(mesh, topology, plane, options);
-    timing.firstMs = msSince(start);
-    if (!timing.result.ok) return timing;
-    // Up to 7 more cuts (the same input gives the same result), within about half a second.
+    timing.firstMs = timing.steadyMs = msSince(start);
+    if (!timing.result.ok || cuts < 2) return timing;
+    // The same input gives the same result: the later cuts only time it.
     std::vector<double> times;
-    const Clock::time_point budgetStart = Clock::now();
-    while (times.empty() || (times.size() < 7 && msSince(budgetStart) < 500.0)) {
+    for (long long i = 1; i < cuts; ++i) {
         start = Clock::now();
         cutting::CutResult again = cutter.cut(mesh, topology, plane, options);
         times.push_back(msSince(start));
@@ -108,6 +115,7 @@ int run(Arguments& args) {
     std::optional<std::string> uvText = args.value("--uv-region");
     std::optional<std::string> fixedText = args.value("--fixed-point");
     std::optional<std::string> report = args.value("--report");
+    std::optional<std::string> benchText = args.value("--bench");
     std::vector<std::string> rest = args.positionals();
     if (rest.empty()) throw UsageError{"missing MESH"};
     if (rest.size() > 1) throw UsageError{"unexpected argument `" + rest[1] + "`"};
@@ -116,6 +124,13 @@ int run(Arguments& args) {
     if (report && *report != "json")
         throw UsageError{"--report takes `json`, not `" + *report + "`"};
     const bool json = report.has_value();
+    long long cuts = 1;
+    if (benchText) {
+        std::optional<long long> parsed = core::parseInteger(*benchText);
+        if (!parsed || *parsed < 1 || *parsed > 1000000)
+            throw UsageError{"--bench takes a whole number of cuts >= 1, not `" + *benchText + "`"};
+        cuts = *parsed;
+    }
     const std::string path = rest[0];
 
     std::vector<double> p = parseList(*planeText, 6, "--plane");
@@ -152,7 +167,7 @@ int run(Arguments& args) {
     // The adjacency index is built once per mesh (a cuttable object keeps it), outside the cut's
     // time.
     std::shared_ptr<const geometry::Topology> topology = mesh->sharedTopology();
-    CutTiming timing = timeCut(*mesh, *topology, plane, options);
+    CutTiming timing = timeCut(*mesh, *topology, plane, options, cuts);
     cutting::CutResult result = std::move(timing.result);
     const double ms = timing.steadyMs;
     if (!result.ok) {
@@ -212,9 +227,16 @@ int run(Arguments& args) {
           << ",\"open_chains\":" << result.openChains << ",\"notes\":[";
         for (std::size_t i = 0; i < result.notes.size(); ++i)
             o << (i ? "," : "") << core::jsonQuote(result.notes[i]);
-        o << "],\"ms\":" << core::formatNumber(ms)
-          << ",\"first_ms\":" << core::formatNumber(timing.firstMs) << "}";
+        o << "],\"ms\":" << core::formatNumber(ms);
+        if (benchText)
+            o << ",\"first_ms\":" << core::formatNumber(timing.firstMs)
+              << ",\"bench_cuts\":" << cuts;
+        o << "}";
         std::cout << o.str() << "\n";
+    } else if (benchText) {
+        std::cout << path << ": " << cuts << " cut(s): ms " << core::formatNumber(ms)
+                  << " (median after the first), first_ms " << core::formatNumber(timing.firstMs)
+                  << "\n";
     }
     return kExitOk;
 }
