@@ -29,7 +29,7 @@ namespace kage::cutting::detail {
  * 8. orderPieces, findFixedPoint: the order of the report, mass shares and the fixed point.
  *
  * Stages read the scratch buffers through `s`. The hot loops copy what they read into locals
- * first: stores through byte arrays (sides, triangle codes) may alias the job's members, which
+ * first: stores through the output arrays (bytes, ids) may alias the job's members, which
  * would otherwise be reloaded on every iteration.
  */
 struct CutJob {
