@@ -29,6 +29,10 @@ endif()
 if(KAGE_SANITIZE)
     add_compile_options(-fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined)
     add_link_options(-fsanitize=address,undefined)
+    # Every executable keeps Mesa's GL driver loaded until exit, so LeakSanitizer can name it in
+    # tests/lsan-system.supp (tests/support/KeepGlDriverLoaded.cpp says why).
+    add_library(kage_keep_gl_driver_loaded OBJECT tests/support/KeepGlDriverLoaded.cpp)
+    link_libraries(kage_keep_gl_driver_loaded ${CMAKE_DL_LIBS})
 endif()
 if(KAGE_FUZZ)
     if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")

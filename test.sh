@@ -2,7 +2,8 @@
 # Set up (install missing Debian packages, configure, build) and run every test.
 #   ./test.sh              the whole suite: unit, io, e2e, editor (under xvfb-run), then the
 #                          libFuzzer targets briefly (clang build)
-#   ./test.sh --sanitize   the suite built with AddressSanitizer + UndefinedBehaviorSanitizer
+#   ./test.sh --sanitize   the runtime and the studio built with AddressSanitizer +
+#                          UndefinedBehaviorSanitizer, every test with leak detection
 #   ./test.sh -L LABEL     only tests with that CTest label (unit, io, ai, geometry, fuzz, bench, e2e, ...)
 set -euo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
@@ -30,15 +31,7 @@ run_ctest() {
     xvfb-run -a -s "-screen 0 1600x1000x24" \
         ctest --test-dir "$here/build/$preset" --output-on-failure -j2 --timeout 1800 "$@" || status=$?
 }
-if [ "$preset" = sanitize ]; then
-    # Tests that drive Mesa's GL driver (label render) run with AddressSanitizer and UBSan but
-    # without leak detection: the driver is unloaded at exit, so LeakSanitizer reports its
-    # allocations from an unknown module that no system-library suppression can name.
-    run_ctest -LE render "${ctest_args[@]}"
-    ASAN_OPTIONS="$ASAN_OPTIONS:detect_leaks=0" run_ctest -L render "${ctest_args[@]}"
-else
-    run_ctest "${ctest_args[@]}"
-fi
+run_ctest "${ctest_args[@]}"
 
 if [ "$preset" = default ] && [ ${#ctest_args[@]} -eq 0 ] && [ $status -eq 0 ]; then
     echo "== libFuzzer targets (clang build) =="
