@@ -1,13 +1,7 @@
 # kage-studio: main.cpp only.
-if(NOT TARGET kage_studio_viewport)
-    return()
-endif()
 find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore InteractionStyle
              InteractionWidgets FiltersSources CommonCore)
 add_executable(kage-studio main.cpp)
-target_compile_options(kage-studio PRIVATE -Wall -Wextra)
 target_link_libraries(kage-studio PRIVATE kage_studio_ui VTK::GUISupportQt)
 vtk_module_autoinit(TARGETS kage-studio MODULES ${VTK_LIBRARIES})
-if(TARGET kage_module_ReferenceExample)
-    add_dependencies(kage-studio kage_module_ReferenceExample) # the demo project loads it
-endif()
+add_dependencies(kage-studio kage_module_ReferenceExample) # the demo project loads it

@@ -383,4 +383,26 @@ void Document::replaceScene(const scene::SceneDescription& scene) {
     if (selectionChanged) Q_EMIT this->selectionChanged();
 }
 
+std::optional<std::string> Document::canonicalValue(const ComponentInfo& info, const QString& owner,
+                                                    const QString& component,
+                                                    const QString& property, const QString& text,
+                                                    QString* error) const {
+    const scene::PropertyDesc* desc = info.type->property(toStd(property));
+    if (!desc) {
+        if (error)
+            *error = QStringLiteral("component type `%1` has no property `%2`")
+                         .arg(info.typeName, property);
+        return std::nullopt;
+    }
+    std::string parseError;
+    auto value = m_registries->propertyTypes.parse(desc->type, toStd(text), &parseError, desc);
+    if (!value) {
+        if (error)
+            *error =
+                QStringLiteral("%1%2.%3: %4").arg(owner, component, property, toQt(parseError));
+        return std::nullopt;
+    }
+    return m_registries->propertyTypes.format(desc->type, *value);
+}
+
 } // namespace kage::studio::model

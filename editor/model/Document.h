@@ -273,6 +273,14 @@ private:
     void replaceTemplate(const std::string& name,
                          const std::optional<scene::EntityTemplate>& entityTemplate);
     void replaceScene(const scene::SceneDescription& scene);
+    /**
+     * The canonical text of `text` as the value of `property` in a component of `info`'s
+     * (known) type, or nullopt with `error` set. `owner` leads the parse message: "Guard1." or
+     * "Base/Guard ".
+     */
+    std::optional<std::string> canonicalValue(const ComponentInfo& info, const QString& owner,
+                                              const QString& component, const QString& property,
+                                              const QString& text, QString* error) const;
     std::optional<std::string> checkTemplateValue(const QString& templateName,
                                                   const QString& component, const QString& property,
                                                   const QString& text, QString* error) const;

@@ -25,16 +25,10 @@ bool Document::setProperty(const QString& entityName, const QString& component,
     if (!info)
         return fail(QStringLiteral("entity `%1` has no component `%2`").arg(entityName, component));
     if (!info->type) return fail(QStringLiteral("unknown component type `%1`").arg(info->typeName));
-    const scene::PropertyDesc* desc = info->type->property(toStd(property));
-    if (!desc)
-        return fail(QStringLiteral("component type `%1` has no property `%2`")
-                        .arg(info->typeName, property));
-    std::string parseError;
-    auto value = m_registries->propertyTypes.parse(desc->type, toStd(text), &parseError, desc);
-    if (!value)
-        return fail(
-            QStringLiteral("%1.%2.%3: %4").arg(entityName, component, property, toQt(parseError)));
-    std::string canonical = m_registries->propertyTypes.format(desc->type, *value);
+    auto value =
+        canonicalValue(*info, entityName + QLatin1Char('.'), component, property, text, error);
+    if (!value) return false;
+    const std::string& canonical = *value;
 
     scene::SceneEntity after = *e;
     if (!after.setOverride(toStd(component), toStd(property), canonical))
@@ -80,19 +74,12 @@ bool Document::setPropertiesOf(const QStringList& entityNames, const QString& co
         if (!info || !info->type)
             return fail(QStringLiteral("entity `%1` has no component `%2` of a known type")
                             .arg(name, component));
-        const scene::PropertyDesc* desc = info->type->property(toStd(property));
-        if (!desc)
-            return fail(QStringLiteral("component type `%1` has no property `%2`")
-                            .arg(info->typeName, property));
-        std::string parseError;
-        auto value = m_registries->propertyTypes.parse(desc->type, toStd(text), &parseError, desc);
-        if (!value)
-            return fail(
-                QStringLiteral("%1.%2.%3: %4").arg(name, component, property, toQt(parseError)));
+        auto value =
+            canonicalValue(*info, name + QLatin1Char('.'), component, property, text, error);
+        if (!value) return false;
         const scene::SceneEntity& before = this->list(where.primary)[std::size_t(where.index)];
         scene::SceneEntity after = before;
-        if (after.setOverride(toStd(component), toStd(property),
-                              m_registries->propertyTypes.format(desc->type, *value)))
+        if (after.setOverride(toStd(component), toStd(property), *value))
             changes.push_back({where, before, std::move(after)});
     }
     if (changes.empty()) return true; // every one already has that value

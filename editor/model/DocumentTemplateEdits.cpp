@@ -101,16 +101,7 @@ std::optional<std::string> Document::checkTemplateValue(const QString& templateN
         return fail(
             QStringLiteral("template `%1` has no component `%2`").arg(templateName, component));
     if (!info->type) return fail(QStringLiteral("unknown component type `%1`").arg(info->typeName));
-    const scene::PropertyDesc* desc = info->type->property(toStd(property));
-    if (!desc)
-        return fail(QStringLiteral("component type `%1` has no property `%2`")
-                        .arg(info->typeName, property));
-    std::string parseError;
-    auto value = m_registries->propertyTypes.parse(desc->type, toStd(text), &parseError, desc);
-    if (!value)
-        return fail(QStringLiteral("%1 %2.%3: %4")
-                        .arg(templateName, component, property, toQt(parseError)));
-    return m_registries->propertyTypes.format(desc->type, *value);
+    return canonicalValue(*info, templateName + QLatin1Char(' '), component, property, text, error);
 }
 
 bool Document::setTemplateValue(const QString& templateName, const QString& component,

@@ -236,7 +236,8 @@ void MainWindow::createActions() {
     m_play = playMenu->addAction(tr("&Play"));
     m_play->setIcon(style()->standardIcon(QStyle::SP_MediaPlay));
     m_play->setEnabled(false);
-    m_play->setToolTip(tr("Play in editor arrives with its own work"));
+    m_play->setToolTip(
+        tr("Play in editor is not available: the studio cannot run the level yet (use kage play)"));
     m_play->setStatusTip(m_play->toolTip());
     playMenu->setToolTipsVisible(true);
 

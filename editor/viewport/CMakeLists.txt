@@ -9,10 +9,6 @@ kage_library(kage_studio_viewport_math
 # is in six files: the scene's actors, the overlays, the camera, the gizmo, the trigger box widget
 # and SceneViewport itself; the other tools and the tool controller include no VTK header, and
 # SceneViewport.h shows no VTK type.
-if(NOT TARGET kage_geometry)
-    message(STATUS "Kage Studio: no kage_geometry in this build, so no 3D viewport")
-    return()
-endif()
 find_package(VTK REQUIRED COMPONENTS GUISupportQt RenderingOpenGL2 RenderingCore InteractionStyle
              InteractionWidgets FiltersSources FiltersCore FiltersGeneral CommonCore CommonTransforms
              RenderingFreeType)

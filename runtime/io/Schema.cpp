@@ -3,9 +3,11 @@
 #include "runtime/io/Xml.h"
 
 #include <libxml/parser.h>
+#include <libxml/xmlreader.h>
 #include <libxml/xmlschemas.h>
 
 #include <algorithm>
+#include <cstdint>
 #include <cstdlib>
 #include <filesystem>
 #include <map>
@@ -31,12 +33,14 @@ namespace {
 /**
  * Turns libxml2's schema errors into located diagnostics. A flood stays cheap and readable:
  * lines are found through an index built once (not by scanning from the top per error), errors
- * of one kind on one element are summarised after kPerElement, and a file's errors after
- * kPerFile.
+ * of one kind on one element are summarised after kPerElement, a file's after kPerFile, and
+ * validation stops once kStop errors were raised (each costs libxml2 microseconds, and a 10 MB
+ * file of unknown attributes raises a million).
  */
 struct ErrorCollector {
     static constexpr int kPerElement = 3;
     static constexpr int kPerFile = 100;
+    static constexpr int kStop = 2000;
 
     const std::string* path;
     core::Diagnostics* diagnostics;
@@ -45,6 +49,8 @@ struct ErrorCollector {
     std::map<std::pair<const void*, int>, int> perElement = {}; // (node, error code) → count
     int shown = 0;
     int suppressedForFile = 0;
+    int raised = 0;
+    bool stopped = false;
     struct Summary {
         core::SourceLocation where;
         std::string element;
@@ -75,6 +81,9 @@ struct ErrorCollector {
             diagnostics->note({*path, 1, 1}, "… and " + std::to_string(suppressedForFile) +
                                                  " more schema errors in this file (the first " +
                                                  std::to_string(kPerFile) + " are shown)");
+        if (stopped)
+            diagnostics->note({*path, 1, 1}, "schema validation stopped after " +
+                                                 std::to_string(kStop) + " errors");
     }
 };
 
@@ -109,8 +118,13 @@ void collectError(void* context, xmlErrorPtr error) {
     std::string message = error->message ? error->message : "schema violation";
     while (!message.empty() && (message.back() == '\n' || message.back() == ' '))
         message.pop_back();
-    std::pair<const void*, int> key{error->node, error->code};
-    int seen = error->node ? ++collector->perElement[key] : 1;
+    ++collector->raised;
+    // Streaming validation reports no node: an element is told apart by its line.
+    std::pair<const void*, int> key{
+        error->node ? error->node
+                    : reinterpret_cast<const void*>(static_cast<std::uintptr_t>(error->line)),
+        error->code};
+    int seen = ++collector->perElement[key];
     if (seen > ErrorCollector::kPerElement || collector->shown >= ErrorCollector::kPerFile) {
         if (seen > ErrorCollector::kPerElement) {
             ErrorCollector::Summary& summary = collector->summaries[key];
@@ -137,6 +151,9 @@ void collectError(void* context, xmlErrorPtr error) {
 }
 
 void ignoreGenericError(void*, const char*, ...) {}
+
+/** Well-formedness was checked (and located) by the tinyxml2 pass before validation. */
+void ignoreReaderError(void*, xmlErrorPtr) {}
 
 } // namespace
 
@@ -203,25 +220,43 @@ bool SchemaSet::validate(std::string_view text, const std::string& path,
         return false;
     }
     xmlSetGenericErrorFunc(nullptr, ignoreGenericError);
+    // Validated while it streams through a reader (no tree), so a flood of errors can stop it.
     // NONET: never fetch anything; no NOENT: entities are not expanded (and were refused before).
-    xmlDocPtr document =
-        xmlReadMemory(text.data(), int(text.size()), path.c_str(), nullptr,
-                      XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_HUGE);
-    if (!document) {
+    xmlTextReaderPtr reader = xmlReaderForMemory(
+        text.data(), int(text.size()), path.c_str(), nullptr,
+        XML_PARSE_NONET | XML_PARSE_NOERROR | XML_PARSE_NOWARNING | XML_PARSE_HUGE);
+    if (!reader) {
         diagnostics.error({path, 1, 1}, "the file is not well-formed XML");
         return false;
     }
+    xmlTextReaderSetStructuredErrorHandler(reader, ignoreReaderError, nullptr);
     int before = diagnostics.errorCount();
     ErrorCollector collector{&path, &diagnostics, text};
     xmlSchemaValidCtxtPtr context = xmlSchemaNewValidCtxt(it->second->schema);
     xmlSchemaSetValidStructuredErrors(context, collectError, &collector);
-    int result = xmlSchemaValidateDoc(context, document);
-    collector.finish();
+    bool wellFormed = true;
+    if (xmlTextReaderSchemaValidateCtxt(reader, context, 0) != 0) {
+        diagnostics.error({path, 1, 1}, "the schema could not be applied");
+        wellFormed = false;
+    }
+    int read = 0;
+    while (wellFormed && (read = xmlTextReaderRead(reader)) == 1) {
+        if (collector.raised >= ErrorCollector::kStop) {
+            collector.stopped = true;
+            break;
+        }
+    }
+    if (read < 0) wellFormed = false;
+    bool valid = wellFormed && !collector.stopped && xmlTextReaderIsValid(reader) == 1 &&
+                 collector.raised == 0;
+    xmlFreeTextReader(reader);
     xmlSchemaFreeValidCtxt(context);
-    xmlFreeDoc(document);
-    if (result != 0 && diagnostics.errorCount() == before)
+    collector.finish();
+    if (!wellFormed && diagnostics.errorCount() == before)
+        diagnostics.error({path, 1, 1}, "the file is not well-formed XML");
+    else if (!valid && diagnostics.errorCount() == before)
         diagnostics.error({path, 1, 1}, "the file does not match its schema");
-    return result == 0;
+    return valid;
 }
 
 std::string dataRoot() {

@@ -3,7 +3,7 @@ kage_test(ai_tests LABELS unit;ai
             ComponentsTest.cpp
     LIBS kage_ai)
 
-if(TARGET kage AND NOT KAGE_FUZZ)
+if(NOT KAGE_FUZZ)
     kage_test(ai_fsm_command_tests LABELS unit;ai SOURCES FsmCommandTest.cpp LIBS kage_ai)
     target_compile_definitions(ai_fsm_command_tests PRIVATE KAGE_EXE="$<TARGET_FILE:kage>")
     add_dependencies(ai_fsm_command_tests kage)

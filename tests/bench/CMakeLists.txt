@@ -1,6 +1,4 @@
 kage_benchmark(scene_bench SOURCES SceneBench.cpp LIBS kage_engine)
 
-# Plane cutting (issue 3) against CGAL's clip and the classify floor, on the cutting corpus.
-if(TARGET kage_cutting)
-    kage_benchmark(kage_cutting_benchmark SOURCES CuttingBenchmark.cpp LIBS kage_cutting kage_geometry)
-endif()
+# Plane cutting against CGAL's clip and the classify floor, on the cutting corpus.
+kage_benchmark(kage_cutting_benchmark SOURCES CuttingBenchmark.cpp LIBS kage_cutting kage_geometry)

@@ -1,4 +1,4 @@
-// The sound-wavefront benchmark (issue 6): a 40 x 40 m lit floor with 8 point lights seen
+// The sound-wavefront benchmark: a 40 x 40 m lit floor with 8 point lights seen
 // from above at 1280x720; 64 wavefront sources at seeded random positions, waves at 8 m/s, a
 // 0.25 s waveform (a 2 m ring), audible to 10 m, start times spread over 1.25 s. Frame time
 // with (i) the lit shader only and (ii) lit + the 64 sources, over the same camera path and

@@ -84,7 +84,8 @@ private Q_SLOTS:
         QVERIFY(!m_window->isWindowModified());
         QVERIFY(!m_window->playAction()->isEnabled());
         QCOMPARE(m_window->playAction()->toolTip(),
-                 QString("Play in editor arrives with its own work"));
+                 QString("Play in editor is not available: the studio cannot run the level yet "
+                         "(use kage play)"));
         QTRY_VERIFY(m_window->logView()->shownText().contains("opened SilenceOfNight"));
     }
 

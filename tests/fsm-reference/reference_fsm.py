@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""An independent implementation of the SSMap think-tick semantics (docs/behaviour.md, issue 4),
+"""An independent implementation of the SSMap think-tick semantics (docs/behaviour.md),
 written from the specification alone, compared tick by tick with `kage fsm` on seeded random
 tables and sense traces. Usage: reference_fsm.py KAGE_BINARY [CASES]"""
 

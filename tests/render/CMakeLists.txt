@@ -16,7 +16,7 @@ kage_test(engine_view_test LABELS render
     SOURCES EglContext.cpp EngineViewTest.cpp
     LIBS kage_engine kage_render PkgConfig::KAGE_RENDER_TEST_GL)
 target_include_directories(engine_view_test PRIVATE ${PROJECT_SOURCE_DIR})
-# The renderer's wavefront benchmark (issue 6): its source is with the other benchmarks in
+# The renderer's wavefront benchmark: its source is with the other benchmarks in
 # tests/bench; it is built here, where the EGL context and GL packages are. Its smoke run
 # drives the GL driver too, so it is labelled render as well (see test.sh).
 kage_benchmark(render_bench SOURCES ${PROJECT_SOURCE_DIR}/tests/bench/RenderBench.cpp EglContext.cpp
@@ -30,7 +30,5 @@ if(KAGE_XVFB_RUN AND TARGET kage)
     kage_test(play_window_test LABELS render;e2e SOURCES PlayWindowTest.cpp LIBS kage_render)
     target_compile_definitions(play_window_test PRIVATE KAGE_EXE="$<TARGET_FILE:kage>" KAGE_XVFB_RUN="${KAGE_XVFB_RUN}")
     add_dependencies(play_window_test kage)
-    if(TARGET kage_module_ReferenceExample)
-        add_dependencies(play_window_test kage_module_ReferenceExample)
-    endif()
+    add_dependencies(play_window_test kage_module_ReferenceExample)
 endif()

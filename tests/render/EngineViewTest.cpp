@@ -1,4 +1,4 @@
-// The render façade (engine::View) and the HUD's values from the game (issue 6, item 4):
+// The render façade (engine::View) and the HUD's values from the game:
 // health from the player's Health, light from the lights around the player, sound from the
 // player's SoundSource noise; `kage play` draws through the same View.
 
