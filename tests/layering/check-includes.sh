@@ -78,6 +78,37 @@ for top in ('runtime', 'editor', 'packages', 'tests'):
                 elif header.startswith('GLFW/') and 'glfw' not in may:
                     refuse(path, n, f"{folder} may not include GLFW ({header})")
 
+# CMake links mirror the table: a folder's CMakeLists.txt links only Kage targets of folders its
+# row allows (kage_core is runtime/core, kage_studio_model editor/model, kage is runtime/app, …).
+def folder_of_target(name):
+    if name == 'kage':
+        return 'runtime/app'
+    if name == 'kage-studio':
+        return 'editor/app'
+    if name.startswith('kage_studio_'):
+        part = name[len('kage_studio_'):].split('_')[0]
+        return 'editor/' + part
+    if name.startswith('kage_module_'):
+        return 'packages'
+    return 'runtime/' + name[len('kage_'):]
+
+for folder in sorted(allowed):
+    cmake = os.path.join(folder, 'CMakeLists.txt')
+    if not folder.startswith(('runtime/', 'editor/')) or not os.path.exists(cmake):
+        continue
+    text = re.sub(r'#[^\n]*', '', open(cmake).read())
+    for call in re.finditer(r'(kage_library|target_link_libraries)\s*\(([^)]*)\)', text):
+        words = call.group(2).split()
+        own = words[0]
+        for word in words[1:]:
+            if not re.fullmatch(r'kage_[a-z_]+', word) or word in ('kage_fuzzers',):
+                continue
+            target = folder_of_target(word)
+            if word == own or target == folder:
+                continue
+            if target not in allowed[folder] and '*' not in allowed[folder]:
+                refuse(cmake, 1, f"{own} links {word} ({target}), which {folder} may not use")
+
 for p in problems:
     print("layering: " + p)
 if problems:

@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The layering check must refuse what the levels forbid: a widget in editor/model, the AI in
-# runtime/render, a library outside its wrapper; and pass the same tree without them.
+# runtime/render (included or linked), a library outside its wrapper, the engine linked by the
+# studio model; and pass the same tree without them.
 set -uo pipefail
 here=$(cd "$(dirname "$0")" && pwd)
 tree=$(mktemp -d)
@@ -24,5 +25,7 @@ expect_refused runtime/render/Bad.cpp '#include "runtime/ai/Agent.h"\n' 'runtime
 expect_refused runtime/ai/Bad.cpp '#include <btBulletDynamicsCommon.h>\n' 'belongs to runtime/physics only'
 expect_refused runtime/scene/Bad.cpp '#include <vtkActor.h>\n' 'runtime/scene may not include VTK'
 expect_refused runtime/newlayer/Bad.cpp '#include "runtime/core/Error.h"\n' 'has no row'
-[ $fail -eq 0 ] && echo "self-test: the layering check refuses every forbidden include"
+expect_refused runtime/render/CMakeLists.txt 'kage_library(kage_render SOURCES Good.cpp PUBLIC kage_scene kage_ai)\n' 'kage_render links kage_ai (runtime/ai)'
+expect_refused editor/model/CMakeLists.txt 'kage_library(kage_studio_model SOURCES Good.cpp PUBLIC kage_engine)\n' 'kage_studio_model links kage_engine'
+[ $fail -eq 0 ] && echo "self-test: the layering check refuses every forbidden include and link"
 exit $fail
