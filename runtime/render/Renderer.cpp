@@ -234,6 +234,7 @@ void Renderer::beginFrame() {
     m_sources.clear();
     m_overlays.clear();
     m_particles.clear();
+    m_statistics.meshesPerLod = {0, 0, 0, 0}; // submitScene counts this frame's meshes
 }
 
 void Renderer::submit(const DrawItem& item) {
@@ -362,7 +363,7 @@ const SoundWaveGrid& Renderer::soundGrid() const {
 void Renderer::render(const Camera& camera, double time, core::Diagnostics& diagnostics) {
     Passes& passes = *m_passes;
     FrameStatistics stats;
-    // submitScene counts meshes per level into m_statistics, on top of the last frame's counts.
+    // submitScene counted this frame's meshes per level into m_statistics (from 0 at beginFrame).
     stats.meshesPerLod = m_statistics.meshesPerLod;
     GLint host = 0;
     glGetIntegerv(GL_DRAW_FRAMEBUFFER_BINDING, &host);

@@ -85,6 +85,7 @@ TEST_F(SceneSubmit, MeshLodSwitchesWithHysteresisAndCountsTriangles) {
     m_entities->create("T/Prop", "Crate");
     EXPECT_EQ(frame({0, 0, 5}).trianglesDrawn, 12); // the box
     EXPECT_EQ(m_renderer->statistics().meshesPerLod[0], 1);
+    EXPECT_EQ(frame({0, 0, 5}).meshesPerLod[0], 1) << "the last frame's count, not a running sum";
     EXPECT_EQ(frame({0, 0, 25}).trianglesDrawn, 4); // LOD 1: the tetrahedron
     EXPECT_EQ(m_renderer->statistics().meshesPerLod[1], 1);
     EXPECT_EQ(frame({0, 0, 19}).trianglesDrawn, 4);  // within the hysteresis band (needs < 18)
