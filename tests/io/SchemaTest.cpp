@@ -34,6 +34,42 @@ TEST(Schema, WrongRootAndUnknownKinds) {
     EXPECT_NE(e.toString().find("did you mean `scene`"), std::string::npos);
 }
 
+std::string entitiesWithUnknownAttributes(int entities, int attributes) {
+    std::string text = "<scene name=\"S\">\n    <entities>\n";
+    for (int e = 0; e < entities; ++e) {
+        text += "        <entity name=\"E" + std::to_string(e) + "\" template=\"A/B\"";
+        for (int a = 0; a < attributes; ++a)
+            text += " x" + std::to_string(a) + "=\"1\"";
+        text += "/>\n";
+    }
+    return text + "    </entities>\n</scene>\n";
+}
+
+TEST(Schema, ErrorsOfOneKindOnOneElementAreSummarised) {
+    core::Diagnostics d;
+    EXPECT_FALSE(io::loadKageText(entitiesWithUnknownAttributes(1, 200), "s.kscene", "scene", d));
+    ASSERT_EQ(d.errorCount(), 3) << d.toString();
+    EXPECT_EQ(d.items()[0].location.line, 3);
+    EXPECT_NE(d.items()[0].message.find("'x0'"), std::string::npos) << d.items()[0].message;
+    EXPECT_NE(d.items()[2].message.find("'x2'"), std::string::npos) << d.items()[2].message;
+    ASSERT_EQ(d.items().size(), 4u);
+    EXPECT_EQ(d.items()[3].severity, core::Severity::Note);
+    EXPECT_EQ(d.items()[3].toString(),
+              "s.kscene:3:9: note: … and 197 more errors of the same kind on element `entity`");
+}
+
+TEST(Schema, AFloodOfErrorsStopsValidation) {
+    // 4,000 elements × 200 unknown attributes: 800,000 errors for libxml2 to raise one by one.
+    // Validation stops after a bounded number; the first 100 are shown, the rest summarised.
+    core::Diagnostics d;
+    EXPECT_FALSE(
+        io::loadKageText(entitiesWithUnknownAttributes(4000, 200), "s.kscene", "scene", d));
+    EXPECT_EQ(d.errorCount(), 100);
+    std::string all = d.toString();
+    EXPECT_NE(all.find("note: schema validation stopped after 2000 errors"), std::string::npos)
+        << all.substr(all.size() - 400);
+}
+
 TEST(Project, LoadsTheDemoManifest) {
     core::Diagnostics d;
     auto file = io::findProjectFile(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight");
