@@ -74,9 +74,10 @@ struct ErrorCollector {
     /** Adds the summaries of what was held back; called once after validation. */
     void finish() {
         for (const auto& [key, summary] : summaries)
-            diagnostics->note(summary.where, "… and " + std::to_string(summary.more) +
-                                                 " more errors of the same kind on element `" +
-                                                 summary.element + "`");
+            if (summary.more > 0)
+                diagnostics->note(summary.where, "… and " + std::to_string(summary.more) +
+                                                     " more errors of the same kind on element `" +
+                                                     summary.element + "`");
         if (suppressedForFile > 0)
             diagnostics->note({*path, 1, 1}, "… and " + std::to_string(suppressedForFile) +
                                                  " more schema errors in this file (the first " +
@@ -125,13 +126,16 @@ void collectError(void* context, xmlErrorPtr error) {
                     : reinterpret_cast<const void*>(static_cast<std::uintptr_t>(error->line)),
         error->code};
     int seen = ++collector->perElement[key];
-    if (seen > ErrorCollector::kPerElement || collector->shown >= ErrorCollector::kPerFile) {
-        if (seen > ErrorCollector::kPerElement) {
-            ErrorCollector::Summary& summary = collector->summaries[key];
-            ++summary.more;
-        } else {
-            ++collector->suppressedForFile;
-        }
+    if (seen > ErrorCollector::kPerElement) {
+        auto summary = collector->summaries.find(key);
+        if (summary != collector->summaries.end())
+            ++summary->second.more;
+        else
+            ++collector->suppressedForFile; // none of this element's errors was shown
+        return;
+    }
+    if (collector->shown >= ErrorCollector::kPerFile) {
+        ++collector->suppressedForFile;
         return;
     }
     // libxml2 names elements "Element 'x': ..."; keep its words, they are precise.
@@ -143,11 +147,8 @@ void collectError(void* context, xmlErrorPtr error) {
     core::SourceLocation where{*collector->path, error->line, column};
     collector->diagnostics->error(where, message);
     ++collector->shown;
-    if (seen == ErrorCollector::kPerElement) {
-        ErrorCollector::Summary& summary = collector->summaries[key];
-        summary.where = where;
-        summary.element = quoted(message, "Element");
-    }
+    if (seen == ErrorCollector::kPerElement)
+        collector->summaries[key] = {where, quoted(message, "Element"), 0};
 }
 
 void ignoreGenericError(void*, const char*, ...) {}
