@@ -26,7 +26,7 @@ struct LodOptions {
      * false cancels: generateLod stops at a consistent state and returns a level with
      * `cancelled` set (and an empty mesh). Empty: never called.
      */
-    std::function<bool(float fraction)> progress;
+    std::function<bool(float fraction)> progress = {};
 };
 
 /** One level of detail and how far it strays from the full mesh. */

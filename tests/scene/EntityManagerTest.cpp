@@ -23,7 +23,7 @@ TEST(EntityManager, BuildsEntitiesFromTemplatesAndOverrides) {
     description.name = "Lamp1";
     description.templateName = "P/Lamp";
     description.setOverride("Transform", "position", "1 2 3");
-    description.components.push_back({"Hum", "SoundSource", {}, {}});
+    description.components.push_back({"Hum", "SoundSource", {}, {}, {}});
     scene::Entity& lamp = entities.create(description);
     EXPECT_EQ(lamp.componentNames(), (std::vector<std::string>{"Transform", "Light", "Hum"}));
     EXPECT_EQ(lamp.component("Transform")->value<glm::vec3>("position"), glm::vec3(1, 2, 3));
