@@ -123,15 +123,20 @@ public:
         glm::vec3 planes[kMaxSlides];
         int planeCount = 0;
         for (int i = 0; i < kMaxSlides; ++i) {
-            if (glm::length(motion) < 1e-6f) break;
-            const Contact hit = sweep(p, p + motion);
+            const float length = glm::length(motion);
+            if (length < 1e-6f) break;
+            // Swept kSkin further than it goes: a surface just past the end (which a sweep to
+            // the end reports as no hit) still gets its gap.
+            const float reach = length + kSkin;
+            const Contact hit = sweep(p, p + motion * (reach / length));
             if (!hit.hit) {
                 p += motion;
                 break;
             }
             // Up to the contact, then kSkin off the surface along its normal.
-            p += motion * hit.fraction;
-            motion *= 1.0f - hit.fraction;
+            const float travel = hit.fraction * reach;
+            p += motion * (travel / length);
+            motion *= std::max(1.0f - travel / length, 0.0f);
             glm::vec3 n = hit.normal;
             if (!walking && landed && n.y >= m_c.cosMaxSlope && motion.y <= 0.0f) {
                 *landed = true;

@@ -60,6 +60,13 @@ struct CollisionMask {
  * Triggers are not collision objects for queries at all: the Trigger bit of `mask` is ignored,
  * so a camera ray cannot stop at a trigger whatever mask it is given (the thesis's camera bug,
  * chapter 6.7.1).
+ *
+ * \code
+ * // The follow camera: only the static world pulls it in, never the player or a trigger.
+ * QueryFilter camera{.mask = CollisionMask::World, .ignore = world.characterBody(player)};
+ * RayHit wall = world.raycast(head, desiredEye, camera);
+ * glm::vec3 eye = wall.hit ? wall.point + 0.2f * wall.normal : desiredEye;
+ * \endcode
  */
 struct QueryFilter {
     std::uint32_t mask = CollisionMask::Solid;

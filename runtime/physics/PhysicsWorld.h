@@ -79,6 +79,13 @@ struct TriggerDesc {
  * * `collidesWith`: what blocks it. By default the static world and other characters, not
  *   debris or pickups: those are pushed out of the way by the capsule (it is a kinematic body
  *   to the simulation), never climbed over.
+ *
+ * \code
+ * CharacterId guard = world.addCharacter({.radius = 0.35f, .group = CollisionGroup::Guard}, spawn);
+ * world.moveCharacter(guard, 1.5f * walkDirection, false); // walk speed, m/s
+ * world.step(dt);
+ * entity.position = world.position(guard);                  // the feet
+ * \endcode
  */
 struct CharacterDesc {
     float radius = 0.3f;
@@ -115,11 +122,12 @@ struct TriggerEvent {
  *    (see CharacterDesc); its capsule is then placed there as a kinematic body;
  * 2. one fixed Bullet step of h: gravity, collision, solver, integration of dynamic bodies
  *    (the moved capsules push dynamic bodies they touch);
- * 3. every trigger's overlaps are read from the collisions of that step (a body's overlap is
- *    measured where it stood at the start of the step, a character's where it was placed in 1)
- *    and compared with the last sub-step's: enter and leave events are appended, sorted by
- *    (trigger id, body id) within the sub-step. A body already inside when its trigger or the
- *    body itself was added enters on the first sub-step; a removed body leaves on the next one.
+ * 3. every trigger tests the candidates the broadphase paired with it in that step (bounds
+ *    overlapping; Bullet makes no contacts for them) exactly, GJK on the two shapes where they
+ *    stand after the step, and compares the set with the last sub-step's: enter and leave
+ *    events are appended, sorted by (trigger id, body id) within the sub-step. A body already
+ *    inside when its trigger or the body itself was added enters on the first sub-step; a
+ *    removed body leaves on the next one.
  *
  * Determinism: the same sequence of calls gives bit-identical positions, velocities and events.
  * Nothing reads a clock, every container is ordered by id, Bullet runs single-threaded with a

@@ -127,6 +127,18 @@ TEST(Character, RefusesA60DegreeSlope) {
     EXPECT_LT(world.position(ninja).x, 1.0f);
 }
 
+TEST(Character, SlidesDownA60DegreeSlopeItLandsOn) {
+    PhysicsWorld world;
+    addGround(world);
+    addRamp(world, 60.0f);
+    const CharacterId ninja = world.addCharacter({}, {2.0f, 2.5f, 0}); // surface below: 1.73
+    run(world, 180);
+    const glm::vec3 p = world.position(ninja);
+    EXPECT_LT(p.x, 1.0f) << "down at the foot of the slope";
+    EXPECT_NEAR(p.y, kSkin, 0.005f);
+    EXPECT_TRUE(world.grounded(ninja));
+}
+
 TEST(Character, DoesNotTunnelThroughA10cmWallAt40MetresPerSecond) {
     PhysicsWorld world;
     addGround(world);

@@ -132,7 +132,8 @@ TEST(Triggers, FallingBodyEntersWhenItReachesTheVolume) {
             }
     });
     ASSERT_GT(entered, 0);
-    // Measured where the ball stood at the start of the step (falling ~0.1 m per tick there).
+    // Measured where the ball is after the step: its bottom (radius 0.25) just below y = 1, less
+    // than one tick's fall (~0.1 m there) deep.
     EXPECT_LT(heightAtEnter, 1.25f);
     EXPECT_GT(heightAtEnter, 1.25f - 0.2f);
 }
