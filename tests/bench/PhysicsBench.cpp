@@ -340,8 +340,8 @@ BareSide::BareSide(const Spec& s) {
         auto box = std::make_unique<btBoxShape>(bt(d.extents));
         auto ghost = std::make_unique<btPairCachingGhostObject>();
         ghost->setCollisionShape(box.get());
-        ghost->setWorldTransform(btTransform(
-            btQuaternion(d.rotation.x, d.rotation.y, d.rotation.z, d.rotation.w), bt(d.position)));
+        const glm::quat q = glm::normalize(d.rotation);
+        ghost->setWorldTransform(btTransform(btQuaternion(q.x, q.y, q.z, q.w), bt(d.position)));
         ghost->setCollisionFlags(ghost->getCollisionFlags() |
                                  btCollisionObject::CF_NO_CONTACT_RESPONSE);
         ghost->setUserIndex(tid++);
@@ -458,7 +458,8 @@ bool BareSide::sweep(const BareCharacter& c, const btVector3& a, const btVector3
                              btTransform(btQuaternion::getIdentity(), b), cb);
     if (!cb.hasHit()) return false;
     f = cb.m_closestHitFraction;
-    n = cb.m_hitNormalWorld.length() > 0 ? cb.m_hitNormalWorld.normalized() : btVector3(0, 1, 0);
+    const btScalar length = cb.m_hitNormalWorld.length();
+    n = length > 0 ? cb.m_hitNormalWorld / length : btVector3(0, 1, 0);
     if (n.dot(b - a) > 0) n = -n;
     point = cb.m_hitPointWorld;
     return true;
@@ -547,10 +548,17 @@ void BareSide::move(BareCharacter& c, const btVector3& wish, float h) {
             c.grounded = false;
             p = along - up * rise;
         } else {
-            p = rise > 0 ? slide(c, p, motion, true, nullptr) : along;
             c.grounded = false;
-            const float r2 = c.step + 0.01f;
-            if (sweep(c, p, p - up * r2, f, n, point) && walkable(c, n, point, p - up * (f * r2))) {
+            float r2 = reach; // without a step-up the first down sweep stands
+            bool flatGround = true;
+            if (rise > 0) {
+                p = slide(c, p, motion, true, nullptr);
+                r2 = c.step + 0.01f;
+                flatGround = sweep(c, p, p - up * r2, f, n, point);
+            } else {
+                p = along;
+            }
+            if (flatGround && walkable(c, n, point, p - up * (f * r2))) {
                 const float drop = f * r2 - 0.01f;
                 p = std::abs(drop) < 1e-3f ? p : p - up * drop;
                 c.grounded = true;

@@ -201,3 +201,18 @@ TEST(Character, OtherCharactersBlockIt) {
     EXPECT_LE(world.position(ninja).x, 2.0f - 2 * kRadius);
     EXPECT_NEAR(world.position(guard).x, 2.0f, 1e-6f) << "a character is not pushed";
 }
+
+TEST(Character, PushesDebrisItWalksInto) {
+    PhysicsWorld world;
+    addGround(world);
+    const BodyId crate = world.addBody({.shape = BodyShape::Box,
+                                        .extents = {0.2f, 0.2f, 0.2f},
+                                        .mass = 2.0f,
+                                        .group = CollisionGroup::Debris,
+                                        .position = {1.5f, 0.2f, 0}});
+    const CharacterId ninja = world.addCharacter({}, {0, 0, 0});
+    world.moveCharacter(ninja, {2, 0, 0}, false);
+    run(world, 90); // 3 m
+    EXPECT_NEAR(world.position(ninja).x, 3.0f, 0.02f) << "debris does not block it";
+    EXPECT_GT(world.position(crate).x, 2.0f) << "the capsule shoved the crate ahead";
+}
