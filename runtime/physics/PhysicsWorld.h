@@ -147,7 +147,8 @@ struct TriggerEvent {
  *                          {.mask = CollisionMask::World, .ignore = world.characterBody(ninja)});
  * \endcode
  *
- * A PhysicsWorld is not thread-safe; const queries may run concurrently with each other.
+ * A PhysicsWorld is not thread-safe: use it, queries included, from one thread at a time (Bullet's
+ * broadphase keeps scratch stacks for its ray walks).
  */
 class PhysicsWorld {
 public:
@@ -169,6 +170,7 @@ public:
     /** Adds a body; returns 0 when the description cannot make one (no mesh for shape Mesh, an
      *  empty mesh, non-finite numbers), with the reason in lastError(). */
     BodyId addBody(const BodyDesc& desc);
+    /** Removes a body (a character's capsule goes with removeCharacter, not here). */
     void removeBody(BodyId body);
     bool contains(BodyId body) const;
     bool isDynamic(BodyId body) const;
@@ -195,7 +197,8 @@ public:
     void raycastBatch(std::span<const Ray> rays, std::span<RayHit> hits) const;
     SweepHit sweepSphere(float radius, const glm::vec3& from, const glm::vec3& to,
                          const QueryFilter& filter = {}) const;
-    /** An upright capsule (radius, total height) whose centre moves from `from` to `to`. */
+    /** An upright capsule (radius, total height) whose centre moves from `from` to `to`. A
+     *  sweep of zero length hits nothing. */
     SweepHit sweepCapsule(float radius, float height, const glm::vec3& from, const glm::vec3& to,
                           const QueryFilter& filter = {}) const;
 
@@ -213,7 +216,8 @@ public:
     CharacterId addCharacter(const CharacterDesc& desc, const glm::vec3& feet);
     void removeCharacter(CharacterId character);
     /** The horizontal velocity (m/s; y is ignored) the character walks at from the next step on,
-     *  until changed, and whether to jump (once, at the first sub-step it is grounded in). */
+     *  until changed, and whether to jump (once, at the first sub-step of the next step it is
+     *  grounded in; dropped when it is airborne all that step). */
     void moveCharacter(CharacterId character, const glm::vec3& desiredHorizontalVelocity,
                        bool jump);
     /** Puts the character's feet there (no sweep), its vertical speed to 0. */
@@ -226,9 +230,8 @@ public:
     /** Why the last add*() returned 0 ("" when it did not). */
     const std::string& lastError() const;
 
-    struct Impl;
-
 private:
+    struct Impl; // internal/WorldImpl.h: the Bullet world and the records behind the ids
     std::unique_ptr<Impl> m_impl;
 };
 
