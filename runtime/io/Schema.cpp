@@ -147,14 +147,28 @@ void collectError(void* context, xmlErrorPtr error) {
     core::SourceLocation where{*collector->path, error->line, column};
     collector->diagnostics->error(where, message);
     ++collector->shown;
-    if (seen == ErrorCollector::kPerElement)
-        collector->summaries[key] = {where, quoted(message, "Element"), 0};
+    if (seen == ErrorCollector::kPerElement) {
+        // The summary points at the element itself.
+        std::string element = quoted(message, "Element");
+        std::string_view line =
+            collector->text.empty() ? std::string_view() : collector->lineOf(error->line);
+        std::size_t at = line.find("<" + element);
+        core::SourceLocation elementWhere = where;
+        if (!element.empty() && at != std::string_view::npos) elementWhere.column = int(at) + 1;
+        collector->summaries[key] = {elementWhere, element, 0};
+    }
 }
 
 void ignoreGenericError(void*, const char*, ...) {}
 
-/** Well-formedness was checked (and located) by the tinyxml2 pass before validation. */
-void ignoreReaderError(void*, xmlErrorPtr) {}
+/**
+ * The reader relays the validator's errors to its own handler: schema errors are collected;
+ * parser errors are not (well-formedness was checked, and located, by the tinyxml2 pass first).
+ */
+void readerError(void* context, xmlErrorPtr error) {
+    if (error && (error->domain == XML_FROM_SCHEMASV || error->domain == XML_FROM_SCHEMASP))
+        collectError(context, error);
+}
 
 } // namespace
 
@@ -230,11 +244,11 @@ bool SchemaSet::validate(std::string_view text, const std::string& path,
         diagnostics.error({path, 1, 1}, "the file is not well-formed XML");
         return false;
     }
-    xmlTextReaderSetStructuredErrorHandler(reader, ignoreReaderError, nullptr);
     int before = diagnostics.errorCount();
     ErrorCollector collector{&path, &diagnostics, text};
+    // Set before the validator is attached: the reader then relays its errors to this handler.
+    xmlTextReaderSetStructuredErrorHandler(reader, readerError, &collector);
     xmlSchemaValidCtxtPtr context = xmlSchemaNewValidCtxt(it->second->schema);
-    xmlSchemaSetValidStructuredErrors(context, collectError, &collector);
     bool wellFormed = true;
     if (xmlTextReaderSchemaValidateCtxt(reader, context, 0) != 0) {
         diagnostics.error({path, 1, 1}, "the schema could not be applied");

@@ -60,11 +60,13 @@ TEST(Schema, ErrorsOfOneKindOnOneElementAreSummarised) {
 
 TEST(Schema, AFloodOfErrorsStopsValidation) {
     // 4,000 elements × 200 unknown attributes: 800,000 errors for libxml2 to raise one by one.
-    // Validation stops after a bounded number; the first 100 are shown, the rest summarised.
+    // Validation stops after 2,000 (ten elements' worth): three shown per element, the rest
+    // summarised.
     core::Diagnostics d;
     EXPECT_FALSE(
         io::loadKageText(entitiesWithUnknownAttributes(4000, 200), "s.kscene", "scene", d));
-    EXPECT_EQ(d.errorCount(), 100);
+    EXPECT_EQ(d.errorCount(), 30);
+    EXPECT_EQ(d.items().back().location.line, 1);
     std::string all = d.toString();
     EXPECT_NE(all.find("note: schema validation stopped after 2000 errors"), std::string::npos)
         << all.substr(all.size() - 400);
