@@ -246,6 +246,10 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
         char quote = 0;
         int attributes = 0;
         while (k < text.size() && (quote || (text[k] != '>' && text[k] != '<'))) {
+            if (k - tagStart > limits.maxTagBytes)
+                return fail(tagStart, "a tag longer than " +
+                                          std::to_string(limits.maxTagBytes / 1024) +
+                                          " KiB (no Kage file needs one)");
             char t = text[k];
             if (!quote && t == '=' && ++attributes > limits.maxAttributes) {
                 std::size_t nameEnd = tagStart + 1;

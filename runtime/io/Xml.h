@@ -70,14 +70,18 @@ struct XmlDocument {
 struct XmlLimits {
     std::size_t maxBytes = 16u * 1024u * 1024u;
     int maxDepth = 64;
-    int maxAttributes = 256;
+    int maxAttributes = 128;
+    /** One tag (`<name a="…" …>`): the longest tag in the shipped files is under 400 bytes, and
+     *  libxml2's streaming reader rescans a tag from its start for each chunk it receives. */
+    std::size_t maxTagBytes = 64u * 1024u;
 };
 
 /**
  * Parses XML text. Rejects, with a located error: files over the size limit, NUL bytes and
  * invalid UTF-8, DOCTYPE/ENTITY declarations (tinyxml2 ignores DTDs, which would let unknown
  * entities pass silently), entity references other than the five predefined and numeric ones,
- * nesting deeper than the limit, an element with more attributes than the limit, mixed
+ * nesting deeper than the limit, an element with more attributes or a tag longer than the
+ * limits, mixed
  * content, and anything tinyxml2 cannot parse.
  * Returns nullopt when there was an error; every problem is in `diagnostics`.
  */

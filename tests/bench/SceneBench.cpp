@@ -122,9 +122,11 @@ std::string hostileFile(int shape, std::size_t bytes) {
             text += "    <entity name=\"E" + std::to_string(i) + "\" template=\"Base/Light\"/>\n";
         text += "</entities>";
         break;
-    case 2: // one long attribute value
-        text += "<entities><entity name=\"" + std::string(bytes, 'x') +
-                "\" template=\"T\"/></entities>";
+    case 2: // long attribute values, each tag just under XmlLimits::maxTagBytes
+        text += "<entities>\n";
+        while (text.size() < bytes)
+            text += "<entity name=\"" + std::string(60000, 'x') + "\" template=\"T\"/>\n";
+        text += "</entities>";
         break;
     case 3: // comments
         fill("<!-- a comment that says nothing at all, again and again -->\n");
@@ -136,7 +138,7 @@ std::string hostileFile(int shape, std::size_t bytes) {
         text += "<entities>\n";
         while (text.size() < bytes) {
             text += "<entity";
-            for (int a = 0; a < 256; ++a)
+            for (int a = 0; a < io::XmlLimits{}.maxAttributes; ++a)
                 text += " a" + std::to_string(a) + "=\"1\"";
             text += "/>\n";
         }
@@ -149,8 +151,9 @@ std::string hostileFile(int shape, std::size_t bytes) {
     return text + "\n</scene>\n";
 }
 
-const char* kShapeNames[] = {"attribute flood", "small elements",         "long value", "comments",
-                             "deep nesting",    "256-attribute elements", "whitespace"};
+const char* kShapeNames[] = {"attribute flood", "small elements", "long values",
+                             "comments",        "deep nesting",   "elements at the attribute limit",
+                             "whitespace"};
 
 double secondsToLoad(const std::string& text) {
     auto start = std::chrono::steady_clock::now();

@@ -47,7 +47,7 @@ std::string entitiesWithUnknownAttributes(int entities, int attributes) {
 
 TEST(Schema, ErrorsOfOneKindOnOneElementAreSummarised) {
     core::Diagnostics d;
-    EXPECT_FALSE(io::loadKageText(entitiesWithUnknownAttributes(1, 200), "s.kscene", "scene", d));
+    EXPECT_FALSE(io::loadKageText(entitiesWithUnknownAttributes(1, 100), "s.kscene", "scene", d));
     ASSERT_EQ(d.errorCount(), 3) << d.toString();
     EXPECT_EQ(d.items()[0].location.line, 3);
     EXPECT_NE(d.items()[0].message.find("'x0'"), std::string::npos) << d.items()[0].message;
@@ -55,17 +55,17 @@ TEST(Schema, ErrorsOfOneKindOnOneElementAreSummarised) {
     ASSERT_EQ(d.items().size(), 4u);
     EXPECT_EQ(d.items()[3].severity, core::Severity::Note);
     EXPECT_EQ(d.items()[3].toString(),
-              "s.kscene:3:9: note: … and 197 more errors of the same kind on element `entity`");
+              "s.kscene:3:9: note: … and 97 more errors of the same kind on element `entity`");
 }
 
 TEST(Schema, AFloodOfErrorsStopsValidation) {
-    // 4,000 elements × 200 unknown attributes: 800,000 errors for libxml2 to raise one by one.
-    // Validation stops after 2,000 (ten elements' worth): three shown per element, the rest
+    // 4,000 elements × 100 unknown attributes: 400,000 errors for libxml2 to raise one by one.
+    // Validation stops after 2,000 (twenty elements' worth): three shown per element, the rest
     // summarised.
     core::Diagnostics d;
     EXPECT_FALSE(
-        io::loadKageText(entitiesWithUnknownAttributes(4000, 200), "s.kscene", "scene", d));
-    EXPECT_EQ(d.errorCount(), 30);
+        io::loadKageText(entitiesWithUnknownAttributes(4000, 100), "s.kscene", "scene", d));
+    EXPECT_EQ(d.errorCount(), 60);
     EXPECT_EQ(d.items().back().location.line, 1);
     std::string all = d.toString();
     EXPECT_NE(all.find("note: schema validation stopped after 2000 errors"), std::string::npos)

@@ -113,18 +113,27 @@ std::string elementWithAttributes(int count) {
 TEST(Xml, AnAttributeFloodIsOneLocatedErrorBeforeAnyParser) {
     // Both tinyxml2 and libxml2 are quadratic in the attributes of one element: the pre-scan
     // refuses past the limit with a single error at the element, whatever the flood's size.
-    for (int count : {257, 5000, 100000}) {
+    for (int count : {129, 5000, 100000}) {
         core::Diagnostics d;
         EXPECT_FALSE(parse(elementWithAttributes(count), d)) << count;
         ASSERT_EQ(d.items().size(), 1u) << count;
         EXPECT_EQ(d.items().front().toString(),
-                  "test.xml:2:3: error: element `entity` has more than 256 attributes (no Kage "
+                  "test.xml:2:3: error: element `entity` has more than 128 attributes (no Kage "
                   "file needs that many)");
     }
     core::Diagnostics d;
-    auto atTheLimit = parse(elementWithAttributes(256), d);
+    auto atTheLimit = parse(elementWithAttributes(128), d);
     ASSERT_TRUE(atTheLimit) << d.items().front().toString();
-    EXPECT_EQ(atTheLimit->root.children.front().attributes.size(), 256u);
+    EXPECT_EQ(atTheLimit->root.children.front().attributes.size(), 128u);
+    // One tag of 64 KiB and more is refused at its start; text of any length is not a tag.
+    core::Diagnostics longTag;
+    EXPECT_FALSE(
+        parse("<scene>\n<entity name=\"" + std::string(70000, 'x') + "\"/></scene>", longTag));
+    ASSERT_EQ(longTag.items().size(), 1u);
+    EXPECT_EQ(longTag.items().front().toString(),
+              "test.xml:2:1: error: a tag longer than 64 KiB (no Kage file needs one)");
+    core::Diagnostics longText;
+    EXPECT_TRUE(parse("<scene>" + std::string(200000, 'x') + "</scene>", longText));
     // '=' inside quoted values and in text is no attribute.
     std::string quoted =
         "<scene note=\"" + std::string(1000, '=') + "\">" + std::string(1000, '=') + "</scene>";
