@@ -125,6 +125,13 @@ bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) 
     return text.substr(at, prefix.size()) == prefix;
 }
 
+/** A comment or processing instruction outside the root element, as the scan found it. */
+struct OutsideItem {
+    std::size_t begin = 0, end = 0; // the whole `<!--...-->` or `<?...?>`
+    bool comment = false;
+    bool afterRoot = false;
+};
+
 /**
  * Checks what tinyxml2 would let through: bytes that are not UTF-8 text (anywhere, comments
  * included), DTD declarations, entity references it does not know, `<` inside attribute values,
@@ -134,7 +141,8 @@ bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) 
  * input.
  */
 bool checkText(std::string_view text, const std::string& path, const LineIndex& lines,
-               const XmlLimits& limits, Diagnostics& diagnostics) {
+               const XmlLimits& limits, Diagnostics& diagnostics,
+               std::vector<OutsideItem>& outside) {
     const int maxDepth = limits.maxDepth;
     auto fail = [&](std::size_t offset, const std::string& message) {
         Position p = lines.at(offset);
@@ -210,6 +218,7 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
     };
 
     int depth = 0;
+    bool rootSeen = false;
     std::size_t i = 0;
     while (i < text.size()) {
         char c = text[i];
@@ -225,7 +234,9 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             continue;
         }
         if (startsWith(text, i, "<!--")) {
+            std::size_t begin = i;
             if (!(i = skipTo(i + 4, "-->", "comment"))) return false;
+            if (depth == 0) outside.push_back({begin, i, true, rootSeen});
             continue;
         }
         if (startsWith(text, i, "<![CDATA[")) {
@@ -236,11 +247,14 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             return fail(i,
                         "DTD declarations (`<!DOCTYPE`, `<!ENTITY`) are not allowed in Kage files");
         if (startsWith(text, i, "<?")) {
+            std::size_t begin = i;
             if (!(i = skipTo(i + 2, "?>", "processing instruction"))) return false;
+            if (depth == 0) outside.push_back({begin, i, false, rootSeen});
             continue;
         }
         // A tag: walk to its '>' honouring quotes; stop early at a stray '<' (tinyxml2 reports it).
         bool closing = i + 1 < text.size() && text[i + 1] == '/';
+        if (!closing && depth == 0) rootSeen = true;
         std::size_t tagStart = i;
         std::size_t k = i + 1;
         char quote = 0;
@@ -460,6 +474,27 @@ struct Converter {
     }
 };
 
+/** The text with CR LF and lone CR read as LF, as tinyxml2 reads comments. */
+std::string normalizedNewlines(std::string_view text) {
+    std::string out;
+    out.reserve(text.size());
+    for (std::size_t i = 0; i < text.size(); ++i) {
+        if (text[i] != '\r') {
+            out += text[i];
+        } else {
+            out += '\n';
+            if (i + 1 < text.size() && text[i + 1] == '\n') ++i;
+        }
+    }
+    return out;
+}
+
+/** Whether a `<?...?>` body is the XML declaration (target `xml`), not a processing instruction. */
+bool isXmlDeclaration(std::string_view body) {
+    return body.substr(0, 3) == "xml" &&
+           (body.size() == 3 || std::isspace(static_cast<unsigned char>(body[3])));
+}
+
 } // namespace
 
 std::optional<XmlDocument> parseXml(std::string_view text, const std::string& path,
@@ -472,11 +507,24 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
         return std::nullopt;
     }
     LineIndex lines(text);
-    if (!checkText(text, path, lines, limits, diagnostics)) return std::nullopt;
+    std::vector<OutsideItem> outside;
+    if (!checkText(text, path, lines, limits, diagnostics, outside)) return std::nullopt;
+
+    // tinyxml2 refuses a processing instruction anywhere but at the very start (it takes each
+    // for a declaration), so those outside the root are read here and blanked for it, keeping
+    // every line and column. The XML declaration itself is left to tinyxml2.
+    std::string blanked;
+    for (const OutsideItem& item : outside) {
+        if (item.comment || isXmlDeclaration(text.substr(item.begin + 2))) continue;
+        if (blanked.empty()) blanked = std::string(text);
+        for (std::size_t k = item.begin; k < item.end; ++k)
+            if (blanked[k] != '\n') blanked[k] = ' ';
+    }
+    std::string_view parsed = blanked.empty() ? text : std::string_view(blanked);
 
     // Entities are processed so "&amp;" reads as "&"; checkText already refused unknown ones.
     tinyxml2::XMLDocument decoded(true, tinyxml2::PRESERVE_WHITESPACE);
-    tinyxml2::XMLError status = decoded.Parse(text.data(), text.size());
+    tinyxml2::XMLError status = decoded.Parse(parsed.data(), parsed.size());
     if (status != tinyxml2::XML_SUCCESS) {
         int line = std::max(decoded.ErrorLineNum(), 1);
         std::string detail = tinyxmlErrorText(status);
@@ -495,16 +543,10 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
                 return std::nullopt;
             }
             rootElement = e;
-        } else if (const tinyxml2::XMLComment* c = node->ToComment()) {
-            if (!rootElement) {
-                XmlElement& comment = document.prolog.emplace_back();
-                comment.isComment = true;
-                comment.text = c->Value();
-                comment.line = c->GetLineNum();
-            }
         } else if (node->ToUnknown()) {
             diagnostics.error({path, node->GetLineNum(), 1},
-                              "unsupported markup before the root element");
+                              rootElement ? "unsupported markup after the root element"
+                                          : "unsupported markup before the root element");
             return std::nullopt;
         } else if (const tinyxml2::XMLText* t = node->ToText()) {
             if (!Converter::core_trim(t->Value()).empty()) {
@@ -516,6 +558,19 @@ std::optional<XmlDocument> parseXml(std::string_view text, const std::string& pa
     if (!rootElement) {
         diagnostics.error({path, 1, 1}, "the file has no root element");
         return std::nullopt;
+    }
+    // Comments and instructions around the root, in file order, from the scan.
+    for (const OutsideItem& item : outside) {
+        std::size_t open = item.comment ? 4 : 2, close = item.comment ? 3 : 2;
+        std::string_view body =
+            text.substr(item.begin + open, item.end - item.begin - open - close);
+        if (!item.comment && isXmlDeclaration(body)) continue; // the writer writes its own
+        XmlElement& kept = (item.afterRoot ? document.epilogue : document.prolog).emplace_back();
+        (item.comment ? kept.isComment : kept.isInstruction) = true;
+        kept.text = normalizedNewlines(body);
+        Position at = lines.at(item.begin);
+        kept.line = at.line;
+        kept.column = at.column;
     }
     Converter converter{path, diagnostics, ColumnFinder(lines), limits.maxDepth};
     converter.convert(*rootElement, document.root, 1);
@@ -579,6 +634,10 @@ void writeElement(std::string& out, const XmlElement& element, int depth) {
         out += indent + "<!--" + element.text + "-->\n";
         return;
     }
+    if (element.isInstruction) {
+        out += indent + "<?" + element.text + "?>\n";
+        return;
+    }
     out += indent + "<" + element.name;
     for (const XmlAttribute& a : element.attributes) {
         out += ' ' + a.name + "=\"";
@@ -605,9 +664,11 @@ void writeElement(std::string& out, const XmlElement& element, int depth) {
 
 std::string writeXml(const XmlDocument& document) {
     std::string out = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-    for (const XmlElement& comment : document.prolog)
-        writeElement(out, comment, 0);
+    for (const XmlElement& item : document.prolog)
+        writeElement(out, item, 0);
     writeElement(out, document.root, 0);
+    for (const XmlElement& item : document.epilogue)
+        writeElement(out, item, 0);
     return out;
 }
 

@@ -25,11 +25,12 @@ struct XmlAttribute {
  * any Kage format and is rejected when parsing.
  */
 struct XmlElement {
-    std::string name; // empty for a comment
+    std::string name; // empty for a comment or a processing instruction
     std::vector<XmlAttribute> attributes;
     std::vector<XmlElement> children;
-    std::string text; // leaf text (trimmed), or the comment's text
+    std::string text; // leaf text (trimmed), the comment's text, or what is between `<?` and `?>`
     bool isComment = false;
+    bool isInstruction = false; // a processing instruction (only in a prolog or an epilogue)
     int line = 0;
     int column = 0;
 
@@ -47,11 +48,16 @@ struct XmlElement {
     XmlElement& addChild(std::string childName);
 };
 
-/** A parsed file: its path (for messages), root element, and comments before the root. */
+/**
+ * A parsed file: its path (for messages), root element, and the comments and processing
+ * instructions around it, in file order. The XML declaration (`<?xml ...?>`) is not kept: the
+ * writer always writes its own.
+ */
 struct XmlDocument {
     std::string path;
-    std::vector<XmlElement> prolog; // comments before the root
+    std::vector<XmlElement> prolog; // comments and processing instructions before the root
     XmlElement root;
+    std::vector<XmlElement> epilogue; // comments and processing instructions after the root
 
     core::SourceLocation locate(const XmlElement& element) const {
         return {path, element.line, element.column};
@@ -89,10 +95,11 @@ std::optional<XmlDocument> readXmlFile(const std::string& path, core::Diagnostic
                                        const XmlLimits& limits = {});
 
 /**
- * The canonical text of a document: `<?xml version="1.0" encoding="UTF-8"?>`, four-space
- * indentation, one element per line, attributes in their stored order, leaf text inline,
- * empty elements self-closed, LF line endings and a final newline. Writing a parsed canonical
- * file reproduces it byte for byte.
+ * The canonical text of a document: `<?xml version="1.0" encoding="UTF-8"?>`, the prolog one
+ * item per line, four-space indentation, one element per line, attributes in their stored order,
+ * leaf text inline, empty elements self-closed, the epilogue one item per line, LF line endings
+ * and a final newline. Comment and instruction text is written as it was read. Writing a parsed
+ * canonical file reproduces it byte for byte.
  */
 std::string writeXml(const XmlDocument& document);
 
