@@ -312,6 +312,11 @@ private:
         const tinygltf::Mesh& gm = m_gltf.meshes[meshIndex];
         std::string meshName = gm.name.empty() ? "mesh" + std::to_string(meshIndex) : gm.name;
         Mesh mesh;
+        std::vector<FaceOrigin> origins; // each triangle's primitive, for located messages
+        auto noTriangles = [&](std::size_t p) {
+            if (!m_out.noTrianglesAt.known())
+                m_out.noTrianglesAt = {0, 0, static_cast<int>(p), meshIndex};
+        };
         for (std::size_t p = 0; p < gm.primitives.size() && ok(); ++p) {
             const tinygltf::Primitive& prim = gm.primitives[p];
             std::string where =
@@ -319,6 +324,7 @@ private:
             if (prim.mode != TINYGLTF_MODE_TRIANGLES && prim.mode != TINYGLTF_MODE_TRIANGLE_STRIP &&
                 prim.mode != TINYGLTF_MODE_TRIANGLE_FAN && prim.mode != -1) {
                 m_d.warning({m_file, 0, 0}, where + ": points and lines are skipped");
+                noTriangles(p);
                 continue;
             }
             auto attribute = [&](const char* name) {
@@ -425,9 +431,13 @@ private:
                     part.addTriangle(indices[i], indices[i + 1], indices[i + 2], 0);
             }
             if (part.normals.empty()) part.computeNormals();
+            if (part.triangleCount() == 0) noTriangles(p);
+            origins.insert(origins.end(), part.triangleCount(),
+                           FaceOrigin{0, 0, static_cast<int>(p), meshIndex});
             mesh.append(part);
         }
         if (mesh.submeshes.empty()) mesh.submeshes.push_back({meshName, ""});
+        m_out.triangleOrigins.push_back(std::move(origins));
         m_out.meshes.push_back(std::move(mesh));
         m_out.meshNames.push_back(meshName);
     }

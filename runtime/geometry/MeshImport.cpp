@@ -6,6 +6,8 @@
 
 #include "runtime/core/Text.h"
 #include "runtime/geometry/ObjFormat.h"
+#include "runtime/geometry/internal/MeshText.h"
+#include "runtime/geometry/internal/ModelChecks.h"
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <OpenMesh/Core/Mesh/PolyMesh_ArrayKernelT.hh>
@@ -80,7 +82,8 @@ int columnOf(std::string_view line, std::string_view token) {
  * vertex line's numbers and every face's corner count and indices.
  */
 bool precheckOff(std::string_view text, const std::string& file, core::Diagnostics& d,
-                 std::string& cleaned, long long& expectedFaces) {
+                 std::string& cleaned, long long& expectedFaces, std::vector<FaceOrigin>& faces,
+                 FaceOrigin& countsAt) {
     TextLines t(text);
     std::size_t i = 0;
     auto nextContent = [&](std::vector<std::string_view>& tokens) -> bool {
@@ -131,6 +134,7 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
         d.error({file, countLine, 1}, "expected `vertices faces edges` counts");
         return false;
     }
+    countsAt = {countLine, columnOf(t.lines[i - 1], tokens[1]), -1, -1};
     // OpenMesh's OFF reader knows neither comments nor counts on the header line: it gets the
     // header, the counts on a line of their own, then the body with comments removed.
     cleaned.clear();
@@ -166,9 +170,11 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
             return false;
         }
         for (std::string_view tok : tokens) {
-            if (!isNumber(tok)) {
+            if (!detail::isFiniteFloat(tok)) {
                 d.error({file, static_cast<int>(i), columnOf(line, tok)},
-                        "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
+                        (isNumber(tok) ? "expected a finite 32-bit number, found `"
+                                       : "expected a number, found `") +
+                            std::string(tok.substr(0, 40)) + "`");
                 return false;
             }
         }
@@ -181,6 +187,7 @@ bool precheckOff(std::string_view text, const std::string& file, core::Diagnosti
             return false;
         }
         std::string_view line = t.lines[i - 1];
+        faces.push_back({static_cast<int>(i), columnOf(line, tokens[0]), static_cast<int>(f), -1});
         long long n = 0;
         if (!isInteger(tokens[0], n) || n < 3) {
             d.error({file, static_cast<int>(i), columnOf(line, tokens[0])},
@@ -232,8 +239,9 @@ struct PlyHeader {
     std::vector<std::string> elementOrder;
     std::size_t vertexProperties = 0, faceProperties = 0, vertexBytes = 0, faceMinBytes = 0;
     bool faceListFirst = false;
-    std::string current;  // the element that the next `property` line belongs to
-    std::size_t line = 1; // index of the `end_header` line once the header is read
+    std::string current;    // the element that the next `property` line belongs to
+    std::size_t line = 1;   // index of the `end_header` line once the header is read
+    FaceOrigin faceCountAt; // the `element face N` count
 };
 
 /** A `format` line: ascii, binary_little_endian or binary_big_endian, version 1.0. */
@@ -282,7 +290,10 @@ bool readPlyElement(const std::vector<std::string_view>& tokens, std::string_vie
     }
     h.elementOrder.push_back(h.current);
     if (h.current == "vertex") h.nv = count;
-    if (h.current == "face") h.nf = count;
+    if (h.current == "face") {
+        h.nf = count;
+        h.faceCountAt = {lineNumber, columnOf(rawLine, tokens[2]), -1, -1};
+    }
     return true;
 }
 
@@ -417,7 +428,7 @@ bool checkPlyBinaryBodySize(std::string_view text, const TextLines& t, const Ply
 /** An ASCII body with vertices then faces: every vertex value a number, every face index in
  *  range. */
 bool checkPlyAsciiBody(const TextLines& t, const PlyHeader& h, const std::string& file,
-                       core::Diagnostics& d) {
+                       core::Diagnostics& d, std::vector<FaceOrigin>& faces) {
     const long long nv = h.nv, nf = h.nf;
     std::size_t body = h.line + 1;
     std::size_t faceStart = body + static_cast<std::size_t>(nv);
@@ -436,9 +447,11 @@ bool checkPlyAsciiBody(const TextLines& t, const PlyHeader& h, const std::string
             return false;
         }
         for (std::string_view tok : tokens)
-            if (!isNumber(tok)) {
+            if (!detail::isFiniteFloat(tok)) {
                 d.error({file, static_cast<int>(v + 1), columnOf(t.lines[v], tok)},
-                        "expected a number, found `" + std::string(tok.substr(0, 40)) + "`");
+                        (isNumber(tok) ? "expected a finite 32-bit number, found `"
+                                       : "expected a number, found `") +
+                            std::string(tok.substr(0, 40)) + "`");
                 return false;
             }
     }
@@ -451,6 +464,9 @@ bool checkPlyAsciiBody(const TextLines& t, const PlyHeader& h, const std::string
             return false;
         }
         auto tokens = core::splitTokens(t.lines[l]);
+        if (!tokens.empty())
+            faces.push_back({static_cast<int>(l + 1), columnOf(t.lines[l], tokens[0]),
+                             static_cast<int>(f), -1});
         long long n = 0;
         if (tokens.empty() || !isInteger(tokens[0], n) || n < 3 ||
             static_cast<long long>(tokens.size()) < n + 1) {
@@ -476,26 +492,60 @@ bool checkPlyAsciiBody(const TextLines& t, const PlyHeader& h, const std::string
  * trusts element counts (a huge count is a huge allocation) and skips bad faces silently.
  */
 bool precheckPly(std::string_view text, const std::string& file, core::Diagnostics& d,
-                 long long& expectedFaces) {
+                 long long& expectedFaces, std::vector<FaceOrigin>& faces, FaceOrigin& countsAt) {
+    // The header is text in every PLY; the body only in an ASCII one.
+    std::size_t headerEnd = text.find("end_header");
+    headerEnd = headerEnd == std::string_view::npos ? text.size() : text.find('\n', headerEnd);
+    if (headerEnd == std::string_view::npos) headerEnd = text.size();
+    if (!detail::checkMeshText(text, file, d, 0, headerEnd, true)) return false;
     TextLines t(text);
     PlyHeader h;
     if (!readPlyHeader(t, text.size(), file, d, h) || !checkPlyElements(h, file, d)) return false;
+    if (h.ascii && !detail::checkMeshText(text, file, d, headerEnd)) return false;
     if (h.binary && !checkPlyBinaryBodySize(text, t, h, file, d)) return false;
     expectedFaces = h.nf;
+    countsAt = h.faceCountAt.line > 0 ? h.faceCountAt
+                                      : FaceOrigin{static_cast<int>(h.line + 1), 1, -1, -1};
     // ASCII body with vertices then faces (the common layout): check every face index.
     if (h.ascii && h.faceListFirst && h.elementOrder.size() >= 2 && h.elementOrder[0] == "vertex" &&
         h.elementOrder[1] == "face")
-        return checkPlyAsciiBody(t, h, file, d);
+        return checkPlyAsciiBody(t, h, file, d, faces);
     return true;
 }
 
+/** Where an OpenMesh-read file's faces and face count were written. */
+struct OpenMeshOrigins {
+    std::vector<FaceOrigin> faces; // one per face, in file order (empty when not known)
+    FaceOrigin countsAt;
+};
+
 /** PLY and OFF through OpenMesh's readers, then fan-triangulated into a Mesh. */
-std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string& ext,
-                                     const std::string& file, core::Diagnostics& d) {
+std::optional<Mesh> readWithOpenMesh(const std::string& raw, const std::string& ext,
+                                     const std::string& file, core::Diagnostics& d,
+                                     std::vector<FaceOrigin>& triangleOrigins,
+                                     FaceOrigin& countsAt) {
+    // A UTF-16 file is refused by its byte-order mark; a UTF-8 one's is skipped.
+    if (!detail::checkMeshText(raw, file, d, 0, 0)) return std::nullopt;
+    std::string withoutMark;
+    if (detail::withoutByteOrderMark(raw).size() != raw.size())
+        withoutMark = std::string(detail::withoutByteOrderMark(raw));
+    const std::string& bytes = withoutMark.empty() ? raw : withoutMark;
     long long expectedFaces = -1;
     std::string cleaned;
-    if (ext == ".off" && !precheckOff(bytes, file, d, cleaned, expectedFaces)) return std::nullopt;
-    if (ext == ".ply" && !precheckPly(bytes, file, d, expectedFaces)) return std::nullopt;
+    OpenMeshOrigins origins;
+    if (ext == ".off") {
+        // `OFF BINARY` is refused by the pre-check with a better reason than its bytes give.
+        std::string_view firstLine = std::string_view(bytes).substr(0, bytes.find('\n'));
+        if (firstLine.find("BINARY") == std::string_view::npos &&
+            !detail::checkMeshText(bytes, file, d))
+            return std::nullopt;
+        if (!precheckOff(bytes, file, d, cleaned, expectedFaces, origins.faces, origins.countsAt))
+            return std::nullopt;
+    }
+    if (ext == ".ply" &&
+        !precheckPly(bytes, file, d, expectedFaces, origins.faces, origins.countsAt))
+        return std::nullopt;
+    countsAt = origins.countsAt;
 
     ReadMesh om;
     om.request_vertex_normals();
@@ -563,12 +613,19 @@ std::optional<Mesh> readWithOpenMesh(const std::string& bytes, const std::string
             mesh.colors[v.idx()] = {c[0] / 255.0f, c[1] / 255.0f, c[2] / 255.0f, 1.0f};
         }
     }
+    // OpenMesh keeps the file's face order (a face on a non-manifold edge gets copies of its
+    // points, not a new place), so face f is the file's face f.
+    const bool facesKnown = origins.faces.size() == om.n_faces();
     for (auto f : om.faces()) {
         std::vector<std::uint32_t> corners;
         for (auto v : om.fv_range(f))
             corners.push_back(static_cast<std::uint32_t>(v.idx()));
-        for (std::size_t i = 1; i + 1 < corners.size(); ++i)
+        FaceOrigin origin =
+            facesKnown ? origins.faces[std::size_t(f.idx())] : FaceOrigin{0, 0, f.idx(), -1};
+        for (std::size_t i = 1; i + 1 < corners.size(); ++i) {
             mesh.addTriangle(corners[0], corners[i], corners[i + 1], 0);
+            triangleOrigins.push_back(origin);
+        }
     }
     if (!mesh.normals.empty()) {
         // Some writers leave normals at zero; give those a computed one rather than a broken one.
@@ -656,36 +713,6 @@ std::optional<ImportedModel> importModel(const std::filesystem::path& path,
                                 path.stem().string());
 }
 
-namespace {
-
-/**
- * A model whose vertices or node transforms hold NaN, infinity or magnitudes that overflow once
- * transformed (|coordinate| > 1e18, |transform entry| > 1e9) cannot be drawn, cut or flattened.
- */
-bool isFinite(const ImportedModel& model, const std::string& file, core::Diagnostics& diagnostics) {
-    for (std::size_t m = 0; m < model.meshes.size(); ++m)
-        for (const glm::vec3& p : model.meshes[m].positions)
-            if (!(std::abs(p.x) <= 1e18f && std::abs(p.y) <= 1e18f && std::abs(p.z) <= 1e18f)) {
-                diagnostics.error(
-                    {file, 0, 0},
-                    "mesh " + std::to_string(m) +
-                        " has a vertex position that is not a finite number below 1e18");
-                return false;
-            }
-    for (const ImportedNode& node : model.nodes)
-        for (int c = 0; c < 4; ++c)
-            for (int r = 0; r < 4; ++r)
-                if (!(std::abs(node.world[c][r]) <= 1e9f)) {
-                    diagnostics.error({file, 0, 0},
-                                      "node `" + node.name +
-                                          "` has a transform that is not finite or over 1e9");
-                    return false;
-                }
-    return true;
-}
-
-} // namespace
-
 std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, MeshFormat format,
                                                   const std::string& file,
                                                   core::Diagnostics& diagnostics,
@@ -698,7 +725,9 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
     try {
         if (format == MeshFormat::Gltf || format == MeshFormat::Glb) {
             auto model = readGltf(bytes, format == MeshFormat::Glb, baseDir, file, diagnostics);
-            if (model && !isFinite(*model, file, diagnostics)) return std::nullopt;
+            if (!model) return std::nullopt;
+            model->file = file;
+            if (!detail::checkModel(*model, diagnostics)) return std::nullopt;
             return model;
         }
         if (format == MeshFormat::Unknown) {
@@ -706,14 +735,18 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
             return std::nullopt;
         }
         ImportedModel model;
+        model.file = file;
         std::optional<Mesh> mesh;
+        std::vector<FaceOrigin> origins;
         if (format == MeshFormat::Obj) {
             ObjSideInfo side;
             mesh = readObj(bytes, file, diagnostics, &side);
             model.materialLibraries = side.materialLibraries;
+            origins = std::move(side.triangleOrigins);
+            model.noTrianglesAt = side.firstNonTriangle;
         } else {
             mesh = readWithOpenMesh(bytes, format == MeshFormat::Ply ? ".ply" : ".off", file,
-                                    diagnostics);
+                                    diagnostics, origins, model.noTrianglesAt);
         }
         if (!mesh) return std::nullopt;
         if (std::string problem = mesh->validate(); !problem.empty()) {
@@ -729,9 +762,11 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
                 material.name = s.material;
                 model.materials.push_back(std::move(material));
             }
+        if (origins.size() != mesh->triangleCount()) origins.clear();
+        model.triangleOrigins.push_back(std::move(origins));
         model.meshNames.push_back(meshName);
         model.meshes.push_back(std::move(*mesh));
-        if (!isFinite(model, file, diagnostics)) return std::nullopt;
+        if (!detail::checkModel(model, diagnostics)) return std::nullopt;
         return model;
     } catch (const std::bad_alloc&) {
         diagnostics.error({file, 0, 0}, "out of memory while reading the mesh");
@@ -742,10 +777,13 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
 }
 
 std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnostics& diagnostics,
-                               const std::string& displayName) {
+                               const std::string& displayName, ImportedModel* modelOut) {
     std::optional<ImportedModel> model = importModel(path, diagnostics, displayName);
     if (!model) return std::nullopt;
-    return model->flatten();
+    Mesh mesh = model->flatten();
+    if (!detail::checkFlattened(*model, mesh, diagnostics)) return std::nullopt;
+    if (modelOut) *modelOut = std::move(*model);
+    return mesh;
 }
 
 std::optional<std::filesystem::path>

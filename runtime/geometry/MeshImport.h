@@ -1,6 +1,7 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+#include "runtime/geometry/FaceOrigin.h"
 #include "runtime/geometry/Mesh.h"
 
 #include <glm/gtc/quaternion.hpp>
@@ -9,6 +10,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace kage::geometry {
@@ -84,12 +86,35 @@ struct ImportedModel {
     std::vector<ImportedAnimation> animations;
     std::vector<std::string> materialLibraries; // OBJ mtllib names
 
+    /** The name diagnostics give the file (the path, or the package path scenes use). */
+    std::string file;
+    /** Per mesh, per triangle: the face it came from (see FaceOrigin). */
+    std::vector<std::vector<FaceOrigin>> triangleOrigins;
+    /** Where a file without triangles shows it: its first line or point element (OBJ), its face
+     *  count (OFF, PLY), its first primitive that gives no triangles (glTF). */
+    FaceOrigin noTrianglesAt;
+
     /**
      * All meshes in one, in world space: each node that references a mesh adds a copy
      * transformed by its world matrix (normals and tangents too); skinned meshes stay in bind
      * pose, as glTF says. Without nodes, the meshes are appended as they are.
      */
     Mesh flatten() const;
+
+    /**
+     * Where triangle `t` of flatten() was written, as a diagnostic names it: the location
+     * (`{file, line, column}` for text formats, `{file}` otherwise) and what the message starts
+     * with where the location cannot say it (`"meshes[0].primitives[1]: "` for glTF, `"face 12: "`
+     * for binary PLY, `""` for text formats).
+     *
+     * \code
+     * auto [where, prefix] = model.placeOfTriangle(t);
+     * diagnostics.error(where, prefix + "this face shares an edge with two others");
+     * \endcode
+     */
+    std::pair<core::SourceLocation, std::string> placeOfTriangle(std::size_t t) const;
+    /** The same for an origin of this model's file (noTrianglesAt, an entry of triangleOrigins). */
+    std::pair<core::SourceLocation, std::string> placeOf(const FaceOrigin& origin) const;
 };
 
 enum class MeshFormat { Unknown, Obj, Ply, Off, Gltf, Glb };
@@ -100,9 +125,12 @@ MeshFormat meshFormatOf(const std::filesystem::path& path);
 /**
  * Reads a mesh file of any supported format (OBJ, PLY, OFF, glTF 2.0 .gltf/.glb).
  * Never throws and never crashes on bad input: problems go to `diagnostics` as
- * `file:line:col: error: ...` (line for text formats where the reader knows it) and the
- * result is empty. Files above kMaxMeshFileBytes (1 GiB) are refused. `displayName` replaces the
- * path in diagnostics (scenes pass the package path).
+ * `file:line:col: error: ...` (line for text formats where the reader knows it, the JSON path
+ * for glTF) and the result is empty. Files above kMaxMeshFileBytes (1 GiB) are refused. So are
+ * files that are not what they say: bytes that are not text in a text format (a binary or
+ * UTF-16 file; a UTF-8 byte-order mark is skipped), coordinates that are not finite 32-bit
+ * numbers (in the file or once node transforms are applied), and a file with no triangles.
+ * `displayName` replaces the path in diagnostics (scenes pass the package path).
  *
  * \code
  * core::Diagnostics d;
@@ -120,9 +148,21 @@ std::optional<ImportedModel> importModelFromBytes(const std::string& bytes, Mesh
                                                   core::Diagnostics& diagnostics,
                                                   const std::string& baseDir = {},
                                                   const std::string& meshName = "mesh");
-/** importModel(...)->flatten(). */
+/**
+ * Reports the first face, in file order, that lies on a non-manifold edge (an edge three or more
+ * faces share) of `flat`, flatten()'s mesh, at that face: `file:line:col` for text formats, the
+ * JSON path for glTF. An error for callers that refuse such a mesh (a cut), a warning for those
+ * that describe it (`kage mesh`). Returns false, reporting nothing, when every edge is manifold.
+ */
+bool reportNonManifoldEdge(const ImportedModel& model, const Mesh& flat,
+                           core::Diagnostics& diagnostics, bool asError);
+
+/**
+ * importModel(...)->flatten(), refused (with a diagnostic) when that is not finite or empty.
+ * `model`, when given, receives the model too, to locate triangles later (placeOfTriangle).
+ */
 std::optional<Mesh> importMesh(const std::filesystem::path& path, core::Diagnostics& diagnostics,
-                               const std::string& displayName = {});
+                               const std::string& displayName = {}, ImportedModel* model = nullptr);
 
 /** Reads a glTF 2.0 document from memory (.glb when `binary`); `baseDir` resolves external buffers.
  */

@@ -1,6 +1,7 @@
 #include "runtime/geometry/ObjFormat.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/geometry/internal/MeshText.h"
 #include "runtime/io/File.h"
 
 #include <charconv>
@@ -61,6 +62,9 @@ public:
         : m_file(fileName), m_diagnostics(diagnostics), m_side(side) {}
 
     std::optional<Mesh> parse(std::string_view text) {
+        if (!detail::checkMeshText(text, m_file, m_diagnostics)) return std::nullopt;
+        // A byte-order mark would otherwise hide the first line's keyword (`\xEF\xBB\xBFv`).
+        text = detail::withoutByteOrderMark(text);
         const char* p = text.data();
         const char* end = p + text.size();
         int line = 0;
@@ -130,6 +134,9 @@ private:
         } else if (keyword == "usemtl") {
             m_material = std::string(
                 core::trim(std::string_view(c.pos, static_cast<std::size_t>(c.end - c.pos))));
+        } else if (keyword == "l" || keyword == "p") {
+            if (m_side && m_side->firstNonTriangle.line == 0)
+                m_side->firstNonTriangle = {line, keywordColumn, -1, -1};
         } else if (keyword == "mtllib") {
             if (m_side)
                 m_side->materialLibraries.emplace_back(
@@ -228,8 +235,11 @@ private:
             m_submeshName = m_groupName;
             m_submeshMaterial = m_material;
         }
-        for (std::size_t i = 1; i + 1 < m_corners.size(); ++i)
+        for (std::size_t i = 1; i + 1 < m_corners.size(); ++i) {
             m_mesh.addTriangle(m_corners[0], m_corners[i], m_corners[i + 1], m_currentSubmesh);
+            if (m_side) m_side->triangleOrigins.push_back({line, keywordColumn, m_faces, -1});
+        }
+        ++m_faces;
     }
 
     std::uint32_t vertexFor(const CornerKey& key) {
@@ -284,6 +294,7 @@ private:
     core::Diagnostics& m_diagnostics;
     ObjSideInfo* m_side;
     int m_errors = 0;
+    int m_faces = 0; // `f` elements read so far
     Mesh m_mesh;
     std::vector<glm::vec3> m_positions;
     std::vector<glm::vec4> m_colors;

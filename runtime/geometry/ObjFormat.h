@@ -1,6 +1,7 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+#include "runtime/geometry/FaceOrigin.h"
 #include "runtime/geometry/Mesh.h"
 
 #include <optional>
@@ -10,9 +11,11 @@
 
 namespace kage::geometry {
 
-/** What an OBJ file referenced besides geometry. */
+/** What an OBJ file referenced besides geometry, and where its faces were written. */
 struct ObjSideInfo {
     std::vector<std::string> materialLibraries; // mtllib names, as written
+    std::vector<FaceOrigin> triangleOrigins;    // one per triangle: its `f` line and column
+    FaceOrigin firstNonTriangle;                // the first `l` or `p` element (line 0: none)
 };
 
 /**
@@ -21,6 +24,9 @@ struct ObjSideInfo {
  * making submeshes. Each distinct (v, vt, vn) corner becomes one Mesh vertex, so seams stay
  * seams and Topology welds them back. Corners without a normal get computed normals; without
  * a UV, (0, 0) when others have UVs. Lines, points and unknown keywords are skipped.
+ * A UTF-8 byte-order mark is skipped; bytes that are not text (a NUL or control byte, a UTF-16
+ * byte-order mark, invalid UTF-8 outside a comment) are refused, so a binary file is never read
+ * as an empty mesh.
  *
  * Problems are reported as `file:line:col: error: ...` into `diagnostics`; on any error the
  * result is empty (nothing half-loaded).

@@ -1,6 +1,6 @@
 set(kage_geometry_tests
     MeshTest.cpp TopologyTest.cpp PrimitivesTest.cpp BvhTest.cpp ObjFormatTest.cpp ImportTest.cpp
-    GltfImportTest.cpp HalfEdgeTest.cpp LodTest.cpp MeshReportTest.cpp)
+    GltfImportTest.cpp HalfEdgeTest.cpp LodTest.cpp MeshReportTest.cpp ImportHonestyTest.cpp)
 kage_test(kage_geometry_tests
     LABELS unit;geometry
     SOURCES ${kage_geometry_tests}

@@ -28,7 +28,7 @@ TEST(Lod, TorusLevelsAreClosedAndHitTheirTargets) {
     Mesh torus = makeTorus(1.0f, 0.3f, 64, 32);
     float previous = 0.0f;
     for (float ratio : {0.5f, 0.25f, 0.1f}) {
-        LodLevel level = generateLod(torus, {.ratio = ratio});
+        LodLevel level = generateLod(torus, {.ratio = ratio, .progress = {}});
         std::size_t target = static_cast<std::size_t>(std::llround(torus.triangleCount() * ratio));
         // A closed triangle mesh loses faces in pairs: the target is met to within one.
         EXPECT_LE(level.mesh.triangleCount(), target + 1);
@@ -43,7 +43,7 @@ TEST(Lod, TorusLevelsAreClosedAndHitTheirTargets) {
 
 TEST(Lod, TriangleCountTargetOnSphere) {
     Mesh sphere = makeSphere(1.0f, 48, 24, {.uvSeams = false});
-    LodLevel level = generateLod(sphere, {.targetTriangles = 500});
+    LodLevel level = generateLod(sphere, {.targetTriangles = 500, .progress = {}});
     expectClosedLevel(level, 500);
     EXPECT_EQ(level.mesh.topology().eulerCharacteristic(), 2);
     EXPECT_NEAR(signedVolume(level.mesh), signedVolume(sphere), 0.15 * signedVolume(sphere));
@@ -52,7 +52,7 @@ TEST(Lod, TriangleCountTargetOnSphere) {
 
 TEST(Lod, SeamsKeepTheirUvs) {
     Mesh torus = makeTorus(1.0f, 0.3f, 48, 24);
-    LodLevel level = generateLod(torus, {.ratio = 0.3f});
+    LodLevel level = generateLod(torus, {.ratio = 0.3f, .progress = {}});
     EXPECT_TRUE(level.mesh.topology().isClosed());
     // Every remaining vertex carries exactly the UV and position of a source vertex.
     for (std::size_t v = 0; v < level.mesh.vertexCount(); ++v) {
@@ -90,7 +90,7 @@ TEST(Lod, OpenMeshKeepsItsBoundary) {
     }
     open.removeUnusedVertices();
     const std::size_t boundary = open.topology().boundaryEdges().size();
-    LodLevel level = generateLod(open, {.ratio = 0.3f});
+    LodLevel level = generateLod(open, {.ratio = 0.3f, .progress = {}});
     EXPECT_EQ(level.mesh.topology().boundaryEdges().size(), boundary);
     EXPECT_EQ(level.mesh.topology().boundaryLoopCount(), 1u);
     EXPECT_LT(level.mesh.triangleCount(), open.triangleCount());
@@ -106,8 +106,8 @@ TEST(Lod, HausdorffAndSwitchDistance) {
     EXPECT_NEAR(lodSwitchDistance(0.01f, 1.0f, 1.0f, 1000.0f),
                 0.01f * 1000.0f / (2 * std::tan(0.5f)), 1e-4f);
     // Ratio 1 or an empty mesh: nothing to do, nothing broken.
-    EXPECT_EQ(generateLod(a, {.ratio = 1.0f}).mesh.triangleCount(), 12u);
-    EXPECT_EQ(generateLod(Mesh{}, {.ratio = 0.5f}).mesh.triangleCount(), 0u);
+    EXPECT_EQ(generateLod(a, {.ratio = 1.0f, .progress = {}}).mesh.triangleCount(), 12u);
+    EXPECT_EQ(generateLod(Mesh{}, {.ratio = 0.5f, .progress = {}}).mesh.triangleCount(), 0u);
 }
 
 TEST(Lod, HardEdgesAloneDoNotBlockCollapses) {
@@ -125,14 +125,14 @@ TEST(Lod, HardEdgesAloneDoNotBlockCollapses) {
         faceted.addTriangle(base, base + 1, base + 2);
     }
     ASSERT_TRUE(faceted.topology().isClosed());
-    LodLevel level = generateLod(faceted, {.ratio = 0.25f});
+    LodLevel level = generateLod(faceted, {.ratio = 0.25f, .progress = {}});
     expectClosedLevel(level, faceted.triangleCount() / 4);
 }
 
 TEST(Lod, ProgressRisesToOneAndMatchesTheLevelWithoutIt) {
     Mesh sphere = makeSphere(1.0f, 96, 48);
     std::vector<float> reported;
-    LodOptions options{.ratio = 0.2f};
+    LodOptions options{.ratio = 0.2f, .progress = {}};
     LodLevel plain = generateLod(sphere, options);
     options.progress = [&](float fraction) {
         reported.push_back(fraction);

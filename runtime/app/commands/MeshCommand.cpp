@@ -32,10 +32,16 @@ std::string onlyPositional(Arguments& args, const char* what) {
     return rest[0];
 }
 
-std::optional<geometry::Mesh> load(const std::string& path) {
+/**
+ * The mesh, with every diagnostic printed (warnings too, but only errors fail the command). With
+ * `locateNonManifold`, a non-manifold edge is also reported, as a warning at its first face.
+ */
+std::optional<geometry::Mesh> load(const std::string& path, bool locateNonManifold = false) {
     core::Diagnostics diagnostics;
-    std::optional<geometry::Mesh> mesh = geometry::importMesh(path, diagnostics);
-    // Warnings are printed too, but only errors fail the command.
+    geometry::ImportedModel model;
+    std::optional<geometry::Mesh> mesh = geometry::importMesh(path, diagnostics, {}, &model);
+    if (mesh && locateNonManifold)
+        geometry::reportNonManifoldEdge(model, *mesh, diagnostics, /*asError=*/false);
     if (!diagnostics.empty()) std::cerr << diagnostics.toString();
     return mesh;
 }
@@ -43,7 +49,7 @@ std::optional<geometry::Mesh> load(const std::string& path) {
 int runMesh(Arguments& args) {
     bool json = wantsJson(args);
     std::string path = onlyPositional(args, "MESH");
-    std::optional<geometry::Mesh> mesh = load(path);
+    std::optional<geometry::Mesh> mesh = load(path, /*locateNonManifold=*/true);
     if (!mesh) return kExitBadInput;
     geometry::MeshReport report = geometry::reportMesh(*mesh);
     if (json)
@@ -120,7 +126,10 @@ KAGE_COMMAND(
      "Reads MESH (.obj, .ply, .off, .gltf, .glb) and prints what to check before placing it:\n"
      "triangles, vertices, submeshes with their materials, bounds, whether it is closed and\n"
      "manifold (positions welded, so UV seams do not count as holes), boundary edges, volume\n"
-     "(closed meshes) and where the first problems are.\n"
+     "(closed meshes) and where the first problems are. A non-manifold edge is also reported\n"
+     "as a warning at the first face on it (file:line:col, or the glTF JSON path). A file that\n"
+     "is not what it says (binary or UTF-16 text, coordinates that are not finite, no\n"
+     "triangles) is refused with a located error.\n"
      "\n"
      "  --report json   print one JSON object on stdout instead of text\n"
      "\n"
