@@ -57,7 +57,7 @@ inline bool checkMeshText(std::string_view text, const std::string& file, core::
     }
     const std::size_t start = text.size() - withoutByteOrderMark(text).size();
     to = std::min(to, text.size());
-    from = std::max(from, start);
+    from = std::min(std::max(from, start), to);
     int line = 1;
     std::size_t lineStart = start;
     for (std::size_t i = start; i < from; ++i)
