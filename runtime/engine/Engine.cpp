@@ -70,36 +70,39 @@ bool loadProjectContext(const std::string& project, io::Project& out, scene::Reg
                                      diagnostics);
 }
 
+bool checkProject(const std::string& project, const std::string& scenePath,
+                  core::Diagnostics& diagnostics) {
+    Engine engine;
+    return engine.loadProject(project, scenePath, diagnostics);
+}
+
 bool Engine::loadProject(const std::string& project, const std::string& scenePath,
                          core::Diagnostics& diagnostics) {
     core::ScopedTimer timer("engine.load");
-    if (!loadProjectContext(project, m_project, *m_registries, *m_templates, diagnostics))
-        return false;
-    m_files = m_project.fileSystem();
-    std::string path = scenePath.empty() ? m_project.startScene : scenePath;
-    std::string error;
-    auto file = m_files.tryResolve(path, &error);
-    if (!file) {
-        diagnostics.error({m_project.file, 1, 1}, error);
-        return false;
-    }
-    auto scene = scene::loadScene(*file, diagnostics);
+    int before = diagnostics.errorCount();
+    auto scene = scene::checkProject(project, scenePath, registerBuiltinModules, m_project,
+                                     *m_registries, *m_templates, diagnostics);
     if (!scene) return false;
-    scene->path = path;
-    return loadScene(*scene, diagnostics);
+    m_files = m_project.fileSystem();
+    return instantiate(*scene, before, diagnostics);
 }
 
 bool Engine::loadScene(const scene::SceneDescription& scene, core::Diagnostics& diagnostics) {
     int before = diagnostics.errorCount();
     scene::checkScene(scene, *m_templates, &m_files, diagnostics);
     if (diagnostics.errorCount() > before) return false;
+    return instantiate(scene, before, diagnostics);
+}
+
+bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
+                         core::Diagnostics& diagnostics) {
     m_entities->clear();
     m_scene = scene;
     m_entities->instantiate(m_scene, diagnostics);
     m_ticks = 0;
     m_accumulator = 0;
     connectAgents(diagnostics);
-    if (diagnostics.errorCount() > before) {
+    if (diagnostics.errorCount() > errorsBefore) {
         m_entities->clear();
         return false;
     }

@@ -55,7 +55,8 @@ public:
     Engine();
     ~Engine();
 
-    /** PROJECT is a .kproject or its folder; an empty `scenePath` means the start scene. */
+    /** PROJECT is a .kproject or its folder; an empty `scenePath` means the start scene. What
+     *  it refuses is decided by checkProject. */
     bool loadProject(const std::string& project, const std::string& scenePath,
                      core::Diagnostics& diagnostics);
     /** Plays a copy of a scene the host already holds (the studio's open document). */
@@ -80,6 +81,9 @@ public:
     PlayReport report() const;
 
 private:
+    /** Makes the entities of a scene already checked. */
+    bool instantiate(const scene::SceneDescription& scene, int errorsBefore,
+                     core::Diagnostics& diagnostics);
     /** Gives every Agent its compiled behaviour table (each file compiled once). */
     void connectAgents(core::Diagnostics& diagnostics);
     /** The live entities' Agent components in entity order, rebuilt only when the set of
@@ -107,5 +111,15 @@ private:
  */
 bool loadProjectContext(const std::string& project, io::Project& out, scene::Registries& registries,
                         scene::TemplateLibrary& templates, core::Diagnostics& diagnostics);
+
+/**
+ * Whether `kage play` would play a project's scene (`scenePath`, empty for the start scene),
+ * decided without playing it: an Engine loads it (scene::checkProject, the decision the studio
+ * shares, then the entities and their behaviour tables) and is thrown away. `kage validate`
+ * calls it for every .kproject it checks, so validate and play refuse the same inputs with the
+ * same first located error.
+ */
+bool checkProject(const std::string& project, const std::string& scenePath,
+                  core::Diagnostics& diagnostics);
 
 } // namespace kage::engine

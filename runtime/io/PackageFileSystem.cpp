@@ -126,6 +126,33 @@ std::optional<std::string> PackageFileSystem::packagePathOf(const std::string& f
     return std::nullopt;
 }
 
+void PackageFileSystem::declareDependencies(const std::string& package,
+                                            std::vector<std::string> dependencies) {
+    m_dependencies[package] = std::move(dependencies);
+}
+
+bool PackageFileSystem::mayUse(std::string_view user, std::string_view used) const {
+    if (user.empty() || user == used) return true;
+    auto it = m_dependencies.find(user);
+    if (it == m_dependencies.end()) return true;
+    return std::find(it->second.begin(), it->second.end(), used) != it->second.end();
+}
+
+std::string PackageFileSystem::packageOfFile(const std::string& path) const {
+    if (!checkPath(path) && packageFolder(packageOf(path))) return packageOf(path);
+    if (auto packagePath = packagePathOf(path)) return packageOf(*packagePath);
+    return "";
+}
+
+std::optional<std::string> PackageFileSystem::checkUse(std::string_view user,
+                                                       std::string_view packagePath) const {
+    std::string used = packageOf(packagePath);
+    if (mayUse(user, used)) return std::nullopt;
+    return "`" + std::string(packagePath) + "`: package `" + std::string(user) +
+           "` does not depend on `" + used + "` (declare <dependency name=\"" + used +
+           "\"/> in its package.kpackage)";
+}
+
 std::vector<std::string> PackageFileSystem::list(std::string_view packageFolderPath,
                                                  const std::vector<std::string>& extensions) const {
     std::vector<std::string> result;

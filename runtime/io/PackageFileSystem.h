@@ -2,6 +2,7 @@
 
 #include "runtime/core/Error.h"
 
+#include <map>
 #include <optional>
 #include <string>
 #include <string_view>
@@ -43,6 +44,23 @@ public:
                                           std::string* error = nullptr) const;
     bool exists(std::string_view packagePath) const;
 
+    /** Declares the packages that files of `package` may name besides its own. */
+    void declareDependencies(const std::string& package, std::vector<std::string> dependencies);
+    /**
+     * Whether a file of package `user` may name package `used`: its own package or a declared
+     * dependency. A user with no declaration (a file outside every package, `Local` templates,
+     * a package without a manifest outside a project) may name any package.
+     */
+    bool mayUse(std::string_view user, std::string_view used) const;
+    /** The package a file belongs to: `path` is a package path or a file inside a root; "" when
+     *  neither. */
+    std::string packageOfFile(const std::string& path) const;
+    /**
+     * The error for a file of package `user` naming `packagePath` (a template or an asset) from a
+     * package it does not declare, or nullopt when it may.
+     */
+    std::optional<std::string> checkUse(std::string_view user, std::string_view packagePath) const;
+
     /** The package path of a file inside one of the packages, or nullopt. */
     std::optional<std::string> packagePathOf(const std::string& file) const;
 
@@ -53,6 +71,7 @@ public:
 
 private:
     std::vector<std::string> m_roots;
+    std::map<std::string, std::vector<std::string>, std::less<>> m_dependencies;
 };
 
 } // namespace kage::io

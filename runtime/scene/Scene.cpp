@@ -238,10 +238,17 @@ void checkScene(const SceneDescription& scene, const TemplateLibrary& templates,
                 const io::PackageFileSystem* files, core::Diagnostics& diagnostics) {
     const Registries& registries = templates.registries();
     std::vector<std::string> entityNames = scene.entityNames();
+    // The package the scene belongs to may name only itself and its declared dependencies.
+    std::string user = files ? files->packageOfFile(scene.path) : "";
     for (const auto* list : {&scene.primary, &scene.entities}) {
         for (const SceneEntity& entity : *list) {
             const ResolvedTemplate* resolved = nullptr;
-            if (!entity.templateName.empty()) {
+            std::optional<std::string> forbidden;
+            if (files && !entity.templateName.empty())
+                forbidden = files->checkUse(user, entity.templateName);
+            if (forbidden) {
+                diagnostics.error(entity.where, "template " + *forbidden);
+            } else if (!entity.templateName.empty()) {
                 core::Diagnostics local;
                 resolved = templates.resolve(entity.templateName, local);
                 if (!templates.find(entity.templateName))
@@ -327,7 +334,9 @@ void checkScene(const SceneDescription& scene, const TemplateLibrary& templates,
                     asset && files && !asset->path.empty()) {
                     std::string error;
                     auto file = files->tryResolve(asset->path, &error);
-                    if (!file)
+                    if (auto notDeclared = file ? files->checkUse(user, asset->path) : std::nullopt)
+                        diagnostics.error(v.where, *notDeclared);
+                    else if (!file)
                         diagnostics.error(v.where, error);
                     else if (!files->exists(asset->path))
                         diagnostics.error(v.where, "missing asset `" + asset->path + "`");

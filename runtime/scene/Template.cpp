@@ -253,9 +253,15 @@ const ResolvedTemplate* TemplateLibrary::resolveChain(std::string_view name,
     return result;
 }
 
-void TemplateLibrary::check(core::Diagnostics& diagnostics) const {
+void TemplateLibrary::check(core::Diagnostics& diagnostics,
+                            const io::PackageFileSystem* files) const {
     const Registries& registries = *m_registries;
     for (const auto& [name, t] : m_templates) {
+        if (files)
+            for (std::size_t i = 0; i < t.parents.size(); ++i)
+                if (auto forbidden =
+                        files->checkUse(t.package(), qualify(t.parents[i], t.package())))
+                    diagnostics.error(t.parentLocations[i], "parent " + *forbidden);
         core::Diagnostics local;
         const ResolvedTemplate* resolved = resolve(name, local);
         diagnostics.append(local);
@@ -285,8 +291,15 @@ void TemplateLibrary::check(core::Diagnostics& diagnostics) const {
                 continue;
             }
             std::string error;
-            if (!registries.propertyTypes.parse(desc->type, v.text, &error, desc))
+            auto value = registries.propertyTypes.parse(desc->type, v.text, &error, desc);
+            if (!value) {
                 diagnostics.error(v.where, "`" + v.key() + "`: " + error);
+                continue;
+            }
+            if (auto* asset = std::get_if<core::AssetPath>(&*value);
+                asset && files && !asset->path.empty())
+                if (auto forbidden = files->checkUse(t.package(), asset->path))
+                    diagnostics.error(v.where, *forbidden);
         }
     }
 }

@@ -118,8 +118,12 @@ public:
 
     /** The template with inheritance applied, or null (with the reasons in `diagnostics`). */
     const ResolvedTemplate* resolve(std::string_view name, core::Diagnostics& diagnostics) const;
-    /** Resolves and checks every template: cycles, parents, components, values. */
-    void check(core::Diagnostics& diagnostics) const;
+    /**
+     * Resolves and checks every template: cycles, parents, components, values; with `files`,
+     * also that each parent and asset value comes from the template's own package or one it
+     * declares (io::PackageFileSystem::mayUse).
+     */
+    void check(core::Diagnostics& diagnostics, const io::PackageFileSystem* files = nullptr) const;
 
     const Registries& registries() const { return *m_registries; }
 

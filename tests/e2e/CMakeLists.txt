@@ -1,4 +1,4 @@
-kage_test(cli_tests LABELS e2e;io SOURCES CliTest.cpp ShippedFilesTest.cpp LIBS kage_engine)
+kage_test(cli_tests LABELS e2e;io SOURCES CliTest.cpp ShippedFilesTest.cpp ValidatePlayParityTest.cpp LIBS kage_engine)
 if(TARGET cli_tests)
     add_dependencies(cli_tests kage kage_module_ReferenceExample)
     add_test(NAME shipped_files_xmllint COMMAND ${CMAKE_CURRENT_SOURCE_DIR}/xmllint-shipped.sh)

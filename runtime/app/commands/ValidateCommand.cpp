@@ -24,9 +24,14 @@ const char* kUsage = R"(usage: kage validate [--project P] [--report json] PATH.
 
 Checks Kage files: each PATH is a file or a folder (searched recursively for .kproject,
 .kpackage, .kscene, .ktemplate, .ssmap and .kmaterial files). Every file is checked against
-the schema of its root element, then semantically: unknown component types, properties,
-templates and parents, values of the wrong type, missing assets, inheritance cycles,
-duplicate names, bad references, behaviour-table findings.
+the schema of the root element its extension names, then semantically: unknown component
+types, properties, templates and parents, values of the wrong type, missing assets,
+inheritance cycles, duplicate names, bad references, behaviour-table findings, and the package
+rules (a manifest names its folder; dependencies exist, form no cycle, and are the only other
+packages a package's files may name).
+
+A .kproject is checked exactly as `kage play` loads it (its packages, modules, templates and
+start scene), so validate refuses every project play refuses, with the same first error.
 
 Templates and scenes are checked in the context of --project P (its packages and modules);
 without it, of every package in the nearest packages/ folder above the first PATH.
@@ -65,9 +70,34 @@ void buildContext(Context& context, const std::optional<std::string>& project,
     if (start.empty()) start = ".";
     std::string packages = io::findPackagesFolder(start.string());
     if (!packages.empty()) context.files.addRoot(packages);
+    io::declarePackages(context.files, context.diagnostics);
     engine::registerBuiltinModules(context.registries);
     scene::loadAllModules(context.registries, context.diagnostics);
     context.templates->loadPackages(context.files, context.files.packages(), context.diagnostics);
+}
+
+/** The root element a file's extension promises (<scene> for .kscene), or "" for any. */
+std::string rootForExtension(const std::string& file) {
+    std::string extension = fs::path(file).extension().string();
+    for (const char* root : {"project", "package", "scene", "template", "SSMap", "material"})
+        if (!extension.empty() && io::extensionForRoot(root) == extension) return root;
+    return "";
+}
+
+/**
+ * A project is checked by loading it the way `kage play` does (engine::checkProject), in a
+ * context of its own, so validate refuses what play refuses with the same first error.
+ */
+void checkProjectFile(const std::string& file, core::Diagnostics& diagnostics) {
+    engine::checkProject(file, "", diagnostics);
+}
+
+/** A package manifest on its own: name, dependencies (cycles are found with the context). */
+void checkPackageFile(const std::string& canonical, const io::PackageFileSystem& files,
+                      core::Diagnostics& diagnostics) {
+    std::string package = fs::path(canonical).parent_path().filename().string();
+    if (files.packagePathOf(canonical) == package + "/package.kpackage")
+        io::loadPackageManifest(files, package, {}, diagnostics);
 }
 
 int run(app::Arguments& args) {
@@ -100,11 +130,14 @@ int run(app::Arguments& args) {
     for (const std::string& file : files) {
         core::Diagnostics local;
         std::string canonical = canonicalOf(file);
-        auto document = io::loadKageFile(canonical, "", local);
+        auto document = io::loadKageFile(canonical, rootForExtension(canonical), local);
         if (document) {
             const std::string& root = document->root.name;
             if (root == "project") {
-                io::loadProject(canonical, local);
+                local = {};
+                checkProjectFile(canonical, local);
+            } else if (root == "package") {
+                checkPackageFile(canonical, context.files, local);
             } else if (root == "template") {
                 auto packagePath = context.files.packagePathOf(canonical);
                 std::string package =
@@ -142,7 +175,7 @@ int run(app::Arguments& args) {
     }
     // Semantic checks that need every file: template inheritance and values, then scenes.
     core::Diagnostics semantic;
-    context.templates->check(semantic);
+    context.templates->check(semantic, &context.files);
     for (const scene::SceneDescription* s : scenes)
         scene::checkScene(*s, *context.templates, &context.files, semantic);
     semantic.append(context.diagnostics);
