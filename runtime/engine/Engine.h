@@ -55,8 +55,8 @@ public:
     Engine();
     ~Engine();
 
-    /** PROJECT is a .kproject or its folder; an empty `scenePath` means the start scene. What
-     *  it refuses is decided by checkProject. */
+    /** PROJECT is a .kproject or its folder; an empty `scenePath` means the start scene.
+     *  scene::checkProject decides what is refused before any entity is made. */
     bool loadProject(const std::string& project, const std::string& scenePath,
                      core::Diagnostics& diagnostics);
     /** Plays a copy of a scene the host already holds (the studio's open document). */
@@ -114,8 +114,8 @@ bool loadProjectContext(const std::string& project, io::Project& out, scene::Reg
 
 /**
  * Whether `kage play` would play a project's scene (`scenePath`, empty for the start scene),
- * decided without playing it: an Engine loads it (scene::checkProject, the decision the studio
- * shares, then the entities and their behaviour tables) and is thrown away. `kage validate`
+ * decided without playing it: an Engine loads it (scene::checkProject, then the entities and
+ * their behaviour tables) and is thrown away. `kage validate`
  * calls it for every .kproject it checks, so validate and play refuse the same inputs with the
  * same first located error.
  */
