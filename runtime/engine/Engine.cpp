@@ -8,10 +8,13 @@
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/Module.h"
+#include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
 #include "runtime/render/Module.h"
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/ProjectContext.h"
+
+#include <set>
 
 namespace kage::engine {
 
@@ -99,6 +102,7 @@ bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
     m_entities->clear();
     m_scene = scene;
     m_entities->instantiate(m_scene, diagnostics);
+    checkMeshAssets(diagnostics);
     m_ticks = 0;
     m_accumulator = 0;
     connectAgents(diagnostics);
@@ -107,6 +111,23 @@ bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
         return false;
     }
     return true;
+}
+
+void Engine::checkMeshAssets(core::Diagnostics& diagnostics) const {
+    std::set<std::string> checked;
+    for (const scene::Entity* entity : m_entities->entities()) {
+        const scene::Component* mesh = entity->componentOfType("Mesh");
+        if (!mesh) continue;
+        for (const char* name : {"mesh", "lod1Mesh", "lod2Mesh", "lod3Mesh"}) {
+            int index = mesh->type().propertyIndex(name);
+            const auto* asset =
+                index < 0 ? nullptr : std::get_if<core::AssetPath>(&mesh->get(index));
+            if (!asset || asset->path.empty() || !checked.insert(asset->path).second) continue;
+            // A missing file was reported by the scene check; only files that exist are read.
+            if (auto file = m_files.tryResolve(asset->path, nullptr))
+                geometry::importMesh(*file, diagnostics, asset->path);
+        }
+    }
 }
 
 void Engine::tick(double dt) {

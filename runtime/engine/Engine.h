@@ -86,6 +86,10 @@ private:
                      core::Diagnostics& diagnostics);
     /** Gives every Agent its compiled behaviour table (each file compiled once). */
     void connectAgents(core::Diagnostics& diagnostics);
+    /** Imports every mesh a Mesh component names (its LOD levels too), each file once: a mesh
+     *  the importer refuses (not finite, no triangles, not a text file…) refuses the load, as
+     *  validate refuses it, instead of failing when the renderer first draws it. */
+    void checkMeshAssets(core::Diagnostics& diagnostics) const;
     /** The live entities' Agent components in entity order, rebuilt only when the set of
      *  entities changed (not a scan of every component each step). */
     const std::vector<scene::Component*>& agents();

@@ -162,6 +162,11 @@ std::vector<Case> cases() {
                    "packages/Game/templates/Crate.ktemplate:3:13",
                    "parent `Common/Prop`: package `Game` does not depend on `Common`",
                    ""});
+    all.push_back({"non-finite-mesh",
+                   {{"packages/Common/meshes/box.obj", "v 0 0 0\nv nan 0 0\nv 0 1 0\nf 1 2 3\n"}},
+                   "Common/meshes/box.obj:2:3",
+                   "finite",
+                   ""});
     all.push_back({"non-finite-setting",
                    {{"projects/Game/Game.kproject",
                      project("    <setting name=\"gravity\" value=\"nan nan nan\"/>\n")}},
@@ -227,9 +232,10 @@ TEST(ValidatePlayParity, EveryMalformedCaseIsRefusedByBothWithTheSameFirstError)
         EXPECT_NE(first.find(c.where + ": error: "), std::string::npos)
             << first << "\nexpected at " << c.where;
         EXPECT_NE(first.find(c.message), std::string::npos) << first;
-        // The offending file on its own is refused with the same error too.
+        // The offending Kage file on its own is refused with the same error too (a mesh is
+        // named by its package path, and is no file validate takes on its own).
         fs::path offending = root / c.where.substr(0, c.where.find(':'));
-        if (offending.extension() != ".kproject") {
+        if (offending.extension() != ".kproject" && fs::exists(offending)) {
             auto alone = runKage("validate " + offending.string());
             EXPECT_EQ(alone.exitCode, 1) << alone.err;
             EXPECT_NE(alone.err.find(first), std::string::npos) << alone.err;
