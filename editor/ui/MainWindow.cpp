@@ -102,7 +102,13 @@ MainWindow::MainWindow(QWidget* parent)
     updateTitle();
 }
 
-MainWindow::~MainWindow() = default;
+MainWindow::~MainWindow() {
+    // The panels and the viewport use m_document: they go first, while it still exists.
+    // QWidget's destructor would delete them after the members, and hiding them on the way
+    // sends events the viewport answers by asking the (destroyed) document.
+    for (QWidget* child : findChildren<QWidget*>(QString(), Qt::FindDirectChildrenOnly))
+        delete child;
+}
 
 void MainWindow::createDocks() {
     auto dock = [this](const QString& title, const QString& name, QWidget* content,
