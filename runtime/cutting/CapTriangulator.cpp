@@ -10,6 +10,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -23,9 +24,15 @@ struct VertexInfo {
     std::uint32_t index = kNone; // kNone: a point CGAL made where two segments cross
 };
 
+constexpr int kUnset = std::numeric_limits<int>::min();
+
 struct FaceInfo {
     int nestingLevel = -1;
     std::uint32_t region = kNone;
+    int winding = kUnset;
+    // flow[i]: this face's winding number less that of its neighbour i (the net number of
+    // segments along edge i with this face on their left).
+    std::int8_t flow[3] = {0, 0, 0};
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -49,7 +56,7 @@ struct CapTriangulator::Impl {
     std::vector<Cdt::Edge> border;
 
     /** Floods the faces reachable from `start` without crossing a segment with `level`. */
-    void flood(FaceHandle start, int level, std::uint32_t region) {
+    void flood(FaceHandle start, int level) {
         queue.clear();
         queue.push_back(start);
         while (!queue.empty()) {
@@ -57,7 +64,6 @@ struct CapTriangulator::Impl {
             queue.pop_back();
             if (f->info().nestingLevel != -1) continue;
             f->info().nestingLevel = level;
-            f->info().region = region;
             for (int i = 0; i < 3; ++i) {
                 FaceHandle n = f->neighbor(i);
                 if (n->info().nestingLevel != -1) continue;
@@ -68,6 +74,55 @@ struct CapTriangulator::Impl {
             }
         }
     }
+
+    /** Winding numbers of every face from the infinite one (0) across the segments' flows;
+     *  false when two paths to a face disagree. */
+    bool windings() {
+        queue.clear();
+        cdt.infinite_face()->info().winding = 0;
+        queue.push_back(cdt.infinite_face());
+        bool consistent = true;
+        while (!queue.empty()) {
+            FaceHandle f = queue.back();
+            queue.pop_back();
+            for (int i = 0; i < 3; ++i) {
+                FaceHandle n = f->neighbor(i);
+                const int w = f->info().winding - f->info().flow[i];
+                if (n->info().winding == kUnset) {
+                    n->info().winding = w;
+                    queue.push_back(n);
+                } else if (n->info().winding != w) {
+                    consistent = false;
+                }
+            }
+        }
+        return consistent;
+    }
+
+    /** Connected sets of cap faces (not crossing a segment) numbered as regions. */
+    std::uint32_t regions(bool (*isCap)(const FaceInfo&)) {
+        std::uint32_t count = 0;
+        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+            if (!isCap(f->info()) || f->info().region != kNone) continue;
+            queue.clear();
+            queue.push_back(f);
+            f->info().region = count;
+            while (!queue.empty()) {
+                FaceHandle g = queue.back();
+                queue.pop_back();
+                for (int i = 0; i < 3; ++i) {
+                    FaceHandle n = g->neighbor(i);
+                    if (cdt.is_infinite(n) || n->info().region != kNone || !isCap(n->info()) ||
+                        cdt.is_constrained(Cdt::Edge(g, i)))
+                        continue;
+                    n->info().region = count;
+                    queue.push_back(n);
+                }
+            }
+            ++count;
+        }
+        return count;
+    }
 };
 
 CapTriangulator::CapTriangulator() : m_impl(std::make_unique<Impl>()) {}
@@ -76,13 +131,17 @@ CapTriangulator::CapTriangulator(CapTriangulator&&) noexcept = default;
 CapTriangulator& CapTriangulator::operator=(CapTriangulator&&) noexcept = default;
 
 void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
-                                  std::span<const glm::uvec2> segments, Result& result) {
+                                  std::span<const glm::uvec2> segments, Result& result,
+                                  FillRule rule) {
     result.triangles.clear();
     result.triangleRegion.clear();
     result.constrainedSides.clear();
     result.regionCount = 0;
+    result.segmentWinding.assign(segments.size(), 0);
+    result.minWinding = result.maxWinding = 0;
     result.ok = true;
     result.problem.clear();
+    result.hasProblemPoint = false;
     if (points.empty() || segments.empty()) return;
 
     Impl& m = *m_impl;
@@ -115,6 +174,11 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
         if (h == Cdt::Vertex_handle()) ++merged;
     if (merged) {
         result.ok = false;
+        for (std::size_t i = 0; i < points.size() && !result.hasProblemPoint; ++i)
+            if (m.handles[i] == Cdt::Vertex_handle()) {
+                result.hasProblemPoint = true;
+                result.problemPoint = points[i];
+            }
         result.problem =
             std::to_string(merged) + " cut point(s) coincide with another in the cut plane";
         return;
@@ -127,6 +191,13 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
     if (m.cdt.number_of_vertices() != points.size()) {
         result.ok = false;
         result.problem = "cut loops cross each other (is the input self-intersecting?)";
+        for (auto v = m.cdt.finite_vertices_begin(); v != m.cdt.finite_vertices_end(); ++v)
+            if (v->info().index == kNone) {
+                result.hasProblemPoint = true;
+                result.problemPoint = {CGAL::to_double(v->point().x()),
+                                       CGAL::to_double(v->point().y())};
+                break;
+            }
         return;
     }
 
@@ -135,20 +206,51 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
     for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
         f->info() = FaceInfo{};
     m.border.clear();
-    std::uint32_t regionCount = 0;
-    m.flood(m.cdt.infinite_face(), 0, kNone);
+    m.flood(m.cdt.infinite_face(), 0);
     while (!m.border.empty()) {
         Cdt::Edge e = m.border.back();
         m.border.pop_back();
         FaceHandle n = e.first->neighbor(e.second);
         if (n->info().nestingLevel != -1) continue;
-        int level = e.first->info().nestingLevel + 1;
-        m.flood(n, level, (level % 2 == 1) ? regionCount++ : kNone);
+        m.flood(n, e.first->info().nestingLevel + 1);
     }
-    result.regionCount = regionCount;
+
+    // Winding numbers: each segment's flow on the edge it lies on (a face on its left winds
+    // one more than the face on its right).
+    std::vector<std::pair<FaceHandle, bool>> segmentFace(segments.size(), {FaceHandle(), false});
+    for (std::size_t k = 0; k < segments.size(); ++k) {
+        const glm::uvec2 sg = segments[k];
+        if (sg.x >= points.size() || sg.y >= points.size() || sg.x == sg.y) continue;
+        FaceHandle f;
+        int i = 0;
+        if (!m.cdt.is_edge(m.handles[sg.x], m.handles[sg.y], f, i)) continue;
+        const bool left = f->vertex(Cdt::ccw(i)) == m.handles[sg.x];
+        FaceHandle n = f->neighbor(i);
+        const int j = m.cdt.mirror_index(f, i);
+        f->info().flow[i] = static_cast<std::int8_t>(f->info().flow[i] + (left ? 1 : -1));
+        n->info().flow[j] = static_cast<std::int8_t>(n->info().flow[j] - (left ? 1 : -1));
+        segmentFace[k] = {left ? f : n, true};
+    }
+    if (!m.windings()) {
+        result.ok = false;
+        result.problem = "the cut loops do not run as closed loops of one direction (is the input "
+                         "inconsistently oriented or self-intersecting?)";
+        return;
+    }
+    for (std::size_t k = 0; k < segments.size(); ++k)
+        if (segmentFace[k].second) result.segmentWinding[k] = segmentFace[k].first->info().winding;
+    for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
+        result.minWinding = std::min(result.minWinding, f->info().winding);
+        result.maxWinding = std::max(result.maxWinding, f->info().winding);
+    }
+
+    bool (*isCap)(const FaceInfo&) =
+        rule == FillRule::EvenOdd ? +[](const FaceInfo& i) { return i.nestingLevel % 2 == 1; }
+                                  : +[](const FaceInfo& i) { return i.winding != 0; };
+    result.regionCount = m.regions(isCap);
 
     for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
-        if (f->info().nestingLevel % 2 != 1) continue;
+        if (!isCap(f->info())) continue;
         result.triangles.emplace_back(f->vertex(0)->info().index, f->vertex(1)->info().index,
                                       f->vertex(2)->info().index);
         result.triangleRegion.push_back(f->info().region);

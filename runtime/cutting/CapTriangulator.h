@@ -19,7 +19,18 @@ namespace kage::cutting {
  * cap. Each connected set of cap faces is one *region* (one annulus, one disc).
  *
  * No point is added: when segments cross (a self-intersecting input) or two points coincide,
- * the result says so (`ok == false`) and the caller must not use it for a closed piece.
+ * the result says so (`ok == false`, with the place in `problemPoint`) and the caller must not
+ * use it for a closed piece.
+ *
+ * The fill rule says which faces are the cap. EvenOdd: the odd nesting levels (segments'
+ * directions ignored). NonZero: the faces whose winding number is not zero, the winding number
+ * counting each directed segment +1 on its left (a counter-clockwise loop winds +1 around its
+ * inside). For directed loops that bound a solid's section (counter-clockwise outer loops,
+ * clockwise holes) the two agree; they differ where loops facing the same way are nested (two
+ * outward shells one inside the other: winding 2 inside the inner loop, even level 2). With
+ * either rule the winding number of every face is computed: `segmentWinding` gives each
+ * segment's on its left side, `minWinding` and `maxWinding` the range, and a segment set whose
+ * winding numbers disagree (loops that are not closed directed cycles) gives `ok == false`.
  *
  * \code
  * CapTriangulator triangulator;
@@ -30,13 +41,21 @@ namespace kage::cutting {
  */
 class CapTriangulator {
 public:
+    enum class FillRule : std::uint8_t { EvenOdd, NonZero };
+
     struct Result {
         std::vector<glm::uvec3> triangles;          // indices into the points, counter-clockwise
         std::vector<std::uint32_t> triangleRegion;  // region of each triangle, 0..regionCount-1
         std::vector<std::uint8_t> constrainedSides; // bit k: side from corner k to k+1 is a segment
         std::uint32_t regionCount = 0;
+        /** Per input segment: the winding number on its left (0 for a skipped segment). */
+        std::vector<int> segmentWinding;
+        int minWinding = 0, maxWinding = 0;
         bool ok = true;
         std::string problem;
+        /** Where the problem is (a crossing, a coincident point), when it has a place. */
+        bool hasProblemPoint = false;
+        glm::dvec2 problemPoint{0.0};
     };
 
     CapTriangulator();
@@ -45,7 +64,7 @@ public:
     CapTriangulator& operator=(CapTriangulator&&) noexcept;
 
     void triangulate(std::span<const glm::dvec2> points, std::span<const glm::uvec2> segments,
-                     Result& result);
+                     Result& result, FillRule rule = FillRule::EvenOdd);
 
 private:
     struct Impl;

@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <sstream>
 #include <utility>
 
@@ -80,6 +81,7 @@ CutResult PlaneCutter::cut(const Mesh& mesh, const CutPlane& plane, const CutOpt
 
 CutResult PlaneCutter::cut(const Mesh& mesh, const Topology& topology, const CutPlane& plane,
                            const CutOptions& options) {
+    m_scratch->forcedOnPlane.clear();
     return cutAttempt(mesh, topology, plane, options, 0);
 }
 
@@ -94,15 +96,23 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     // Each stage that returns false has finished job.result: an error, or the input as its only
     // piece (the plane missed or only touched it).
     detail::CutJob job(s, mesh, topology, plane, options);
+    s.crossedOnto.clear();
     if (!job.checkInput() || !job.classifyPoints() || !job.classifyTriangles() ||
         !job.splitSpecialTriangles())
         return std::move(job.result);
+    if (!s.crossedOnto.empty() && attempt < 8) {
+        // An edge crossing rounded onto an end of its edge (floats far from the origin): cut
+        // again with those ends on the plane.
+        s.resetLookups();
+        s.forcedOnPlane.insert(s.forcedOnPlane.end(), s.crossedOnto.begin(), s.crossedOnto.end());
+        return cutAttempt(mesh, topology, plane, options, attempt + 1);
+    }
     if (job.joinOnPlaneEdges() && attempt < 4) {
         // The plane contains a concave edge whose faces are both on one side: move it along its
         // normal by a few tolerances and cut again.
         s.resetLookups(); // the next attempt reuses them
-        const double step =
-            std::max({job.tolerance, double(job.maxAbs) * 0x1p-20, 1e-30}) * (2.5 + 3.0 * attempt);
+        const double step = std::max({job.tolerance, topology.halfExtent() * 0x1p-20, 1e-30}) *
+                            (2.5 + 3.0 * attempt);
         CutPlane moved = plane;
         moved.point += job.n * step;
         CutResult again = cutAttempt(mesh, topology, moved, options, attempt + 1);
@@ -114,6 +124,7 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
         }
         return again;
     }
+    job.weldCutPoints();
     if (!job.beginCut()) return std::move(job.result);
     job.peelOpenChains();
     job.projectCapPoints();
@@ -129,8 +140,29 @@ CutResult PlaneCutter::cutAttempt(const Mesh& mesh, const Topology& topology, co
     job.deriveUncutSums();
     job.assemblePieces();
     job.mergeCavities();
+    job.checkPieces();
     job.orderPieces();
     job.findFixedPoint();
+    if (job.brokenByRounding && attempt < 8) {
+        // Rounded cut points welded into a piece that is not closed (a mesh far from the origin,
+        // where floats are coarse): move the plane by a few float spacings and cut again.
+        const float far = std::max(job.maxAbs, 1e-30f);
+        const double spacing =
+            double(std::nextafter(far, std::numeric_limits<float>::infinity())) - double(far);
+        const double step = spacing * (1.5 + attempt);
+        s.resetLookups();
+        CutPlane moved = plane;
+        moved.point += job.n * step;
+        CutResult again = cutAttempt(mesh, topology, moved, options, attempt + 1);
+        if (again.ok) {
+            std::ostringstream note;
+            note << "cut points rounded to 32-bit floats would have left a piece open: the plane "
+                    "was moved along its normal by "
+                 << step << " or more";
+            again.notes.push_back(note.str());
+        }
+        return again;
+    }
     return std::move(job.result);
 }
 

@@ -49,9 +49,12 @@ struct CutOptions {
     std::optional<glm::dvec3> fixedPoint;
     /** Mass of the whole object; each piece gets the share of its volume. */
     double mass = 1.0;
-    /** |s| at or below this counts as on the plane. Negative: 2^-20 times the largest absolute
-     *  vertex coordinate (about 16 float ulps), which snaps vertices that float rounding left
-     *  a hair off the plane instead of cutting slivers next to them. */
+    /** |s| at or below this counts as on the plane. Negative: 2^-20 times the mesh's size in
+     *  its local frame (Topology::halfExtent, half its bounds' largest side), which snaps
+     *  vertices that float rounding left a hair off the plane instead of cutting slivers next
+     *  to them, and at least the float spacing at the mesh's largest absolute coordinate (a
+     *  mesh far from the origin, where floats are coarse: a written cut point then cannot
+     *  round onto a vertex off the plane). */
     double onPlaneTolerance = -1.0;
 };
 
@@ -61,10 +64,12 @@ enum class CutSide : std::uint8_t { Below = 0, Above = 1 };
 struct CutPiece {
     geometry::Mesh mesh;
     CutSide side = CutSide::Below;
-    /** Closed (watertight) mesh. True for every piece of a closed input, false where an open
-     *  input's boundary or an uncapped cut chain reaches the piece. */
+    /** A solid's boundary: watertight (every edge in two triangles) and consistently oriented,
+     *  as the mesh reads back (geometry::Topology of `mesh`). True for every piece of a closed,
+     *  consistently oriented input; false where an open input's boundary, an uncapped cut
+     *  chain or loop, or a flipped input triangle reaches the piece. */
     bool closed = false;
-    double volume = 0;            // object units^3 (meaningless when !closed)
+    double volume = 0;            // object units^3, of `mesh` (meaningless when !closed)
     double mass = 0;              // CutOptions::mass * volume / sum of piece volumes
     glm::dvec3 centerOfMass{0.0}; // of the enclosed volume, uniform density
     bool holdsFixedPoint = false; // this piece holds CutOptions::fixedPoint and stays static
@@ -95,8 +100,13 @@ struct CutResult {
      *  (the pieces then differ from an exact cut by slivers thinner than the tolerance). */
     std::uint32_t snappedPoints = 0;
     bool inputClosed = false;
-    /** Human-readable remarks (open input, loops that could not be capped). */
+    /** Human-readable remarks (open input, a moved plane, nested shells). */
     std::vector<std::string> notes;
+    /** What makes pieces differ from a clean cut of a solid, each with a place (an input
+     *  triangle, a position): an input that is not consistently oriented, a shell that is inside
+     *  out, cut loops that cross (a self-intersecting input). The pieces concerned are reported
+     *  open (`closed == false`). */
+    std::vector<std::string> warnings;
 };
 
 /**
@@ -127,13 +137,32 @@ struct CutResult {
  *
  * Input requirements: a valid Mesh layout, finite positions, no non-manifold edges (edges with
  * three or more triangles are rejected with their location). Open meshes are cut; only loops
- * that close are capped and `notes` says so. Degenerate triangles (corners welding to fewer than
- * three points) are dropped. Pieces that touch only at a vertex lying on the plane are separate
- * pieces; components joined through a non-manifold (bowtie) vertex off the plane stay one.
- * A closed shell of negative volume that the plane misses (the cavity of a hollow object) joins
- * the piece around it. A plane that contains a concave edge with both faces on one side (the
- * pieces there would touch along that edge only, a non-manifold solid) is moved along its
- * normal by a few tolerances and the cut redone; `notes` says so.
+ * that close are capped and `notes` says so. The cap is filled by winding number, the loops
+ * directed by the surface's orientation: the wall of a hollow object (a shell facing inward)
+ * is a hole, and shells facing the same way nested one in another (an eye inside a head) are
+ * each capped by their own loop, in one piece. Where the loops do not bound a solid (they
+ * cross: a self-intersecting input; a loop runs clockwise outside every other: an inside-out
+ * shell; a flipped triangle breaks a loop's direction) the cut surface is not capped, the
+ * pieces it would close are open and `warnings` says where. Pieces of an input that is not
+ * consistently oriented, or whose cut points round to one float position, are checked on
+ * their finished meshes, so `closed` and `volume` are always those of the mesh written.
+ *
+ * Precision: the work is done in the mesh's local frame (tolerance, distances, the cap's 2D
+ * frame and the mass sums in double, relative to its bounds centre), so a mesh far from the
+ * origin cuts as the same mesh does at the origin. Only the written cut points are rounded to
+ * 32-bit floats: points that round to one position are welded (as the written mesh would weld
+ * them), a crossing that rounds onto a vertex puts that vertex on the plane, and a piece that
+ * rounding would still leave open moves the plane by a few float spacings (`notes` says so).
+ * Documented range: the float spacing at the mesh's largest absolute coordinate must be at
+ * most 1/128 of its size (the largest side of its bounds): a 1-unit mesh up to 131072 units
+ * from the origin, a 10-unit one up to about 1e6. Past that the cut is refused with an error
+ * (pieces smaller than a few float spacings cannot be told apart there). Degenerate triangles
+ * (corners welding to fewer than three points) are dropped. Pieces that touch only at a vertex
+ * lying on the plane are separate pieces; components joined through a non-manifold (bowtie) vertex
+ * off the plane stay one. A closed shell of negative volume that the plane misses (the cavity of a
+ * hollow object) joins the piece around it. A plane that contains a concave edge with both faces on
+ * one side (the pieces there would touch along that edge only, a non-manifold solid) is moved along
+ * its normal by a few tolerances and the cut redone; `notes` says so.
  *
  * A PlaneCutter keeps its scratch buffers between cuts; use one per thread.
  *

@@ -82,8 +82,10 @@ void weldPoints(const std::vector<glm::vec3>& positions, Ids& vertexPoint,
 }
 
 /** The centre of the points' bounds (the volume sums' reference; the origin without points),
- *  and in `maxAbsCoordinate` their largest absolute coordinate, NaN ignored. */
-glm::dvec3 measurePoints(const std::vector<glm::vec3>& points, float& maxAbsCoordinate) {
+ *  in `maxAbsCoordinate` their largest absolute coordinate, NaN ignored, and in `halfExtent`
+ *  half the bounds' largest side. */
+glm::dvec3 measurePoints(const std::vector<glm::vec3>& points, float& maxAbsCoordinate,
+                         double& halfExtent) {
     glm::vec3 lo(std::numeric_limits<float>::infinity()),
         hi(-std::numeric_limits<float>::infinity());
     for (const glm::vec3& q : points) {
@@ -92,7 +94,11 @@ glm::dvec3 measurePoints(const std::vector<glm::vec3>& points, float& maxAbsCoor
         lo = glm::min(lo, q);
         hi = glm::max(hi, q);
     }
-    return points.empty() ? glm::dvec3(0.0) : 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
+    if (points.empty()) return glm::dvec3(0.0);
+    const glm::dvec3 size = glm::dvec3(hi) - glm::dvec3(lo);
+    const double largest = std::max({size.x, size.y, size.z});
+    halfExtent = std::isfinite(largest) ? 0.5 * largest : 0.0;
+    return 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
 }
 
 /**
@@ -356,7 +362,8 @@ Topology Topology::build(const Mesh& mesh) {
 
     weldPoints(mesh.positions, t.m_vertexPoint, t.m_pointPosition);
     const std::size_t pointCount = t.m_pointPosition.size();
-    t.m_volumeSums.reference = measurePoints(t.m_pointPosition, t.m_maxAbsCoordinate);
+    t.m_volumeSums.reference =
+        measurePoints(t.m_pointPosition, t.m_maxAbsCoordinate, t.m_halfExtent);
     std::vector<char> degenerate;
     resolveTriangles(mesh.indices, t.m_vertexPoint, t.m_pointPosition, t.m_trianglePoints,
                      degenerate, t.m_degenerateTriangles, t.m_volumeSums);

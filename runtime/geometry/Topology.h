@@ -55,6 +55,9 @@ public:
     /** Largest absolute coordinate of any point (0 without points; NaN coordinates ignored):
      *  the scale of the mesh's float rounding. */
     float maxAbsCoordinate() const { return m_maxAbsCoordinate; }
+    /** Half the largest side of the points' bounds (0 without points): the mesh's size in its
+     *  local frame, centred on volumeSums().reference, whatever its distance from the origin. */
+    double halfExtent() const { return m_halfExtent; }
     /** Six times the signed volume enclosed by the welded surface and its first moment
      *  (sum over non-degenerate triangles of v6 * (a + b + c), corners relative to `reference`,
      *  in double): for a closed, outward-oriented mesh the solid's volume is volume6 / 6 and its
@@ -146,6 +149,7 @@ private:
     std::size_t m_boundaryLoopCount = 0;
     std::size_t m_usedPointCount = 0;
     float m_maxAbsCoordinate = 0;
+    double m_halfExtent = 0;
     VolumeSums m_volumeSums;
     bool m_everyVertexUsed = true;
 };

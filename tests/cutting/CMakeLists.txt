@@ -1,6 +1,6 @@
 kage_test(kage_cutting_tests
     LABELS unit;cutting
-    SOURCES PlaneCutterTest.cpp CapTriangulatorTest.cpp
+    SOURCES PlaneCutterTest.cpp CapTriangulatorTest.cpp CutReportTest.cpp
     LIBS kage_cutting kage_geometry)
 
 # Against CGAL's clip (slower: two corefinement clips per plane), separate so CTest runs it alongside.

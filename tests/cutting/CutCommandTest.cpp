@@ -10,7 +10,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <filesystem>
+#include <fstream>
 #include <regex>
 
 using namespace kage;
@@ -148,4 +150,122 @@ TEST(CutCommand, MissNonManifoldAndUsage) {
     EXPECT_EQ(test::runKage("cut --plane 0,0,0,0,1,0 --out " + out).exitCode, 2);
     EXPECT_EQ(test::runKage("cut /no/such/file.obj --plane 0,0,0,0,1,0 --out " + out).exitCode, 1);
     EXPECT_EQ(test::runKage("cut --help").exitCode, 0);
+}
+
+namespace {
+
+geometry::Mesh moved(geometry::Mesh m, const glm::vec3& by) {
+    for (glm::vec3& p : m.positions)
+        p += by;
+    return m;
+}
+
+std::vector<std::string> filesIn(const std::string& folder) {
+    std::vector<std::string> names;
+    for (const auto& entry : std::filesystem::directory_iterator(folder))
+        names.push_back(entry.path().filename().string());
+    std::sort(names.begin(), names.end());
+    return names;
+}
+
+/** The `closed` flags of the report, in piece order. */
+std::vector<bool> closedFlags(const std::string& json) {
+    std::vector<bool> flags;
+    std::regex re("\"closed\":(true|false)");
+    for (auto it = std::sregex_iterator(json.begin(), json.end(), re); it != std::sregex_iterator();
+         ++it)
+        flags.push_back((*it)[1] == "true");
+    return flags;
+}
+
+} // namespace
+
+TEST(CutCommand, AnEarlierCutsExtraPiecesAreRemovedAndOtherFilesKept) {
+    geometry::Mesh two = geometry::makeBox({1.0f, 1.0f, 1.0f}, 1);
+    two.append(moved(geometry::makeBox({1.0f, 1.0f, 1.0f}, 1), {3.0f, 0.0f, 0.0f}));
+    std::string pair = writeMesh(two, "two_cubes.obj");
+    std::string cube = writeMesh(geometry::makeBox({1.0f, 1.0f, 1.0f}, 1), "one_cube.obj");
+    std::string out = testing::TempDir() + "cut-stale";
+    std::filesystem::remove_all(out);
+    std::filesystem::create_directories(out);
+    // Files of the user's: a piece_N.obj that is not a Kage piece, and another name.
+    std::ofstream(out + "/piece_7.obj") << "# my own file\nv 0 0 0\n";
+    std::ofstream(out + "/notes.txt") << "keep me\n";
+
+    test::RunResult four = test::runKage("cut " + pair + " --plane 0,0.1,0,0,1,0 --out " + out);
+    ASSERT_EQ(four.exitCode, 0) << four.err;
+    ASSERT_TRUE(std::filesystem::exists(out + "/piece_3.obj"));
+    test::RunResult second =
+        test::runKage("cut " + cube + " --plane 0,0.1,0,0,1,0 --out " + out + " --report json");
+    ASSERT_EQ(second.exitCode, 0) << second.err;
+    EXPECT_EQ(filesIn(out),
+              (std::vector<std::string>{"notes.txt", "piece_0.obj", "piece_1.obj", "piece_7.obj"}));
+    EXPECT_EQ(test::slurp(out + "/piece_7.obj"), "# my own file\nv 0 0 0\n");
+    double sum = 0;
+    for (int i = 0; i < 2; ++i) {
+        core::Diagnostics d;
+        auto piece = geometry::importMesh(out + "/piece_" + std::to_string(i) + ".obj", d);
+        ASSERT_TRUE(piece) << d.toString();
+        sum += geometry::signedVolume(*piece);
+    }
+    EXPECT_NEAR(sum, 1.0, 1e-6) << "the pieces in the folder are one cube's";
+}
+
+TEST(CutCommand, UvRegionAndPlaneNormalMustBeFinite) {
+    std::string cube = writeMesh(geometry::makeBox({1.0f, 1.0f, 1.0f}, 1), "uv_cube.obj");
+    std::string out = testing::TempDir() + "cut-finite";
+    std::filesystem::remove_all(out);
+    const std::string cut = "cut " + cube + " --out " + out + " --plane 0,0.1,0,0,1,0";
+    for (const char* bad : {"0,0,1e308,1", "-1e39,0,1,1", "1e-50,0,2e-50,1", "0,0,0.5,nan",
+                            "0.5,0,0.25,1", "0,0,inf,1"}) {
+        test::RunResult r = test::runKage(cut + " --uv-region " + bad);
+        EXPECT_EQ(r.exitCode, 2) << "--uv-region " << bad << ": " << r.err;
+        EXPECT_NE(r.err.find("--uv-region"), std::string::npos) << r.err;
+    }
+    EXPECT_FALSE(std::filesystem::exists(out + "/piece_0.obj"));
+    EXPECT_EQ(test::runKage(cut + " --uv-region 0.5,0.5,0.75,1").exitCode, 0);
+
+    const std::string base = "cut " + cube + " --out " + out + " --plane ";
+    for (const char* bad : {"0,0,0,1e308,1e308,0", "0,0,0,-1e200,0,1e200", "0,0,0,nan,1,0",
+                            "0,0,0,0,inf,0", "0,0,0,1e-200,1e-200,0"}) {
+        test::RunResult r = test::runKage(base + bad);
+        EXPECT_EQ(r.exitCode, 2) << "--plane " << bad << ": " << r.err;
+    }
+    EXPECT_EQ(test::runKage(base + "0,0.1,0,1e150,1e150,0").exitCode, 0);
+}
+
+TEST(CutCommand, TheReportMatchesTheWrittenPieces) {
+    // A cube in a cube, both facing outward; and two overlapping spheres (self-intersecting).
+    geometry::Mesh nested = geometry::makeBox({2.0f, 2.0f, 2.0f}, 1);
+    nested.append(geometry::makeBox({1.0f, 1.0f, 1.0f}, 1));
+    geometry::Mesh overlapping = geometry::makeSphere(0.5f, 24, 16);
+    overlapping.append(moved(geometry::makeSphere(0.5f, 24, 16), {0.5f, 0.0f, 0.0f}));
+    struct Case {
+        std::string name;
+        geometry::Mesh mesh;
+        bool warns;
+    };
+    for (const Case& c :
+         {Case{"nested_cubes", nested, false}, Case{"overlapping_spheres", overlapping, true}}) {
+        std::string mesh = writeMesh(c.mesh, c.name + ".obj");
+        std::string out = testing::TempDir() + "cut-report-" + c.name;
+        std::filesystem::remove_all(out);
+        test::RunResult r = test::runKage("cut " + mesh + " --plane 0,0.1,0,0.1,1,0.05 --out " +
+                                          out + " --report json");
+        ASSERT_EQ(r.exitCode, 0) << r.err;
+        EXPECT_EQ(r.err.find(": warning: ") != std::string::npos, c.warns) << r.err;
+        EXPECT_EQ(r.out.find("\"warnings\":[]") == std::string::npos, c.warns) << r.out;
+        std::vector<bool> closed = closedFlags(r.out);
+        std::vector<double> volumes = numbersAfter(r.out, "volume");
+        ASSERT_EQ(closed.size(), 2u) << r.out;
+        for (std::size_t i = 0; i < closed.size(); ++i) {
+            core::Diagnostics d;
+            auto piece = geometry::importMesh(out + "/piece_" + std::to_string(i) + ".obj", d);
+            ASSERT_TRUE(piece) << d.toString();
+            const geometry::Topology& t = piece->topology();
+            EXPECT_EQ(closed[i], t.isClosed() && t.isConsistentlyOriented()) << c.name << " " << i;
+            if (closed[i])
+                EXPECT_NEAR(volumes[i], geometry::signedVolume(*piece), 1e-6) << c.name << " " << i;
+        }
+    }
 }

@@ -13,7 +13,9 @@
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
 #include <iostream>
+#include <regex>
 #include <sstream>
 
 using namespace kage;
@@ -31,14 +33,18 @@ piece as DIR/piece_0.obj, piece_1.obj, ...: first the pieces on the side the nor
 to, then the others, each side by descending volume. Each piece is closed when the input is;
 the cut surface is triangulated once (holes included: the wall of a tube, a hollow box),
 faces outward on both sides and takes its UVs from the reserved texture rectangle.
+Pieces of an earlier cut left in DIR (piece_N.obj files whose first line is the
+`# Kage cut piece N of ...` header this command writes) beyond the new ones are removed;
+no other file in DIR is touched.
 
   --uv-region u0,v0,u1,v1  texture rectangle for the cut surface (default 0,0,0.03,0.03);
-                           the surface is scaled uniformly into it
+                           the surface is scaled uniformly into it; finite as 32-bit
+                           floats, with u0 < u1 and v0 < v1
   --fixed-point x,y,z      the object's fixed point: the piece holding it stays static
   --report json            print one JSON object: pieces (triangles, vertices, closed,
                            volume, mass, holds_fixed_point, side), input_volume, cap_loops,
-                           holes, open_chains and ms (the time of the cut in memory, file
-                           I/O excluded)
+                           holes, open_chains, notes, warnings and ms (the time of the cut
+                           in memory, file I/O excluded)
   --bench N                cut N times (N >= 1) with one cutter, to time the cut; the
                            report's ms is then the steady time (median of the cuts after
                            the first; the first when N is 1), first_ms the first cut (with
@@ -47,8 +53,13 @@ faces outward on both sides and takes its UVs from the reserved texture rectangl
                            first cut (every cut gives the same)
 
 The mesh is cut once unless --bench is given. A plane that misses the mesh gives one piece,
-the input. A mesh that cannot be cut (for example a non-manifold edge) gives
-file: error: message and exit 1; bad usage exit 2.
+the input. A piece is reported closed only when it is watertight and consistently oriented
+(its volume is then the written file's); an input that is not consistently oriented,
+inside out or self-intersecting where the plane cuts it gives `file: warning: ...` with a
+triangle and a position, and the pieces it leaves open are reported open. A mesh that cannot
+be cut (for example a non-manifold edge) gives file: error: message and exit 1; bad usage
+(a plane normal that is zero, not finite or whose length overflows, a UV region that is not
+finite and ordered) exit 2.
 )";
 
 std::vector<double> parseList(const std::string& text, std::size_t count, const char* option) {
@@ -109,6 +120,43 @@ CutTiming timeCut(const geometry::Mesh& mesh, const geometry::Topology& topology
     return timing;
 }
 
+std::string pieceName(std::size_t i) {
+    return "piece_" + std::to_string(i) + ".obj";
+}
+
+/** The header line written at the top of piece i of `path` (saveObj prefixes "# "). */
+std::string pieceHeader(std::size_t i, const std::string& path) {
+    return "Kage cut piece " + std::to_string(i) + " of " + path;
+}
+
+/**
+ * Removes the pieces of an earlier cut that the new one (with `count` pieces) does not
+ * overwrite: files piece_N.obj, N >= count, whose first line is this command's header for
+ * piece N. Anything else in the folder (other names, or a piece_N.obj that does not start with
+ * the header) is left alone. Returns the first failure, or "".
+ */
+std::string removeStalePieces(const std::filesystem::path& folder, std::size_t count) {
+    static const std::regex kName("piece_(0|[1-9][0-9]{0,8})\\.obj");
+    std::error_code ec;
+    for (const auto& entry : std::filesystem::directory_iterator(folder, ec)) {
+        const std::string name = entry.path().filename().string();
+        std::smatch m;
+        if (!std::regex_match(name, m, kName) || !entry.is_regular_file(ec)) continue;
+        const std::size_t index = std::stoul(m[1].str());
+        if (index < count) continue;
+        std::ifstream in(entry.path());
+        std::string first;
+        std::getline(in, first);
+        const std::string prefix = "# Kage cut piece " + std::to_string(index) + " of ";
+        if (first.rfind(prefix, 0) != 0) continue;
+        in.close();
+        if (!std::filesystem::remove(entry.path(), ec) && ec)
+            return entry.path().string() + ": cannot remove the stale piece: " + ec.message();
+    }
+    if (ec) return folder.string() + ": cannot list the folder: " + ec.message();
+    return {};
+}
+
 int run(Arguments& args) {
     std::optional<std::string> planeText = args.value("--plane");
     std::optional<std::string> outText = args.value("--out");
@@ -135,13 +183,24 @@ int run(Arguments& args) {
 
     std::vector<double> p = parseList(*planeText, 6, "--plane");
     cutting::CutPlane plane{{p[0], p[1], p[2]}, {p[3], p[4], p[5]}};
-    if (glm::length(plane.normal) == 0) throw UsageError{"--plane needs a non-zero normal"};
+    const double normalLength = glm::length(plane.normal);
+    if (!(normalLength > 0) || !std::isfinite(normalLength))
+        throw UsageError{"--plane needs a non-zero normal whose length is finite, not `" +
+                         *planeText + "`"};
     cutting::CutOptions options;
     if (uvText) {
         std::vector<double> r = parseList(*uvText, 4, "--uv-region");
-        if (!(r[0] < r[2]) || !(r[1] < r[3]))
-            throw UsageError{"--uv-region needs u0 < u1 and v0 < v1"};
-        options.capUvRegion = {{float(r[0]), float(r[1])}, {float(r[2]), float(r[3])}};
+        // UVs are 32-bit floats: the rectangle must be finite and ordered as floats (1e308 is a
+        // double but an infinite float, 1e-50 and 2e-50 are both float 0), its size too.
+        const glm::vec2 lo{float(r[0]), float(r[1])}, hi{float(r[2]), float(r[3])};
+        const glm::vec2 size = hi - lo;
+        if (!std::isfinite(lo.x) || !std::isfinite(lo.y) || !std::isfinite(hi.x) ||
+            !std::isfinite(hi.y) || !std::isfinite(size.x) || !std::isfinite(size.y))
+            throw UsageError{"--uv-region needs numbers that are finite as 32-bit floats, not `" +
+                             *uvText + "`"};
+        if (!(lo.x < hi.x) || !(lo.y < hi.y))
+            throw UsageError{"--uv-region needs u0 < u1 and v0 < v1, not `" + *uvText + "`"};
+        options.capUvRegion = {lo, hi};
     }
     if (fixedText) {
         std::vector<double> f = parseList(*fixedText, 3, "--fixed-point");
@@ -174,6 +233,8 @@ int run(Arguments& args) {
         std::cerr << path << ": error: " << result.error << "\n";
         return kExitBadInput;
     }
+    for (const std::string& warning : result.warnings)
+        std::cerr << path << ": warning: " << warning << "\n";
     for (const std::string& note : result.notes)
         std::cerr << path << ": note: " << note << "\n";
 
@@ -185,13 +246,16 @@ int run(Arguments& args) {
     }
     for (std::size_t i = 0; i < result.pieces.size(); ++i) {
         geometry::ObjWriteOptions write;
-        write.header = "Kage cut piece " + std::to_string(i) + " of " + path;
-        std::string file =
-            (std::filesystem::path(*outText) / ("piece_" + std::to_string(i) + ".obj")).string();
+        write.header = pieceHeader(i, path);
+        std::string file = (std::filesystem::path(*outText) / pieceName(i)).string();
         if (!geometry::saveObj(result.pieces[i].mesh, file, diagnostics, write)) {
             std::cerr << diagnostics.toString();
             return kExitBadInput;
         }
+    }
+    if (std::string problem = removeStalePieces(*outText, result.pieces.size()); !problem.empty()) {
+        std::cerr << problem << "\n";
+        return kExitBadInput;
     }
 
     if (json) {
@@ -200,10 +264,8 @@ int run(Arguments& args) {
           << ",\"pieces\":[";
         for (std::size_t i = 0; i < result.pieces.size(); ++i) {
             const cutting::CutPiece& piece = result.pieces[i];
-            o << (i ? "," : "")
-              << "{\"file\":" << core::jsonQuote("piece_" + std::to_string(i) + ".obj")
-              << ",\"side\":\"" << (piece.side == cutting::CutSide::Above ? "above" : "below")
-              << "\""
+            o << (i ? "," : "") << "{\"file\":" << core::jsonQuote(pieceName(i)) << ",\"side\":\""
+              << (piece.side == cutting::CutSide::Above ? "above" : "below") << "\""
               << ",\"triangles\":" << piece.mesh.triangleCount()
               << ",\"vertices\":" << piece.mesh.vertexCount()
               << ",\"closed\":" << (piece.closed ? "true" : "false")
@@ -227,6 +289,9 @@ int run(Arguments& args) {
           << ",\"open_chains\":" << result.openChains << ",\"notes\":[";
         for (std::size_t i = 0; i < result.notes.size(); ++i)
             o << (i ? "," : "") << core::jsonQuote(result.notes[i]);
+        o << "],\"warnings\":[";
+        for (std::size_t i = 0; i < result.warnings.size(); ++i)
+            o << (i ? "," : "") << core::jsonQuote(result.warnings[i]);
         o << "],\"ms\":" << core::formatNumber(ms);
         if (benchText)
             o << ",\"first_ms\":" << core::formatNumber(timing.firstMs)

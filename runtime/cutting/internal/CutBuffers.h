@@ -11,6 +11,7 @@
 #include <bit>
 #include <cmath>
 #include <compare>
+#include <cstring>
 #include <iterator>
 #include <memory>
 #include <sstream>
@@ -108,6 +109,7 @@ struct SubTriangle {
     std::uint32_t rep = 0;      // union-find node of its side's component
     CutSide side = CutSide::Below;
     Corner corners[3];
+    bool dropped = false; // degenerate once cut points are welded (CutJob::weldCutPoints)
 };
 
 /** A point of the cut: an on-plane point or the crossing of an edge, identified by topology. */
@@ -287,6 +289,19 @@ inline void planeFrame(const glm::dvec3& n, glm::dvec3& u, glm::dvec3& v) {
     v = glm::cross(n, u);
 }
 
+/** A position's bits as geometry::Topology welds them (-0 and +0 alike). */
+inline glm::uvec3 positionBits(const glm::vec3& p) {
+    std::uint32_t b[3];
+    std::memcpy(b, &p, sizeof b);
+    for (std::uint32_t& x : b)
+        x = x == 0x80000000u ? 0 : x;
+    return {b[0], b[1], b[2]};
+}
+
+inline bool sameFloatPosition(const glm::vec3& a, const glm::vec3& b) {
+    return positionBits(a) == positionBits(b);
+}
+
 inline std::string formatPoint(const glm::vec3& p) {
     std::ostringstream s;
     s << "(" << p.x << ", " << p.y << ", " << p.z << ")";
@@ -324,7 +339,11 @@ struct CutScratch {
     std::vector<std::pair<std::uint32_t, std::uint32_t>>
         capVertex;                    // (piece, vertex) per point and side
     std::vector<CutVertex> cutVertex; // per cut point and side
-    FlatMap segmentOf, extraOf;
+    FlatMap segmentOf, extraOf, weldOf;
+    std::vector<std::uint32_t> cutRep; // per cut point: the one it welds to (when any weld)
+    // Points treated as on the plane because an edge crossing rounded onto them: found by one
+    // attempt of a cut (crossedOnto), applied by the next ones (forcedOnPlane).
+    std::vector<std::uint32_t> crossedOnto, forcedOnPlane;
     // Dense lookups kept between cuts with every entry kNone; a cut sets few of them (its cut
     // points and special triangles) and resetLookups() puts those back.
     std::vector<std::uint32_t> edgeCut, pointCut, triangleSpecial;
@@ -342,6 +361,12 @@ struct CutScratch {
     }
     CapTriangulator triangulator;
     CapTriangulator::Result cap;
+    std::vector<std::uint32_t> aliveSegments; // the segments given to the cap, in its order
+    // Layers of a cap of nested shells facing one way (CutJob::layerCap).
+    CapTriangulator::Result layerCap;
+    std::vector<glm::dvec2> layerPoints;
+    std::vector<glm::uvec2> layerSegments;
+    std::vector<std::uint32_t> layerIndex, layerGlobal;
 };
 
 } // namespace kage::cutting::detail

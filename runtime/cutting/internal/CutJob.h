@@ -52,6 +52,10 @@ struct CutJob {
     double tolerance = 0;
     const glm::vec3* pointPositions = nullptr;
     std::size_t above = 0, below = 0, on = 0; // points on each side
+    /** The pieces' closedness and figures are taken from their finished meshes (an input that
+     *  is not consistently oriented, cut points welded by float rounding). */
+    bool verifyPieces = false;
+    bool brokenByRounding = false; // checkPieces found a piece that rounding left open
 
     // classifyTriangles, splitSpecialTriangles.
     const std::uint32_t* trianglePoints = nullptr;
@@ -60,6 +64,7 @@ struct CutJob {
 
     // projectCapPoints, triangulateCap.
     glm::dvec3 planeU{0.0}, planeV{0.0}; // the plane's 2D frame (planeU x planeV = n)
+    glm::dvec3 capOrigin{0.0};           // its origin: the bounds centre moved onto the plane
     bool capOk = false;
     std::vector<std::uint32_t> regionBelow, regionAbove, regionSubmesh; // per cap region
 
@@ -90,12 +95,16 @@ struct CutJob {
     bool splitSpecialTriangles();
     /** Returns true when the plane touches a concave edge (the cut is then redone, moved). */
     bool joinOnPlaneEdges();
+    void weldCutPoints();
     /** False (with the input as the single piece) when the plane only touched the surface. */
     bool beginCut();
     void peelOpenChains();
     void projectCapPoints();
     void countLoops();
     void triangulateCap();
+    void joinCapRegions(bool assign);
+    void layerCap();
+    void warnCap(const std::string& problem, bool hasPoint, const glm::dvec2& where);
     bool preparePieces();
     void numberVertices();
     bool writeTriangles();
@@ -106,10 +115,14 @@ struct CutJob {
     void deriveUncutSums();
     void assemblePieces();
     void mergeCavities();
+    void checkPieces();
     void orderPieces();
     void findFixedPoint();
 
     // Helpers of several stages.
+    /** The default on-plane tolerance: 2^-20 of the mesh's size in its local frame (its bounds'
+     *  half extent), the same wherever the mesh is. */
+    double defaultTolerance() const { return topology.halfExtent() * 0x1p-20; }
     bool fail(std::string message) {
         result.ok = false;
         result.error = std::move(message);

@@ -43,9 +43,11 @@ inline bool CutJob::preparePieces() {
     if (vertexCount >= kExtraBit) return fail("the mesh has too many vertices to cut");
     s.vertexRemap.resize(vertexCount);
     remap = s.vertexRemap.data();
-    // Each input vertex's position relative to the mass reference (the plane's point), in
-    // double, converted once (for the vertices of pieces that sum their uncut triangles).
-    massReference = plane.point;
+    // Each input vertex's position relative to the mass reference (the centre of the mesh's
+    // bounds: the local frame, accurate however far the mesh is from the origin or the plane's
+    // point from the mesh), in double, converted once (for the vertices of pieces that sum their
+    // uncut triangles).
+    massReference = topology.volumeSums().reference;
     if (s.relative.size() < vertexCount) s.relative.resize(vertexCount);
     relative = s.relative.data();
     return true;
@@ -172,6 +174,10 @@ inline void CutJob::writeSubTriangles(const SpecialInfo& info) {
     };
     for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k) {
         const SubTriangle& sub = s.subTriangles[k];
+        if (sub.dropped) {
+            subPiece[k] = kNone;
+            continue;
+        }
         const std::uint32_t piece = subPiece[k] = pieceOfNode(sub.rep, sub.side);
         std::uint32_t i0 = cornerIndex(piece, sub.corners[0]);
         std::uint32_t i1 = cornerIndex(piece, sub.corners[1]);
@@ -394,7 +400,7 @@ inline void CutJob::markOpenPieces() {
                 }
                 const SpecialInfo& info = s.specialInfo[s.triangleSpecial[t]];
                 for (std::uint32_t k = info.firstSub; k < info.firstSub + info.subCount; ++k)
-                    builds[subPiece[k]].open = true;
+                    if (subPiece[k] != kNone) builds[subPiece[k]].open = true;
             }
     }
     for (const Segment& g : s.segments)
@@ -588,6 +594,36 @@ inline void CutJob::mergeCavities() {
         mergeCavity(cavity, result.pieces[best]);
     }
     std::erase_if(result.pieces, [](const CutPiece& p) { return p.mesh.positions.empty(); });
+}
+
+// Where the cutter's own bookkeeping cannot vouch for the pieces (an input that is not
+// consistently oriented, cut points welded by float rounding), each finished mesh is checked:
+// closed means watertight, manifold along its edges and consistently oriented, and the volume
+// and centre of mass are the mesh's own. Pieces left with no triangle are dropped.
+inline void CutJob::checkPieces() {
+    if (!verifyPieces) return;
+    std::erase_if(result.pieces, [](const CutPiece& p) { return p.mesh.triangleCount() == 0; });
+    for (CutPiece& piece : result.pieces) {
+        const geometry::Topology& t = piece.mesh.topology();
+        const bool closed = t.isClosed() && t.isConsistentlyOriented();
+        if (piece.closed && !closed) {
+            // The cutter closed it but its file would not be: cut points welded by rounding
+            // met in a way that leaves a non-manifold or open edge.
+            brokenByRounding = true;
+            const std::uint32_t e = !t.nonManifoldEdges().empty() ? t.nonManifoldEdges().front()
+                                    : !t.boundaryEdges().empty()  ? t.boundaryEdges().front()
+                                                                  : geometry::Topology::kNone;
+            std::string where;
+            if (e != geometry::Topology::kNone)
+                where = " at edge " + formatPoint(t.pointPosition(t.edge(e).a)) + " - " +
+                        formatPoint(t.pointPosition(t.edge(e).b));
+            result.warnings.push_back("a piece is not closed once its cut points are rounded to "
+                                      "32-bit floats" +
+                                      where + "; it is reported open");
+        }
+        piece.closed = closed;
+        finishPieceProperties(piece, topology.volumeSums().reference);
+    }
 }
 
 inline void CutJob::mergeCavity(CutPiece& cavity, CutPiece& host) {

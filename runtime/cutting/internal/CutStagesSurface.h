@@ -7,6 +7,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
+#include <limits>
+#include <sstream>
 #include <string>
 #include <utility>
 #include <vector>
@@ -30,6 +33,23 @@ inline bool CutJob::checkInput() {
     // triangle's are read once), or all at once where the plane misses.
     if (topology.triangleCount() != triangleCount || topology.vertexPoint().size() != vertexCount)
         return fail("the topology was built for another mesh");
+    {
+        // Positions are 32-bit floats: far from the origin they are coarse for a small mesh.
+        // The cut is exact to within that spacing (in the mesh's local frame, in double) while
+        // it is at most 1/128 of the mesh's size; past that it is refused.
+        const float far = topology.maxAbsCoordinate();
+        const double spacing =
+            double(std::nextafter(far, std::numeric_limits<float>::infinity())) - double(far);
+        const double size = 2.0 * topology.halfExtent();
+        if (spacing > size * 0x1p-7) {
+            std::ostringstream message;
+            message << "the mesh is too far from the origin for its size to be cut: its 32-bit "
+                       "positions near "
+                    << far << " are " << spacing << " apart, more than 1/128 of its size " << size
+                    << "; move it nearer the origin (its local frame)";
+            return fail(message.str());
+        }
+    }
     s.prepareLookups(topology.edgeCount(), topology.pointCount(), triangleCount);
     if (!topology.nonManifoldEdges().empty()) {
         std::uint32_t e = topology.nonManifoldEdges().front();
@@ -51,6 +71,20 @@ inline bool CutJob::checkInput() {
     n = plane.normal / normalLength;
     offset = glm::dot(n, plane.point);
     result.inputClosed = topology.isClosed();
+    if (!topology.isConsistentlyOriented()) {
+        // Pieces holding a flipped triangle are not solids: their closedness is checked on the
+        // finished meshes (verifyPieces).
+        verifyPieces = true;
+        const std::uint32_t e = topology.inconsistentEdges().front();
+        auto tris = topology.edgeTriangles(e);
+        result.warnings.push_back(
+            "the mesh is not consistently oriented: triangles " + std::to_string(tris[0]) +
+            " and " + std::to_string(tris[1]) + " run their shared edge " +
+            formatPoint(topology.pointPosition(topology.edge(e).a)) + " - " +
+            formatPoint(topology.pointPosition(topology.edge(e).b)) + " the same way (" +
+            std::to_string(topology.inconsistentEdges().size()) +
+            " such edge(s)); pieces holding a flipped triangle are reported open");
+    }
     return true;
 }
 
@@ -77,8 +111,8 @@ inline bool CutJob::wholeMesh() {
     CutPiece piece;
     piece.mesh = mesh;
     piece.side = above > 0 ? CutSide::Above : CutSide::Below;
-    piece.closed = result.inputClosed;
-    finishPieceProperties(piece, plane.point);
+    piece.closed = result.inputClosed && topology.isConsistentlyOriented();
+    finishPieceProperties(piece, topology.volumeSums().reference);
     piece.mass = options.mass;
     piece.holdsFixedPoint = options.fixedPoint.has_value();
     piece.bounds = geometry::computeBounds(mesh);
@@ -94,7 +128,7 @@ inline bool CutJob::classifyPoints() {
     pointCount = topology.pointCount();
     s.side.resize(pointCount);
     maxAbs = topology.maxAbsCoordinate();
-    tolerance = options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : double(maxAbs) * 0x1p-20;
+    tolerance = options.onPlaneTolerance >= 0 ? options.onPlaneTolerance : defaultTolerance();
     pointPositions = pointCount ? &topology.pointPosition(0) : nullptr;
     std::size_t snapped = 0;
     {
@@ -123,6 +157,14 @@ inline bool CutJob::classifyPoints() {
                 if (!std::isfinite(distanceOf(p)))
                     return fail("vertex position " + formatPoint(pointPositions[p]) +
                                 " is not finite");
+        // Points an earlier attempt found an edge crossing to round onto (weldCrossing): on the
+        // plane as far as floats can tell.
+        for (std::uint32_t p : s.forcedOnPlane) {
+            if (side[p] == 0) continue;
+            (side[p] > 0 ? above : below)--;
+            side[p] = 0;
+            ++snapped;
+        }
         on = count - above - below;
     }
     result.snappedPoints = static_cast<std::uint32_t>(snapped);
@@ -211,6 +253,11 @@ inline std::uint32_t CutJob::cutPointOfEdge(std::uint32_t p, std::uint32_t q, st
         c.t = dp / (dp - dq);
         glm::dvec3 a(topology.pointPosition(p)), b(topology.pointPosition(q));
         c.position = glm::vec3(a + c.t * (b - a));
+        // A crossing that rounds onto an end (a point a hair off the plane, far from the
+        // origin where floats are coarse) would weld with it in the written piece: that end
+        // is on the plane, and the cut is redone with it there (PlaneCutter::cutAttempt).
+        if (sameFloatPosition(c.position, topology.pointPosition(p))) s.crossedOnto.push_back(p);
+        if (sameFloatPosition(c.position, topology.pointPosition(q))) s.crossedOnto.push_back(q);
         c.vertexA = vp;
         c.vertexB = vq;
         c.vertexT = static_cast<float>(c.t);
@@ -403,6 +450,48 @@ inline bool CutJob::touchesConcaveEdge(std::uint32_t other, const std::uint32_t 
     return convex ? (behind1 && behind2) : (behind1 || behind2);
 }
 
+// Cut points are written as float positions. Two that round to one float position (a plane
+// through a thin triangle, or any cut of a mesh far from the origin, where floats are coarse)
+// would weld into one vertex in the written pieces: they are made one cut point here too, the
+// segments between them dropped and the sub-triangles they make degenerate left out, so the
+// pieces' topology is that of their files. (A crossing that rounds onto an end of its edge has
+// made that end an on-plane point, in a new attempt: see cutPointOfEdge.)
+inline void CutJob::weldCutPoints() {
+    const std::size_t count = s.cutPoints.size();
+    if (count < 2) return;
+    auto key = [](const glm::vec3& p) {
+        const glm::uvec3 b = positionBits(p);
+        return FlatMap::Key{b.x, b.y, b.z, 0};
+    };
+    s.weldOf.reset(count);
+    bool any = false;
+    for (std::uint32_t c = 0; c < count && !any; ++c)
+        any = !s.weldOf.insert(key(s.cutPoints[c].position), c).second;
+    if (!any) return;
+    verifyPieces = true;
+    s.weldOf.reset(count);
+    s.cutRep.resize(count);
+    for (std::uint32_t c = 0; c < count; ++c)
+        s.cutRep[c] = s.weldOf.insert(key(s.cutPoints[c].position), c).first;
+    for (Segment& g : s.segments) {
+        g.from = s.cutRep[g.from];
+        g.to = s.cutRep[g.to];
+    }
+    std::erase_if(s.segments, [](const Segment& g) { return g.from == g.to; });
+    // A corner's place: its cut point's representative, or (off the plane) its point.
+    auto place = [&](const Corner& c) -> std::uint64_t {
+        if (c.cutPoint != kNone) return s.cutRep[c.cutPoint];
+        const std::uint32_t p = topology.pointOfVertex(c.a);
+        if (s.side[p] == 0 && s.pointCut[p] != kNone) return s.cutRep[s.pointCut[p]];
+        return (std::uint64_t(1) << 32) | p;
+    };
+    for (SubTriangle& sub : s.subTriangles) {
+        const std::uint64_t a = place(sub.corners[0]), b = place(sub.corners[1]),
+                            c = place(sub.corners[2]);
+        sub.dropped = a == b || b == c || c == a;
+    }
+}
+
 inline bool CutJob::beginCut() {
     if (s.segments.empty()) return wholeMesh(); // only touched: nothing is cut
     result.cut = true;
@@ -459,6 +548,10 @@ inline void CutJob::peelOpenChains() {
 // 2D frame of the plane, positions of the cut points in it.
 inline void CutJob::projectCapPoints() {
     planeFrame(n, planeU, planeV);
+    // The local frame's origin: the mesh's bounds centre moved onto the plane (the plane's own
+    // point may be far from the mesh).
+    const glm::dvec3 centre = topology.volumeSums().reference;
+    capOrigin = centre - (glm::dot(n, centre) - offset) * n;
     s.capPoints.clear();
     s.capPointCut.clear();
     s.capSegments.clear();
@@ -467,7 +560,7 @@ inline void CutJob::projectCapPoints() {
         for (std::uint32_t c : {g.from, g.to}) {
             CutPoint& cp = s.cutPoints[c];
             if (cp.capIndex != kNone) continue;
-            glm::dvec3 rel = glm::dvec3(cp.position) - plane.point;
+            glm::dvec3 rel = glm::dvec3(cp.position) - capOrigin;
             cp.plane2d = {glm::dot(rel, planeU), glm::dot(rel, planeV)};
             cp.capIndex = static_cast<std::uint32_t>(s.capPoints.size());
             s.capPoints.push_back(cp.plane2d);
@@ -512,55 +605,172 @@ inline void CutJob::countLoops() {
     }
 }
 
-// 5. The cap: one constrained Delaunay triangulation for both sides; each region joins the
-//    components it closes (the shells of a hollow box).
+// 5. The cap: one constrained Delaunay triangulation for both sides, filled by winding number
+//    (each loop directed as the cap below runs along it); each region joins the components it
+//    closes (the shells of a hollow box).
 inline void CutJob::triangulateCap() {
-    s.triangulator.triangulate(s.capPoints, s.capSegments, s.cap);
+    s.triangulator.triangulate(s.capPoints, s.capSegments, s.cap,
+                               CapTriangulator::FillRule::NonZero);
     capOk = s.cap.ok;
-    if (!capOk) result.notes.push_back("the cut surface was not capped: " + s.cap.problem);
-    regionBelow.assign(s.cap.regionCount, kNone);
-    regionAbove.assign(s.cap.regionCount, kNone);
-    regionSubmesh.assign(s.cap.regionCount, 0);
+    if (!capOk) {
+        warnCap(s.cap.problem, s.cap.hasProblemPoint, s.cap.problemPoint);
+    } else if (s.cap.minWinding < 0) {
+        // A loop running clockwise with nothing around it: the shell there faces inward with no
+        // solid around it (inside out). Capping it either way would give a piece that is not a
+        // solid; it stays open.
+        capOk = false;
+        std::size_t g = 0;
+        while (g + 1 < s.capSegments.size() && s.cap.segmentWinding[g] > 0)
+            ++g;
+        warnCap("a cut loop runs clockwise outside every other loop: the shell there is inside "
+                "out (its triangles face inward)",
+                true, s.cutPoints[s.capPointCut[s.capSegments[g].x]].plane2d);
+    }
+    regionBelow.clear();
+    regionAbove.clear();
+    regionSubmesh.clear();
     if (capOk) {
         s.segmentOf.reset(s.capSegments.size());
         for (std::uint32_t g = 0; g < s.capSegments.size(); ++g) {
             glm::uvec2 k = s.capSegments[g];
-            s.segmentOf.insert({std::min(k.x, k.y), std::max(k.x, k.y)}, g);
+            s.segmentOf.insert({std::min(k.x, k.y), std::max(k.x, k.y), 0, 0}, g);
         }
-        std::vector<std::uint32_t> aliveSegments;
+        s.aliveSegments.clear();
         for (std::uint32_t g = 0; g < s.segments.size(); ++g)
-            if (s.segments[g].alive) aliveSegments.push_back(g);
-        for (std::size_t f = 0; f < s.cap.triangles.size(); ++f) {
-            const glm::uvec3 tri = s.cap.triangles[f];
-            const std::uint32_t corners[3] = {tri.x, tri.y, tri.z};
-            const std::uint32_t r = s.cap.triangleRegion[f];
-            for (int k = 0; k < 3; ++k) {
-                if (!(s.cap.constrainedSides[f] & (1u << k))) continue;
-                std::uint32_t a = corners[k], b = corners[(k + 1) % 3];
-                std::uint32_t g = s.segmentOf.find({std::min(a, b), std::max(a, b)});
-                if (g == kNone) continue;
-                const Segment& seg = s.segments[aliveSegments[g]];
-                if (regionBelow[r] == kNone) {
-                    regionBelow[r] = seg.belowRep;
-                    regionAbove[r] = seg.aboveRep;
-                    regionSubmesh[r] = mesh.triangleSubmesh[seg.triangle];
-                } else {
-                    s.sets.unite(regionBelow[r], seg.belowRep);
-                    s.sets.unite(regionAbove[r], seg.aboveRep);
-                }
-            }
-        }
-        for (std::uint32_t r = 0; r < s.cap.regionCount; ++r)
-            if (regionBelow[r] == kNone) {
-                capOk = false;
+            if (s.segments[g].alive) s.aliveSegments.push_back(g);
+        if (s.cap.maxWinding > 1) {
+            // Shells facing the same way nested one in another (winding 2 inside the inner
+            // loop): the regions of the whole triangulation join the shells they are between
+            // into one piece, then each loop is capped by its own layer so every cut segment
+            // has one cap triangle per side (an even-odd cap would face the inner loop the
+            // wrong way).
+            joinCapRegions(false);
+            layerCap();
+            if (capOk)
                 result.notes.push_back(
-                    "a cap region has no boundary segment; the cut surface was not capped");
-            }
+                    "the mesh has shells facing the same way nested one in another (winding " +
+                    std::to_string(s.cap.maxWinding) +
+                    "): each is capped by its own loop, and volumes count the overlap once per "
+                    "shell, as the input's does");
+        }
     }
+    if (capOk) joinCapRegions(true);
     if (result.openChains) {
         result.notes.push_back("the mesh is open: " + std::to_string(result.openChains) +
                                " cut chain(s) end on its boundary and were not capped");
     }
+}
+
+// Each region of s.cap joins the components on both sides of its boundary segments; with
+// `assign`, the regions' pieces (and submesh) are recorded for writeCap.
+inline void CutJob::joinCapRegions(bool assign) {
+    std::vector<std::uint32_t> below(s.cap.regionCount, kNone), above(s.cap.regionCount, kNone);
+    std::vector<std::uint32_t> submesh(s.cap.regionCount, 0);
+    for (std::size_t f = 0; f < s.cap.triangles.size(); ++f) {
+        const glm::uvec3 tri = s.cap.triangles[f];
+        const std::uint32_t corners[3] = {tri.x, tri.y, tri.z};
+        const std::uint32_t r = s.cap.triangleRegion[f];
+        for (int k = 0; k < 3; ++k) {
+            if (!(s.cap.constrainedSides[f] & (1u << k))) continue;
+            std::uint32_t a = corners[k], b = corners[(k + 1) % 3];
+            std::uint32_t g = s.segmentOf.find({std::min(a, b), std::max(a, b), 0, 0});
+            if (g == kNone) continue;
+            const Segment& seg = s.segments[s.aliveSegments[g]];
+            if (below[r] == kNone) {
+                below[r] = seg.belowRep;
+                above[r] = seg.aboveRep;
+                submesh[r] = mesh.triangleSubmesh[seg.triangle];
+            } else {
+                s.sets.unite(below[r], seg.belowRep);
+                s.sets.unite(above[r], seg.aboveRep);
+            }
+        }
+    }
+    if (!assign) return;
+    regionBelow = std::move(below);
+    regionAbove = std::move(above);
+    regionSubmesh = std::move(submesh);
+    for (std::uint32_t r = 0; r < s.cap.regionCount; ++r)
+        if (regionBelow[r] == kNone) {
+            capOk = false;
+            result.notes.push_back(
+                "a cap region has no boundary segment; the cut surface was not capped");
+            return;
+        }
+}
+
+// Nested shells facing one way: layer k is the part of the plane wound k times or more, bounded
+// by the segments with winding k on their left; each layer is triangulated on its own points
+// only (so no cap vertex of one layer is inside another's), and s.cap becomes their union.
+inline void CutJob::layerCap() {
+    CapTriangulator::Result& layer = s.layerCap;
+    CapTriangulator::Result combined;
+    s.layerIndex.assign(s.capPoints.size(), kNone);
+    for (int k = 1; k <= s.cap.maxWinding && capOk; ++k) {
+        s.layerPoints.clear();
+        s.layerSegments.clear();
+        s.layerGlobal.clear();
+        auto local = [&](std::uint32_t global) {
+            if (s.layerIndex[global] == kNone) {
+                s.layerIndex[global] = static_cast<std::uint32_t>(s.layerPoints.size());
+                s.layerPoints.push_back(s.capPoints[global]);
+                s.layerGlobal.push_back(global);
+            }
+            return s.layerIndex[global];
+        };
+        for (std::size_t g = 0; g < s.capSegments.size(); ++g)
+            if (s.cap.segmentWinding[g] == k) {
+                const std::uint32_t a = local(s.capSegments[g].x);
+                s.layerSegments.emplace_back(a, local(s.capSegments[g].y));
+            }
+        for (std::uint32_t global : s.layerGlobal)
+            s.layerIndex[global] = kNone;
+        s.triangulator.triangulate(s.layerPoints, s.layerSegments, layer,
+                                   CapTriangulator::FillRule::EvenOdd);
+        if (!layer.ok) {
+            capOk = false;
+            warnCap(layer.problem, layer.hasProblemPoint, layer.problemPoint);
+            return;
+        }
+        for (std::size_t f = 0; f < layer.triangles.size(); ++f) {
+            const glm::uvec3 t = layer.triangles[f];
+            combined.triangles.emplace_back(s.layerGlobal[t.x], s.layerGlobal[t.y],
+                                            s.layerGlobal[t.z]);
+            combined.triangleRegion.push_back(combined.regionCount + layer.triangleRegion[f]);
+            combined.constrainedSides.push_back(layer.constrainedSides[f]);
+        }
+        combined.regionCount += layer.regionCount;
+    }
+    combined.maxWinding = s.cap.maxWinding;
+    s.cap = std::move(combined);
+}
+
+// A cut surface that could not be capped: a warning with the place (in the object's
+// coordinates) and the input triangle whose cut segment is nearest to it.
+inline void CutJob::warnCap(const std::string& problem, bool hasPoint, const glm::dvec2& where) {
+    std::string text = "the cut surface was not capped: " + problem;
+    if (hasPoint) {
+        const glm::dvec3 at = capOrigin + where.x * planeU + where.y * planeV;
+        double best = std::numeric_limits<double>::infinity();
+        std::uint32_t triangle = kNone;
+        for (const Segment& g : s.segments) {
+            if (!g.alive) continue;
+            const glm::dvec2 a = s.cutPoints[g.from].plane2d, b = s.cutPoints[g.to].plane2d;
+            const glm::dvec2 ab = b - a;
+            const double len2 = glm::dot(ab, ab);
+            const double t = len2 > 0 ? glm::clamp(glm::dot(where - a, ab) / len2, 0.0, 1.0) : 0.0;
+            const glm::dvec2 q = a + t * ab - where;
+            const double d = glm::dot(q, q);
+            if (d < best) {
+                best = d;
+                triangle = g.triangle;
+            }
+        }
+        text += " at " + formatPoint(glm::vec3(at));
+        if (triangle != kNone) text += " (input triangle " + std::to_string(triangle) + ")";
+    }
+    text += "; the pieces it would close are open";
+    result.warnings.push_back(text);
 }
 
 } // namespace kage::cutting::detail
