@@ -264,8 +264,9 @@ TEST(CutCommand, TheReportMatchesTheWrittenPieces) {
             ASSERT_TRUE(piece) << d.toString();
             const geometry::Topology& t = piece->topology();
             EXPECT_EQ(closed[i], t.isClosed() && t.isConsistentlyOriented()) << c.name << " " << i;
-            if (closed[i])
+            if (closed[i]) {
                 EXPECT_NEAR(volumes[i], geometry::signedVolume(*piece), 1e-6) << c.name << " " << i;
+            }
         }
     }
 }
