@@ -54,9 +54,10 @@ struct CapTriangulator::Impl {
     std::vector<Cdt::Vertex_handle> handles;
     std::vector<FaceHandle> queue;
     std::vector<Cdt::Edge> border;
+    std::vector<std::uint32_t> next; // per point: the end of its one outgoing segment, or kNone
 
     /** Floods the faces reachable from `start` without crossing a segment with `level`. */
-    void flood(FaceHandle start, int level) {
+    void flood(FaceHandle start, int level, std::uint32_t region) {
         queue.clear();
         queue.push_back(start);
         while (!queue.empty()) {
@@ -64,6 +65,7 @@ struct CapTriangulator::Impl {
             queue.pop_back();
             if (f->info().nestingLevel != -1) continue;
             f->info().nestingLevel = level;
+            f->info().region = region;
             for (int i = 0; i < 3; ++i) {
                 FaceHandle n = f->neighbor(i);
                 if (n->info().nestingLevel != -1) continue;
@@ -75,9 +77,10 @@ struct CapTriangulator::Impl {
         }
     }
 
-    /** Winding numbers of every face from the infinite one (0) across the segments' flows;
-     *  false when two paths to a face disagree. */
-    bool windings() {
+    /** Winding numbers of every face from the infinite one (0); false when two paths to a
+     *  face disagree. Across a segment the winding steps by the edge's flow: from `next` (each
+     *  point's one outgoing segment) when `simple`, else from the faces' `flow`. */
+    bool windings(bool simple) {
         queue.clear();
         cdt.infinite_face()->info().winding = 0;
         queue.push_back(cdt.infinite_face());
@@ -87,7 +90,14 @@ struct CapTriangulator::Impl {
             queue.pop_back();
             for (int i = 0; i < 3; ++i) {
                 FaceHandle n = f->neighbor(i);
-                const int w = f->info().winding - f->info().flow[i];
+                int flow = f->info().flow[i];
+                if (simple && f->is_constrained(i)) {
+                    // f is on the left of u -> v.
+                    const std::uint32_t u = f->vertex(Cdt::ccw(i))->info().index;
+                    const std::uint32_t v = f->vertex(Cdt::cw(i))->info().index;
+                    flow = int(next[u] == v) - int(next[v] == u);
+                }
+                const int w = f->info().winding - flow;
                 if (n->info().winding == kUnset) {
                     n->info().winding = w;
                     queue.push_back(n);
@@ -202,64 +212,108 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
     }
 
     // Nesting levels, as in CGAL's polygon-with-holes example: level 0 outside every loop, +1
-    // per segment crossed. Odd levels are inside the solid.
+    // per segment crossed; each connected set of faces at an odd level is a region.
     for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
         f->info() = FaceInfo{};
     m.border.clear();
-    m.flood(m.cdt.infinite_face(), 0);
+    std::uint32_t regionCount = 0;
+    m.flood(m.cdt.infinite_face(), 0, kNone);
     while (!m.border.empty()) {
         Cdt::Edge e = m.border.back();
         m.border.pop_back();
         FaceHandle n = e.first->neighbor(e.second);
         if (n->info().nestingLevel != -1) continue;
-        m.flood(n, e.first->info().nestingLevel + 1);
+        const int level = e.first->info().nestingLevel + 1;
+        m.flood(n, level, level % 2 == 1 ? regionCount++ : kNone);
     }
-
-    // Winding numbers: each segment's flow on the edge it lies on (a face on its left winds
-    // one more than the face on its right).
-    std::vector<std::pair<FaceHandle, bool>> segmentFace(segments.size(), {FaceHandle(), false});
-    for (std::size_t k = 0; k < segments.size(); ++k) {
-        const glm::uvec2 sg = segments[k];
+    m.next.assign(points.size(), kNone);
+    bool simple = true;
+    for (const glm::uvec2& sg : segments) {
         if (sg.x >= points.size() || sg.y >= points.size() || sg.x == sg.y) continue;
+        simple &= m.next[sg.x] == kNone;
+        m.next[sg.x] = sg.y;
+    }
+    // The cap faces, with their constrained sides; with `check`, false as soon as a side is
+    // not a segment running counter-clockwise around the face (the cap on its left).
+    auto emit = [&](bool (*isCap)(const FaceInfo&), bool check) {
+        for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
+            if (!isCap(f->info())) continue;
+            const std::uint32_t c[3] = {f->vertex(0)->info().index, f->vertex(1)->info().index,
+                                        f->vertex(2)->info().index};
+            result.triangles.emplace_back(c[0], c[1], c[2]);
+            result.triangleRegion.push_back(f->info().region);
+            std::uint8_t sides = 0;
+            // CGAL numbers an edge by the vertex opposite it: side k (corner k to k+1) is edge
+            // k+2.
+            for (int k = 0; k < 3; ++k)
+                if (f->is_constrained((k + 2) % 3)) {
+                    sides |= std::uint8_t(1u << k);
+                    const std::uint32_t a = c[k], b = c[(k + 1) % 3];
+                    if (check && (m.next[a] != b || m.next[b] == a)) return false;
+                }
+            result.constrainedSides.push_back(sides);
+        }
+        return true;
+    };
+    auto oddLevel = +[](const FaceInfo& i) { return i.nestingLevel % 2 == 1; };
+    // The usual cut: every odd face has its loops running counter-clockwise around it and the
+    // even ones clockwise, so winding numbers are the levels' parity (0 and 1) and both rules
+    // give these faces.
+    if (simple && emit(oddLevel, true)) {
+        result.regionCount = regionCount;
+        result.maxWinding = result.triangles.empty() ? 0 : 1;
+        return;
+    }
+    result.triangles.clear();
+    result.triangleRegion.clear();
+    result.constrainedSides.clear();
+
+    // Winding numbers (a face on a segment's left winds one more than the face on its right).
+    // Loops where every point has one outgoing segment step by a lookup of the point's
+    // successor; otherwise each segment's flow is put on the faces of its edge.
+    auto segmentEdge = [&](const glm::uvec2& sg, FaceHandle& left, FaceHandle& right) {
         FaceHandle f;
         int i = 0;
-        if (!m.cdt.is_edge(m.handles[sg.x], m.handles[sg.y], f, i)) continue;
-        const bool left = f->vertex(Cdt::ccw(i)) == m.handles[sg.x];
-        FaceHandle n = f->neighbor(i);
-        const int j = m.cdt.mirror_index(f, i);
-        f->info().flow[i] = static_cast<std::int8_t>(f->info().flow[i] + (left ? 1 : -1));
-        n->info().flow[j] = static_cast<std::int8_t>(n->info().flow[j] - (left ? 1 : -1));
-        segmentFace[k] = {left ? f : n, true};
-    }
-    if (!m.windings()) {
+        if (sg.x >= points.size() || sg.y >= points.size() || sg.x == sg.y ||
+            !m.cdt.is_edge(m.handles[sg.x], m.handles[sg.y], f, i))
+            return -1;
+        const bool isLeft = f->vertex(Cdt::ccw(i)) == m.handles[sg.x];
+        left = isLeft ? f : f->neighbor(i);
+        right = isLeft ? f->neighbor(i) : f;
+        return isLeft ? i : m.cdt.mirror_index(f, i);
+    };
+    if (!simple)
+        for (const glm::uvec2& sg : segments) {
+            FaceHandle left, right;
+            const int i = segmentEdge(sg, left, right);
+            if (i < 0) continue;
+            left->info().flow[i] = static_cast<std::int8_t>(left->info().flow[i] + 1);
+            const int j = m.cdt.mirror_index(left, i);
+            right->info().flow[j] = static_cast<std::int8_t>(right->info().flow[j] - 1);
+        }
+    if (!m.windings(simple)) {
         result.ok = false;
         result.problem = "the cut loops do not run as closed loops of one direction (is the input "
                          "inconsistently oriented or self-intersecting?)";
         return;
     }
-    for (std::size_t k = 0; k < segments.size(); ++k)
-        if (segmentFace[k].second) result.segmentWinding[k] = segmentFace[k].first->info().winding;
     for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
         result.minWinding = std::min(result.minWinding, f->info().winding);
         result.maxWinding = std::max(result.maxWinding, f->info().winding);
     }
+    if (result.minWinding < 0 || result.maxWinding > 1)
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+            FaceHandle left, right;
+            if (segmentEdge(segments[k], left, right) >= 0)
+                result.segmentWinding[k] = left->info().winding;
+        }
 
     bool (*isCap)(const FaceInfo&) =
-        rule == FillRule::EvenOdd ? +[](const FaceInfo& i) { return i.nestingLevel % 2 == 1; }
-                                  : +[](const FaceInfo& i) { return i.winding != 0; };
+        rule == FillRule::EvenOdd ? oddLevel : +[](const FaceInfo& i) { return i.winding != 0; };
+    for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
+        f->info().region = kNone;
     result.regionCount = m.regions(isCap);
-
-    for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
-        if (!isCap(f->info())) continue;
-        result.triangles.emplace_back(f->vertex(0)->info().index, f->vertex(1)->info().index,
-                                      f->vertex(2)->info().index);
-        result.triangleRegion.push_back(f->info().region);
-        std::uint8_t sides = 0;
-        // CGAL numbers an edge by the vertex opposite it: side k (corner k to k+1) is edge k+2.
-        for (int k = 0; k < 3; ++k)
-            if (f->is_constrained((k + 2) % 3)) sides |= std::uint8_t(1u << k);
-        result.constrainedSides.push_back(sides);
-    }
+    emit(isCap, false);
 }
 
 } // namespace kage::cutting

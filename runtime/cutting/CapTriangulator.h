@@ -29,8 +29,9 @@ namespace kage::cutting {
  * clockwise holes) the two agree; they differ where loops facing the same way are nested (two
  * outward shells one inside the other: winding 2 inside the inner loop, even level 2). With
  * either rule the winding number of every face is computed: `segmentWinding` gives each
- * segment's on its left side, `minWinding` and `maxWinding` the range, and a segment set whose
- * winding numbers disagree (loops that are not closed directed cycles) gives `ok == false`.
+ * segment's on its left side (where some face winds other than 0 or 1), `minWinding` and
+ * `maxWinding` the range, and a segment set whose winding numbers disagree (loops that are not
+ * closed directed cycles) gives `ok == false`.
  *
  * \code
  * CapTriangulator triangulator;
@@ -48,7 +49,8 @@ public:
         std::vector<std::uint32_t> triangleRegion;  // region of each triangle, 0..regionCount-1
         std::vector<std::uint8_t> constrainedSides; // bit k: side from corner k to k+1 is a segment
         std::uint32_t regionCount = 0;
-        /** Per input segment: the winding number on its left (0 for a skipped segment). */
+        /** Per input segment: the winding number on its left (0 for a skipped segment), when
+         *  some face winds other than 0 or 1 (all 0 otherwise). */
         std::vector<int> segmentWinding;
         int minWinding = 0, maxWinding = 0;
         bool ok = true;

@@ -463,10 +463,12 @@ inline void CutJob::weldCutPoints() {
         const glm::uvec3 b = positionBits(p);
         return FlatMap::Key{b.x, b.y, b.z, 0};
     };
-    s.weldOf.reset(count);
+    // Points that round together are neighbours on a cut loop (the two crossings of a thin
+    // triangle): a segment whose ends have one position. Elsewhere it takes features smaller
+    // than the float spacing, and the cap then reports the coincident points.
     bool any = false;
-    for (std::uint32_t c = 0; c < count && !any; ++c)
-        any = !s.weldOf.insert(key(s.cutPoints[c].position), c).second;
+    for (const Segment& g : s.segments)
+        any |= sameFloatPosition(s.cutPoints[g.from].position, s.cutPoints[g.to].position);
     if (!any) return;
     verifyPieces = true;
     s.weldOf.reset(count);
