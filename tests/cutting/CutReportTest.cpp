@@ -177,14 +177,20 @@ TEST(CutReport, PastTheDocumentedRangeTheCutIsRefused) {
     EXPECT_NE(r.error.find("too far from the origin for its size"), std::string::npos) << r.error;
 }
 
-TEST(CutReport, APlanePointFarAlongThePlaneGivesExactVolumes) {
-    // The same plane, its point given 1e7 away along it: the sums are in the mesh's frame.
-    const geometry::Mesh cube = geometry::makeBox({1.0f, 1.0f, 1.0f}, 1);
+TEST(CutReport, APlanePointFarAlongThePlaneGivesTheSameVolumes) {
+    // The same plane, its point given near the mesh and 1e7 away along the plane: the sums are
+    // in the mesh's frame, so the figures agree.
+    const geometry::Mesh sphere = geometry::makeSphere(0.5f, 24, 16);
     PlaneCutter cutter;
-    CutResult r = cutter.cut(cube, {{1e7, 0.25, -1e7}, {0.0, 1.0, 0.0}});
-    ASSERT_TRUE(r.ok) << r.error;
-    ASSERT_EQ(r.pieces.size(), 2u);
-    EXPECT_NEAR(r.pieces[0].volume, 0.25, 1e-9);
-    EXPECT_NEAR(r.pieces[1].volume, 0.75, 1e-9);
-    EXPECT_EQ(reportMatchesMeshes(r), "");
+    CutResult nearPoint = cutter.cut(sphere, {{0.0, 0.1, 0.0}, {0.0, 1.0, 0.0}});
+    CutResult farPoint = cutter.cut(sphere, {{1e7, 0.1, -1e7}, {0.0, 1.0, 0.0}});
+    ASSERT_TRUE(farPoint.ok) << farPoint.error;
+    ASSERT_EQ(farPoint.pieces.size(), nearPoint.pieces.size());
+    for (std::size_t i = 0; i < farPoint.pieces.size(); ++i) {
+        EXPECT_NEAR(farPoint.pieces[i].volume, nearPoint.pieces[i].volume, 1e-12) << i;
+        EXPECT_NEAR(glm::length(farPoint.pieces[i].centerOfMass - nearPoint.pieces[i].centerOfMass),
+                    0.0, 1e-9)
+            << i;
+    }
+    EXPECT_EQ(reportMatchesMeshes(farPoint), "");
 }
