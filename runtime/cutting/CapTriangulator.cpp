@@ -10,6 +10,7 @@
 #include <CGAL/property_map.h>
 #include <CGAL/spatial_sort.h>
 
+#include <algorithm>
 #include <limits>
 #include <utility>
 
@@ -23,9 +24,15 @@ struct VertexInfo {
     std::uint32_t index = kNone; // kNone: a point CGAL made where two segments cross
 };
 
+constexpr int kUnset = std::numeric_limits<int>::min();
+
 struct FaceInfo {
     int nestingLevel = -1;
     std::uint32_t region = kNone;
+    int winding = kUnset;
+    // flow[i]: this face's winding number less that of its neighbour i (the net number of
+    // segments along edge i with this face on their left).
+    std::int8_t flow[3] = {0, 0, 0};
 };
 
 using Kernel = CGAL::Exact_predicates_inexact_constructions_kernel;
@@ -47,6 +54,7 @@ struct CapTriangulator::Impl {
     std::vector<Cdt::Vertex_handle> handles;
     std::vector<FaceHandle> queue;
     std::vector<Cdt::Edge> border;
+    std::vector<std::uint32_t> next; // per point: the end of its one outgoing segment, or kNone
 
     /** Floods the faces reachable from `start` without crossing a segment with `level`. */
     void flood(FaceHandle start, int level, std::uint32_t region) {
@@ -68,6 +76,63 @@ struct CapTriangulator::Impl {
             }
         }
     }
+
+    /** Winding numbers of every face from the infinite one (0); false when two paths to a
+     *  face disagree. Across a segment the winding steps by the edge's flow: from `next` (each
+     *  point's one outgoing segment) when `simple`, else from the faces' `flow`. */
+    bool windings(bool simple) {
+        queue.clear();
+        cdt.infinite_face()->info().winding = 0;
+        queue.push_back(cdt.infinite_face());
+        bool consistent = true;
+        while (!queue.empty()) {
+            FaceHandle f = queue.back();
+            queue.pop_back();
+            for (int i = 0; i < 3; ++i) {
+                FaceHandle n = f->neighbor(i);
+                int flow = f->info().flow[i];
+                if (simple && f->is_constrained(i)) {
+                    // f is on the left of u -> v.
+                    const std::uint32_t u = f->vertex(Cdt::ccw(i))->info().index;
+                    const std::uint32_t v = f->vertex(Cdt::cw(i))->info().index;
+                    flow = int(next[u] == v) - int(next[v] == u);
+                }
+                const int w = f->info().winding - flow;
+                if (n->info().winding == kUnset) {
+                    n->info().winding = w;
+                    queue.push_back(n);
+                } else if (n->info().winding != w) {
+                    consistent = false;
+                }
+            }
+        }
+        return consistent;
+    }
+
+    /** Connected sets of cap faces (not crossing a segment) numbered as regions. */
+    std::uint32_t regions(bool (*isCap)(const FaceInfo&)) {
+        std::uint32_t count = 0;
+        for (auto f = cdt.finite_faces_begin(); f != cdt.finite_faces_end(); ++f) {
+            if (!isCap(f->info()) || f->info().region != kNone) continue;
+            queue.clear();
+            queue.push_back(f);
+            f->info().region = count;
+            while (!queue.empty()) {
+                FaceHandle g = queue.back();
+                queue.pop_back();
+                for (int i = 0; i < 3; ++i) {
+                    FaceHandle n = g->neighbor(i);
+                    if (cdt.is_infinite(n) || n->info().region != kNone || !isCap(n->info()) ||
+                        cdt.is_constrained(Cdt::Edge(g, i)))
+                        continue;
+                    n->info().region = count;
+                    queue.push_back(n);
+                }
+            }
+            ++count;
+        }
+        return count;
+    }
 };
 
 CapTriangulator::CapTriangulator() : m_impl(std::make_unique<Impl>()) {}
@@ -76,13 +141,17 @@ CapTriangulator::CapTriangulator(CapTriangulator&&) noexcept = default;
 CapTriangulator& CapTriangulator::operator=(CapTriangulator&&) noexcept = default;
 
 void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
-                                  std::span<const glm::uvec2> segments, Result& result) {
+                                  std::span<const glm::uvec2> segments, Result& result,
+                                  FillRule rule) {
     result.triangles.clear();
     result.triangleRegion.clear();
     result.constrainedSides.clear();
     result.regionCount = 0;
+    result.segmentWinding.assign(segments.size(), 0);
+    result.minWinding = result.maxWinding = 0;
     result.ok = true;
     result.problem.clear();
+    result.hasProblemPoint = false;
     if (points.empty() || segments.empty()) return;
 
     Impl& m = *m_impl;
@@ -115,6 +184,11 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
         if (h == Cdt::Vertex_handle()) ++merged;
     if (merged) {
         result.ok = false;
+        for (std::size_t i = 0; i < points.size() && !result.hasProblemPoint; ++i)
+            if (m.handles[i] == Cdt::Vertex_handle()) {
+                result.hasProblemPoint = true;
+                result.problemPoint = points[i];
+            }
         result.problem =
             std::to_string(merged) + " cut point(s) coincide with another in the cut plane";
         return;
@@ -127,11 +201,18 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
     if (m.cdt.number_of_vertices() != points.size()) {
         result.ok = false;
         result.problem = "cut loops cross each other (is the input self-intersecting?)";
+        for (auto v = m.cdt.finite_vertices_begin(); v != m.cdt.finite_vertices_end(); ++v)
+            if (v->info().index == kNone) {
+                result.hasProblemPoint = true;
+                result.problemPoint = {CGAL::to_double(v->point().x()),
+                                       CGAL::to_double(v->point().y())};
+                break;
+            }
         return;
     }
 
     // Nesting levels, as in CGAL's polygon-with-holes example: level 0 outside every loop, +1
-    // per segment crossed. Odd levels are inside the solid.
+    // per segment crossed; each connected set of faces at an odd level is a region.
     for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
         f->info() = FaceInfo{};
     m.border.clear();
@@ -142,22 +223,97 @@ void CapTriangulator::triangulate(std::span<const glm::dvec2> points,
         m.border.pop_back();
         FaceHandle n = e.first->neighbor(e.second);
         if (n->info().nestingLevel != -1) continue;
-        int level = e.first->info().nestingLevel + 1;
-        m.flood(n, level, (level % 2 == 1) ? regionCount++ : kNone);
+        const int level = e.first->info().nestingLevel + 1;
+        m.flood(n, level, level % 2 == 1 ? regionCount++ : kNone);
     }
-    result.regionCount = regionCount;
+    m.next.assign(points.size(), kNone);
+    bool simple = true;
+    for (const glm::uvec2& sg : segments) {
+        if (sg.x >= points.size() || sg.y >= points.size() || sg.x == sg.y) continue;
+        simple &= m.next[sg.x] == kNone;
+        m.next[sg.x] = sg.y;
+    }
+    // The cap faces, with their constrained sides; with `check`, false as soon as a side is
+    // not a segment running counter-clockwise around the face (the cap on its left).
+    auto emit = [&](bool (*isCap)(const FaceInfo&), bool check) {
+        for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
+            if (!isCap(f->info())) continue;
+            const std::uint32_t c[3] = {f->vertex(0)->info().index, f->vertex(1)->info().index,
+                                        f->vertex(2)->info().index};
+            result.triangles.emplace_back(c[0], c[1], c[2]);
+            result.triangleRegion.push_back(f->info().region);
+            std::uint8_t sides = 0;
+            // CGAL numbers an edge by the vertex opposite it: side k (corner k to k+1) is edge
+            // k+2.
+            for (int k = 0; k < 3; ++k)
+                if (f->is_constrained((k + 2) % 3)) {
+                    sides |= std::uint8_t(1u << k);
+                    const std::uint32_t a = c[k], b = c[(k + 1) % 3];
+                    if (check && (m.next[a] != b || m.next[b] == a)) return false;
+                }
+            result.constrainedSides.push_back(sides);
+        }
+        return true;
+    };
+    auto oddLevel = +[](const FaceInfo& i) { return i.nestingLevel % 2 == 1; };
+    // The usual cut: every odd face has its loops running counter-clockwise around it and the
+    // even ones clockwise, so winding numbers are the levels' parity (0 and 1) and both rules
+    // give these faces.
+    if (simple && emit(oddLevel, true)) {
+        result.regionCount = regionCount;
+        result.maxWinding = result.triangles.empty() ? 0 : 1;
+        return;
+    }
+    result.triangles.clear();
+    result.triangleRegion.clear();
+    result.constrainedSides.clear();
 
-    for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
-        if (f->info().nestingLevel % 2 != 1) continue;
-        result.triangles.emplace_back(f->vertex(0)->info().index, f->vertex(1)->info().index,
-                                      f->vertex(2)->info().index);
-        result.triangleRegion.push_back(f->info().region);
-        std::uint8_t sides = 0;
-        // CGAL numbers an edge by the vertex opposite it: side k (corner k to k+1) is edge k+2.
-        for (int k = 0; k < 3; ++k)
-            if (f->is_constrained((k + 2) % 3)) sides |= std::uint8_t(1u << k);
-        result.constrainedSides.push_back(sides);
+    // Winding numbers (a face on a segment's left winds one more than the face on its right).
+    // Loops where every point has one outgoing segment step by a lookup of the point's
+    // successor; otherwise each segment's flow is put on the faces of its edge.
+    auto segmentEdge = [&](const glm::uvec2& sg, FaceHandle& left, FaceHandle& right) {
+        FaceHandle f;
+        int i = 0;
+        if (sg.x >= points.size() || sg.y >= points.size() || sg.x == sg.y ||
+            !m.cdt.is_edge(m.handles[sg.x], m.handles[sg.y], f, i))
+            return -1;
+        const bool isLeft = f->vertex(Cdt::ccw(i)) == m.handles[sg.x];
+        left = isLeft ? f : f->neighbor(i);
+        right = isLeft ? f->neighbor(i) : f;
+        return isLeft ? i : m.cdt.mirror_index(f, i);
+    };
+    if (!simple)
+        for (const glm::uvec2& sg : segments) {
+            FaceHandle left, right;
+            const int i = segmentEdge(sg, left, right);
+            if (i < 0) continue;
+            left->info().flow[i] = static_cast<std::int8_t>(left->info().flow[i] + 1);
+            const int j = m.cdt.mirror_index(left, i);
+            right->info().flow[j] = static_cast<std::int8_t>(right->info().flow[j] - 1);
+        }
+    if (!m.windings(simple)) {
+        result.ok = false;
+        result.problem = "the cut loops do not run as closed loops of one direction (is the input "
+                         "inconsistently oriented or self-intersecting?)";
+        return;
     }
+    for (auto f = m.cdt.finite_faces_begin(); f != m.cdt.finite_faces_end(); ++f) {
+        result.minWinding = std::min(result.minWinding, f->info().winding);
+        result.maxWinding = std::max(result.maxWinding, f->info().winding);
+    }
+    if (result.minWinding < 0 || result.maxWinding > 1)
+        for (std::size_t k = 0; k < segments.size(); ++k) {
+            FaceHandle left, right;
+            if (segmentEdge(segments[k], left, right) >= 0)
+                result.segmentWinding[k] = left->info().winding;
+        }
+
+    bool (*isCap)(const FaceInfo&) =
+        rule == FillRule::EvenOdd ? oddLevel : +[](const FaceInfo& i) { return i.winding != 0; };
+    for (auto f = m.cdt.all_faces_begin(); f != m.cdt.all_faces_end(); ++f)
+        f->info().region = kNone;
+    result.regionCount = m.regions(isCap);
+    emit(isCap, false);
 }
 
 } // namespace kage::cutting
