@@ -7,7 +7,9 @@
 #include <fstream>
 #include <sstream>
 #include <string>
+
 #include <sys/wait.h>
+#include <unistd.h>
 
 namespace kage::test {
 
@@ -28,7 +30,10 @@ inline std::string slurp(const std::string& path) {
 /** Runs `kage ARGS` (a shell fragment) with a timeout; never lets a hang stall the suite. */
 inline RunResult runKage(const std::string& args) {
     std::string dir = testing::TempDir();
-    std::string out = dir + "kage-run-out.txt", err = dir + "kage-run-err.txt";
+    // Named per process: ctest runs several test executables at once, each running kage.
+    std::string tag = std::to_string(getpid());
+    std::string out = dir + "kage-run-out-" + tag + ".txt",
+                err = dir + "kage-run-err-" + tag + ".txt";
     std::string command = "KAGE_ROOT=" KAGE_SOURCE_DIR " timeout -s KILL 60 " KAGE_BINARY_DIR
                           "/bin/kage " +
                           args + " >" + out + " 2>" + err + " </dev/null";
