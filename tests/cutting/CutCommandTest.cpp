@@ -138,7 +138,9 @@ TEST(CutCommand, MissNonManifoldAndUsage) {
                       "/packages/Reference/meshes/nonmanifold.obj --plane 0,0,0,0,1,0 --out " +
                       out);
     EXPECT_EQ(nonManifold.exitCode, 1);
-    EXPECT_NE(nonManifold.err.find("nonmanifold.obj: error: non-manifold edge"), std::string::npos)
+    EXPECT_NE(
+        nonManifold.err.find("nonmanifold.obj:11:1: error: this face is on a non-manifold edge"),
+        std::string::npos)
         << nonManifold.err;
 
     EXPECT_EQ(test::runKage("cut " + torus + " --plane 0,0,0,0,1 --out " + out).exitCode, 2);

@@ -210,9 +210,16 @@ int run(Arguments& args) {
         throw UsageError{"MESH must be .obj, .ply, .off, .gltf or .glb: `" + path + "`"};
 
     core::Diagnostics diagnostics;
-    std::optional<geometry::Mesh> mesh = geometry::importMesh(path, diagnostics);
+    geometry::ImportedModel model; // where each triangle was written, to locate a refusal
+    std::optional<geometry::Mesh> mesh = geometry::importMesh(path, diagnostics, {}, &model);
     if (!diagnostics.empty()) std::cerr << diagnostics.toString();
     if (!mesh) return kExitBadInput;
+    // A mesh the cutter cannot take is refused at the first offending face (file:line:col).
+    if (core::Diagnostics manifold;
+        geometry::reportNonManifoldEdge(model, *mesh, manifold, /*asError=*/true)) {
+        std::cerr << manifold.toString();
+        return kExitBadInput;
+    }
     if (std::string problem = mesh->validate(); !problem.empty()) {
         std::cerr << path << ": error: " << problem << "\n";
         return kExitBadInput;
