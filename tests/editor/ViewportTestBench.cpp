@@ -5,6 +5,7 @@
 // Pin it (taskset -c 0): the machine is shared.
 #include "editor/model/Document.h"
 #include "editor/viewport/SceneViewport.h"
+#include "tests/editor/StudioFixture.h"
 
 #include "runtime/engine/Engine.h"
 #include "runtime/io/Schema.h"
@@ -24,16 +25,7 @@
 
 namespace {
 
-bool copyTree(const QString& from, const QString& to) {
-    QDirIterator it(from, QDir::Files | QDir::NoDotAndDotDot, QDirIterator::Subdirectories);
-    while (it.hasNext()) {
-        QString file = it.next();
-        QString target = to + file.mid(from.size());
-        QDir().mkpath(QFileInfo(target).absolutePath());
-        if (!QFile::copy(file, target)) return false;
-    }
-    return true;
-}
+using kage::studio::test::copyTree;
 
 QByteArray benchScene(int count) {
     struct Kind {
