@@ -3,5 +3,5 @@
 # io; the components need scene.
 kage_library(kage_ai
     SOURCES Library.cpp BuiltinLibrary.cpp SenseReactTable.cpp TableSet.cpp Validation.cpp StateMachine.cpp
-            SenseTrace.cpp AgentBrain.cpp Agent.cpp PatrolRoute.cpp Module.cpp
+            SenseTrace.cpp AgentBrain.cpp Agent.cpp AgentSystem.cpp PatrolRoute.cpp Module.cpp
     PUBLIC kage_io kage_scene)

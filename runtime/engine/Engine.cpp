@@ -1,6 +1,7 @@
 #include "runtime/engine/Engine.h"
 
 #include "runtime/ai/Agent.h"
+#include "runtime/ai/AgentSystem.h"
 #include "runtime/ai/Library.h"
 #include "runtime/ai/Module.h"
 #include "runtime/ai/TableSet.h"
@@ -14,6 +15,8 @@
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/ProjectContext.h"
 
+#include <algorithm>
+#include <cstdio>
 #include <set>
 
 namespace kage::engine {
@@ -27,6 +30,40 @@ void registerBuiltinModules(scene::Registries& registries) {
     ai::registerModule(registries);
 }
 
+namespace {
+
+std::string jsonVec3(const glm::vec3& v) {
+    return "[" + core::formatNumber(v.x) + "," + core::formatNumber(v.y) + "," +
+           core::formatNumber(v.z) + "]";
+}
+
+template <class List, class Item>
+std::string jsonList(const List& list, Item item, char open = '[', char close = ']') {
+    std::string json(1, open);
+    bool first = true;
+    for (const auto& element : list) {
+        json += (first ? "" : ",") + item(element);
+        first = false;
+    }
+    return json + close;
+}
+
+/** 64-bit FNV-1a over raw bytes: stable across runs and machines of one byte order. */
+void fnv1a(std::uint64_t& hash, const void* data, std::size_t size) {
+    const auto* bytes = static_cast<const unsigned char*>(data);
+    for (std::size_t i = 0; i < size; ++i) {
+        hash ^= bytes[i];
+        hash *= 1099511628211ull;
+    }
+}
+
+void fnv1a(std::uint64_t& hash, const std::string& text) {
+    fnv1a(hash, text.data(), text.size());
+    fnv1a(hash, "", 1);
+}
+
+} // namespace
+
 std::string PlayReport::toJson() const {
     std::string json = "{";
     json += "\"project\":" + core::jsonQuote(project);
@@ -35,26 +72,50 @@ std::string PlayReport::toJson() const {
     json += ",\"primary_entities\":" + std::to_string(primaryEntities);
     json += ",\"ticks\":" + std::to_string(ticks);
     json += ",\"seconds\":" + core::formatNumber(seconds);
-    json += ",\"components\":{";
-    bool first = true;
-    for (const auto& [type, count] : components) {
-        json += (first ? "" : ",") + core::jsonQuote(type) + ":" + std::to_string(count);
-        first = false;
-    }
-    json += "},\"agents\":{";
-    first = true;
-    for (const auto& [name, state] : agents) {
-        json += (first ? "" : ",") + core::jsonQuote(name) + ":" + core::jsonQuote(state);
-        first = false;
-    }
-    json += "},\"errors\":[";
-    first = true;
-    for (const core::Diagnostic& d : errors) {
-        json += (first ? "" : ",") + core::jsonQuote(d.toString());
-        first = false;
-    }
-    json += "]}";
-    return json;
+    json += ",\"seed\":" + std::to_string(seed);
+    json +=
+        ",\"components\":" +
+        jsonList(
+            components,
+            [](const auto& c) { return core::jsonQuote(c.first) + ":" + std::to_string(c.second); },
+            '{', '}');
+    if (player.present)
+        json += ",\"player\":{\"name\":" + core::jsonQuote(player.name) +
+                ",\"position\":" + jsonVec3(player.position) +
+                ",\"health\":" + core::formatNumber(player.health) +
+                ",\"dead\":" + (player.dead ? "true" : "false") + "}";
+    else
+        json += ",\"player\":null";
+    json += ",\"agents\":" + jsonList(
+                                 agents,
+                                 [](const AgentState& a) {
+                                     return core::jsonQuote(a.name) +
+                                            ":{\"state\":" + core::jsonQuote(a.state) +
+                                            ",\"position\":" + jsonVec3(a.position) + "}";
+                                 },
+                                 '{', '}');
+    json += ",\"triggers\":" + jsonList(triggers, [](const gameplay::TriggerRecord& t) {
+                return "{\"tick\":" + std::to_string(t.tick) +
+                       ",\"trigger\":" + core::jsonQuote(t.trigger) +
+                       ",\"event\":" + core::jsonQuote(t.event) +
+                       ",\"entity\":" + core::jsonQuote(t.entity) + "}";
+            });
+    json += ",\"pickups\":" +
+            jsonList(pickups, [](const std::string& p) { return core::jsonQuote(p); });
+    json += ",\"score\":{\"points\":" + std::to_string(score.points) +
+            ",\"pickups\":" + std::to_string(score.pickups) +
+            ",\"detections\":" + std::to_string(score.detections) +
+            ",\"alerts\":" + std::to_string(score.alerts) +
+            ",\"kills\":" + std::to_string(score.kills) + ",\"awards\":" +
+            jsonList(score.awards, [](const std::string& a) { return core::jsonQuote(a); }) + "}";
+    json += ",\"ended\":" + (ended ? core::jsonQuote(*ended) : std::string("null"));
+    char hex[17];
+    std::snprintf(hex, sizeof hex, "%016llx", static_cast<unsigned long long>(hash));
+    json += ",\"hash\":" + core::jsonQuote(hex);
+    json += ",\"errors\":" + jsonList(errors, [](const core::Diagnostic& d) {
+                return core::jsonQuote(d.toString());
+            });
+    return json + "}";
 }
 
 Engine::Engine()
@@ -99,14 +160,26 @@ bool Engine::loadScene(const scene::SceneDescription& scene, core::Diagnostics& 
 
 bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
                          core::Diagnostics& diagnostics) {
+    for (const auto& system : m_systems)
+        system->clear();
     m_entities->clear();
     m_scene = scene;
-    m_entities->instantiate(m_scene, diagnostics);
-    checkMeshAssets(diagnostics);
+    m_session = {};
     m_ticks = 0;
     m_accumulator = 0;
-    connectAgents(diagnostics);
+    m_hash = 14695981039346656037ull;
+    m_hashedTriggers = 0;
+    m_entities->instantiate(m_scene, diagnostics);
+    checkMeshAssets(diagnostics);
+    if (diagnostics.errorCount() == errorsBefore) {
+        makeSystems();
+        scene::WorldContext world = worldContext();
+        for (const auto& system : m_systems)
+            system->load(world, diagnostics);
+    }
     if (diagnostics.errorCount() > errorsBefore) {
+        for (const auto& system : m_systems)
+            system->clear();
         m_entities->clear();
         return false;
     }
@@ -141,54 +214,91 @@ void Engine::tick(double dt) {
     if (budget <= 0) m_accumulator = 0;
 }
 
-void Engine::connectAgents(core::Diagnostics& diagnostics) {
-    // Each agent's table is a package path: compile each file once and share it.
-    const ai::Library& library = m_registries->extension<ai::Library>();
-    ai::TableCatalog catalog;
-    std::map<std::string, std::shared_ptr<const ai::TableSet>> compiled;
-    for (scene::Component* component : agents()) {
-        auto* agent = static_cast<ai::Agent*>(component);
-        scene::Entity* entity = &agent->entity();
-        const std::string& table = agent->value<core::AssetPath>("table").path;
-        if (table.empty()) continue;
-        const scene::SceneEntity* description = m_scene.find(entity->name());
-        core::SourceLocation where =
-            description ? description->where : core::SourceLocation{m_scene.path, 1, 1};
-        std::string error;
-        auto file = m_files.tryResolve(table, &error);
-        if (!file) {
-            diagnostics.error(where,
-                              "`" + entity->name() + "." + agent->name() + ".table`: " + error);
-            continue;
-        }
-        auto& tables = compiled[*file];
-        if (!tables) {
-            auto set = ai::TableSet::compile(*file, catalog, library, diagnostics);
-            if (!set) continue;
-            tables = std::make_shared<const ai::TableSet>(std::move(*set));
-        }
-        agent->setTables(tables, diagnostics);
-    }
+void Engine::makeSystems() {
+    m_systems.clear();
+    // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
+    m_systems.push_back(std::make_unique<ai::AgentSystem>());
+}
+
+scene::WorldContext Engine::worldContext() {
+    return {*m_entities, m_files, m_project, m_scene, fixedStep(), m_ticks, m_seed};
 }
 
 void Engine::step() {
-    // input → gameplay → physics → triggers → AI → audio → particles; systems join as they arrive.
     m_entities->beginTick();
-    // Entities created or destroyed by the agents settle at endTick: the list holds meanwhile.
-    for (scene::Component* agent : agents())
-        static_cast<ai::Agent*>(agent)->update(fixedStep());
+    m_session.noises.clear();
+    scene::WorldContext world = worldContext();
+    for (const auto& system : m_systems)
+        system->step(world);
     m_entities->endTick();
+    hashStep();
     ++m_ticks;
 }
 
-const std::vector<scene::Component*>& Engine::agents() {
-    if (m_agentsGeneration == m_entities->generation()) return m_agents;
-    m_agents.clear();
-    for (scene::Entity* entity : m_entities->entities())
-        for (const auto& component : entity->components())
-            if (dynamic_cast<ai::Agent*>(component.get())) m_agents.push_back(component.get());
-    m_agentsGeneration = m_entities->generation();
-    return m_agents;
+void Engine::hashStep() {
+    fnv1a(m_hash, &m_ticks, sizeof m_ticks);
+    for (const EntityState& e : entityStates()) {
+        fnv1a(m_hash, e.name);
+        fnv1a(m_hash, &e.position, sizeof e.position);
+        fnv1a(m_hash, &e.rotation, sizeof e.rotation);
+    }
+    for (; m_hashedTriggers < m_session.triggerLog.size(); ++m_hashedTriggers) {
+        const gameplay::TriggerRecord& t = m_session.triggerLog[m_hashedTriggers];
+        fnv1a(m_hash, t.trigger);
+        fnv1a(m_hash, t.event);
+        fnv1a(m_hash, t.entity);
+    }
+    for (const gameplay::NoiseEvent& n : m_session.noises) {
+        fnv1a(m_hash, n.source);
+        fnv1a(m_hash, &n.position, sizeof n.position);
+        fnv1a(m_hash, &n.loudness, sizeof n.loudness);
+    }
+    if (m_session.ended) fnv1a(m_hash, *m_session.ended);
+}
+
+std::vector<EntityState> Engine::entityStates() const {
+    std::vector<EntityState> states;
+    for (const scene::Entity* e : m_entities->entities()) {
+        const scene::Component* t = e->componentOfType("Transform");
+        if (!t) continue;
+        states.push_back(
+            {e->name(), t->value<glm::vec3>("position"), t->value<glm::quat>("rotation")});
+    }
+    return states;
+}
+
+std::vector<AgentState> Engine::agentStates() const {
+    std::vector<AgentState> states;
+    for (const scene::Entity* e : m_entities->entities()) {
+        const auto* agent = e->find<ai::Agent>();
+        if (!agent || !agent->brain()) continue;
+        AgentState state{e->name(), agent->currentState(), agent->previousState(),
+                         agent->globalState(), glm::vec3(0.0f)};
+        if (const scene::Component* t = e->componentOfType("Transform"))
+            state.position = t->value<glm::vec3>("position");
+        states.push_back(std::move(state));
+    }
+    std::sort(states.begin(), states.end(),
+              [](const AgentState& a, const AgentState& b) { return a.name < b.name; });
+    return states;
+}
+
+PlayerState Engine::playerState() const {
+    PlayerState player;
+    for (const scene::Entity* e : m_entities->entities()) {
+        if (!e->componentOfType("PlayerController")) continue;
+        player.present = true;
+        player.name = e->name();
+        if (const scene::Component* t = e->componentOfType("Transform"))
+            player.position = t->value<glm::vec3>("position");
+        if (const scene::Component* h = e->componentOfType("Health")) {
+            player.health = float(h->value<double>("health"));
+            player.maxHealth = float(h->value<double>("maxHealth"));
+            player.dead = player.health <= 0.0f;
+        }
+        break;
+    }
+    return player;
 }
 
 PlayReport Engine::report() const {
@@ -197,15 +307,19 @@ PlayReport Engine::report() const {
     report.scene = m_scene.path;
     report.ticks = m_ticks;
     report.seconds = simulatedSeconds();
+    report.seed = m_seed;
     report.components = m_entities->componentCounts();
     for (const scene::Entity* e : m_entities->entities()) {
         ++report.entities;
         if (e->isPrimary()) ++report.primaryEntities;
-        for (const auto& component : e->components())
-            if (auto* agent = dynamic_cast<const ai::Agent*>(component.get());
-                agent && agent->brain())
-                report.agents[e->name()] = agent->currentState();
     }
+    report.player = playerState();
+    report.agents = agentStates();
+    report.triggers = m_session.triggerLog;
+    report.pickups = m_session.pickups;
+    report.score = m_session.score;
+    report.ended = m_session.ended;
+    report.hash = m_hash;
     return report;
 }
 

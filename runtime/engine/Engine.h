@@ -1,11 +1,16 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+#include "runtime/gameplay/Session.h"
 #include "runtime/io/Project.h"
 #include "runtime/scene/EntityManager.h"
 #include "runtime/scene/Registry.h"
 #include "runtime/scene/Scene.h"
+#include "runtime/scene/System.h"
 #include "runtime/scene/Template.h"
+
+#include <glm/gtc/quaternion.hpp>
+#include <glm/vec3.hpp>
 
 #include <cstdint>
 #include <map>
@@ -19,7 +24,33 @@ namespace kage::engine {
 /** Registers every module compiled into the engine (Core, Render, Audio, Physics, Gameplay, AI). */
 void registerBuiltinModules(scene::Registries& registries);
 
-/** What `kage play --report json` prints. */
+/** An entity with a Transform, where it is now (the debug queries). */
+struct EntityState {
+    std::string name;
+    glm::vec3 position{0.0f};
+    glm::quat rotation{1.0f, 0.0f, 0.0f, 0.0f};
+};
+
+/** An agent's behaviour state now: current, previous and global state names ("" for none). */
+struct AgentState {
+    std::string name;
+    std::string state;
+    std::string previousState;
+    std::string globalState;
+    glm::vec3 position{0.0f};
+};
+
+/** The player: the entity with the PlayerController component (none: `present` false). */
+struct PlayerState {
+    bool present = false;
+    std::string name;
+    glm::vec3 position{0.0f};
+    float health = 0.0f;
+    float maxHealth = 0.0f;
+    bool dead = false;
+};
+
+/** What `kage play --report json` prints (docs/architecture.md, "kage play"). */
 struct PlayReport {
     std::string project;
     std::string scene;
@@ -27,8 +58,15 @@ struct PlayReport {
     int primaryEntities = 0;
     long long ticks = 0;
     double seconds = 0; // simulated time
+    std::uint64_t seed = 0;
     std::map<std::string, int> components;
-    std::map<std::string, std::string> agents; // entity → current state of its behaviour table
+    PlayerState player;
+    std::vector<AgentState> agents; // by entity name
+    std::vector<gameplay::TriggerRecord> triggers;
+    std::vector<std::string> pickups;
+    gameplay::ScoreState score;
+    std::optional<std::string> ended;
+    std::uint64_t hash = 0;
     std::vector<core::Diagnostic> errors;
 
     std::string toJson() const;
@@ -44,11 +82,24 @@ struct PlayReport {
  *     for (int i = 0; i < 600; ++i) engine.step();
  * }
  * \endcode
- * A step runs the systems in a fixed order (today: AI think ticks; physics, triggers, audio
- * and particles join with their work); entities created or destroyed during it settle at its
- * end. Loading order: registries (compiled-in modules, then the project's modules), templates of
- * every listed package, the scene (schema and semantic checks), then the entities, primary
- * ones first. A load with any error leaves the engine empty.
+ * A step runs the engine's systems (scene::System) in this order, once each:
+ *
+ * | stage    | system                 | what it does                                          |
+ * |----------|------------------------|-------------------------------------------------------|
+ * | input    | (host / --input)       | the actions of this tick into Session::actions         |
+ * | gameplay | gameplay systems       | player controller, health, pickups, score, mission end |
+ * | physics  | physics                | bodies, characters, Bullet step, transforms written back|
+ * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
+ * | AI       | ai::AgentSystem        | think ticks of every Agent                             |
+ * | audio    | (joins with sound)     |                                                        |
+ * | particles| (the View's, for now)  |                                                        |
+ *
+ * The order is the list makeSystems() builds, nothing else; entities created or destroyed
+ * during a step settle at its end. After the systems, the step folds every entity's transform
+ * and the step's events into the run's hash (PlayReport::hash). Loading order: registries
+ * (compiled-in modules, then the project's modules), templates of every listed package, the scene
+ * (schema and semantic checks), then the entities, primary ones first. A load with any error leaves
+ * the engine empty.
  */
 class Engine {
 public:
@@ -80,19 +131,37 @@ public:
 
     PlayReport report() const;
 
+    // ---- debug queries: what `kage play --report` and the studio's play view read ----
+    /** Every entity with a Transform, in entity order. */
+    std::vector<EntityState> entityStates() const;
+    /** Every agent with a behaviour table, by entity name. */
+    std::vector<AgentState> agentStates() const;
+    PlayerState playerState() const;
+    /** The session: actions, the trigger log, noises, pickups, score, the end. */
+    const gameplay::Session& session() const { return m_session; }
+    gameplay::Session& session() { return m_session; }
+    /** The systems in the order they step. */
+    const std::vector<std::unique_ptr<scene::System>>& systems() const { return m_systems; }
+    /** The run's hash so far: every tick's transforms and events (same input ⇒ same hash). */
+    std::uint64_t hash() const { return m_hash; }
+
+    /** The seed of the run's randomness (`kage play --seed`); set before loading. */
+    void setSeed(std::uint64_t seed) { m_seed = seed; }
+    std::uint64_t seed() const { return m_seed; }
+
 private:
+    /** The systems of a step, in their documented order. */
+    void makeSystems();
+    /** Folds this step's transforms and events into m_hash. */
+    void hashStep();
     /** Makes the entities of a scene already checked. */
     bool instantiate(const scene::SceneDescription& scene, int errorsBefore,
                      core::Diagnostics& diagnostics);
-    /** Gives every Agent its compiled behaviour table (each file compiled once). */
-    void connectAgents(core::Diagnostics& diagnostics);
     /** Imports every mesh a Mesh component names (its LOD levels too), each file once: a mesh
      *  the importer refuses (not finite, no triangles, not a text file…) refuses the load, as
      *  validate refuses it, instead of failing when the renderer first draws it. */
     void checkMeshAssets(core::Diagnostics& diagnostics) const;
-    /** The live entities' Agent components in entity order, rebuilt only when the set of
-     *  entities changed (not a scan of every component each step). */
-    const std::vector<scene::Component*>& agents();
+    scene::WorldContext worldContext();
 
     io::Project m_project;
     io::PackageFileSystem m_files;
@@ -102,8 +171,11 @@ private:
     scene::SceneDescription m_scene;
     long long m_ticks = 0;
     double m_accumulator = 0;
-    std::vector<scene::Component*> m_agents;
-    std::uint64_t m_agentsGeneration = ~std::uint64_t(0);
+    std::uint64_t m_seed = 0;
+    std::uint64_t m_hash = 0;
+    std::size_t m_hashedTriggers = 0; // trigger log records already in m_hash
+    gameplay::Session m_session;
+    std::vector<std::unique_ptr<scene::System>> m_systems;
 };
 
 /**

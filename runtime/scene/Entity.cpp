@@ -29,6 +29,7 @@ void Component::set(int index, core::PropertyValue value) {
                           "` takes a " + core::kindName(core::kindOf(slot)) + ", not a " +
                           core::kindName(core::kindOf(value)));
     slot = std::move(value);
+    if (const auto& store = m_type->properties[std::size_t(index)].store) store(*this, slot);
     onPropertyChanged(index);
 }
 

@@ -72,6 +72,13 @@ public:
     template <class T> T* component(std::string_view componentName) const {
         return dynamic_cast<T*>(component(componentName));
     }
+    /** The first component of class T (a registered instances<T>() type, or a base of one), or
+     *  null: `entity.find<ai::Agent>()`. */
+    template <class T> T* find() const {
+        for (const auto& c : m_components)
+            if (auto* typed = dynamic_cast<T*>(c.get())) return typed;
+        return nullptr;
+    }
     /** The first component of a type, or null. */
     Component* componentOfType(std::string_view typeName) const;
     const std::vector<std::unique_ptr<Component>>& components() const { return m_components; }

@@ -72,6 +72,12 @@ Entity& EntityManager::build(const std::string& name, const std::string& templat
         if (!value) throw core::Error(decl.where, "`" + decl.key() + "`: " + error);
         component->m_values[std::size_t(index)] = std::move(*value);
     }
+    // Bound members take their first values before any custom load (whose set() keeps them).
+    for (const auto& component : entity->m_components) {
+        const auto& properties = component->type().properties;
+        for (std::size_t i = 0; i < properties.size(); ++i)
+            if (properties[i].store) properties[i].store(*component, component->m_values[i]);
+    }
     if (scene) {
         for (const SceneComponent& stored : scene->components) {
             Component* component = entity->component(stored.name);

@@ -247,7 +247,23 @@ ComponentTypeBuilder& ComponentTypeBuilder::serialization(
     return *this;
 }
 
+void ComponentTypeBuilder::addBinding(
+    std::function<void(Component&, const core::PropertyValue&)> store,
+    std::function<bool(const Component&)> accepts) {
+    m_type.properties.back().store = std::move(store);
+    m_bindingChecks.push_back(std::move(accepts));
+}
+
 void ComponentTypeBuilder::done() {
+    if (!m_bindingChecks.empty()) {
+        // Bindings cast the component to their class: the factory must make that class.
+        std::unique_ptr<Component> probe = m_type.create ? m_type.create() : nullptr;
+        for (const auto& accepts : m_bindingChecks)
+            if (!probe || !accepts(*probe))
+                throw core::Error("component type `" + m_type.name +
+                                  "` binds a property to a member of a class its instances() "
+                                  "does not make");
+    }
     for (std::size_t i = 0; i < m_type.properties.size(); ++i) {
         PropertyDesc& desc = m_type.properties[i];
         std::string error;

@@ -10,6 +10,7 @@
 #include <optional>
 #include <string>
 #include <string_view>
+#include <type_traits>
 #include <typeindex>
 #include <vector>
 
@@ -45,6 +46,9 @@ struct PropertyDesc {
     std::optional<double> max;
     std::vector<std::string> enumValues; // for "enum"
     std::string doc;
+    /** Set by ComponentTypeBuilder::bind: copies a value of this property into the member of the
+     *  component's class it is bound to. Called whenever the value changes (creation included). */
+    std::function<void(Component&, const core::PropertyValue&)> store;
 };
 
 struct CommandArg {
@@ -181,6 +185,31 @@ public:
     template <class T> ComponentTypeBuilder& instances() {
         return create([] { return std::unique_ptr<Component>(new T()); });
     }
+    /**
+     * Binds the last property to a data member of the component's class `C` (registered with
+     * instances<C>()), so that typed code reads the member and each property is declared once,
+     * next to the member it fills. The member always equals the property's value: it is written
+     * when the component is made and on every later set(), before onPropertyChanged.
+     * \code
+     * r.component("Light", "A light source.")
+     *     .instances<LightComponent>()
+     *     .property("range", "float", "10", "Fade distance, metres.").bind(&LightComponent::range)
+     *     .property("type", "enum", "point", "point or box.").values({"point", "box"})
+     *     .bind(&LightComponent::type)   // an enum class in the order of values()
+     *     .done();
+     * \endcode
+     * Members take the property's value type, or a float / int / std::string / enum where the
+     * property is a float / int / enum (enum members are the index into values(), so declare the
+     * enum in the same order). done() throws when `C` is not the class instances() makes.
+     */
+    template <class C, class M> ComponentTypeBuilder& bind(M C::*member) {
+        return bindWith<C>([member](C& c) -> M& { return c.*member; });
+    }
+    /** Binds to a field of a struct member (`&Agent::m_tunables`, `&AgentProperties::sightRadius`):
+     *  the struct is handed whole to the code that reads it. */
+    template <class C, class S, class M> ComponentTypeBuilder& bind(S C::*outer, M S::*field) {
+        return bindWith<C>([outer, field](C& c) -> M& { return (c.*outer).*field; });
+    }
     ComponentTypeBuilder&
     serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,
                   std::function<void(const Component&, io::XmlElement&)> save);
@@ -188,9 +217,49 @@ public:
     void done();
 
 private:
+    template <class C, class Access> ComponentTypeBuilder& bindWith(Access access);
+    void addBinding(std::function<void(Component&, const core::PropertyValue&)> store,
+                    std::function<bool(const Component&)> accepts);
+
     Registries& m_registries;
     ComponentType m_type;
     std::vector<std::string> m_defaultTexts;
+    std::vector<std::function<bool(const Component&)>> m_bindingChecks;
 };
+
+/** Converts a property's value to the type of a bound member (see ComponentTypeBuilder::bind). */
+template <class M>
+M boundValue(const core::PropertyValue& value, const std::vector<std::string>& enumValues) {
+    if constexpr (std::is_enum_v<M>) {
+        const std::string& name = std::get<core::EnumValue>(value).name;
+        for (std::size_t i = 0; i < enumValues.size(); ++i)
+            if (enumValues[i] == name) return static_cast<M>(i);
+        return static_cast<M>(0);
+    } else if constexpr (std::is_same_v<M, float>) {
+        return static_cast<float>(std::get<double>(value));
+    } else if constexpr (std::is_same_v<M, int>) {
+        return static_cast<int>(std::get<long long>(value));
+    } else if constexpr (std::is_same_v<M, std::string>) {
+        if (const auto* e = std::get_if<core::EnumValue>(&value)) return e->name;
+        if (const auto* a = std::get_if<core::AssetPath>(&value)) return a->path;
+        return std::get<std::string>(value);
+    } else {
+        return std::get<M>(value);
+    }
+}
+
+template <class C, class Access>
+ComponentTypeBuilder& ComponentTypeBuilder::bindWith(Access access) {
+    if (m_type.properties.empty())
+        throw core::Error("bind() before any property of `" + m_type.name + "`");
+    std::vector<std::string> enumValues = m_type.properties.back().enumValues;
+    addBinding(
+        [access, enumValues](Component& component, const core::PropertyValue& value) {
+            using M = std::remove_reference_t<decltype(access(static_cast<C&>(component)))>;
+            access(static_cast<C&>(component)) = boundValue<M>(value, enumValues);
+        },
+        [](const Component& component) { return dynamic_cast<const C*>(&component) != nullptr; });
+    return *this;
+}
 
 } // namespace kage::scene

@@ -97,8 +97,9 @@ TEST(Engine, PlaysTheDemoHeadless) {
     EXPECT_DOUBLE_EQ(guard->component("Health")->value<double>("maxHealth"), 80);
     EXPECT_EQ(guard->component("Transform")->value<glm::vec3>("position"), glm::vec3(-6, 0, 0));
     // The guards run the thesis's table; with nothing perceived they keep to their default state.
-    EXPECT_EQ(report.agents.at("Guard1"), "StatePatrol");
-    EXPECT_EQ(report.agents.size(), 2u);
+    ASSERT_EQ(report.agents.size(), 2u);
+    EXPECT_EQ(report.agents[0].name, "Guard1");
+    EXPECT_EQ(report.agents[0].state, "StatePatrol");
 }
 
 TEST(Engine, PlayingACopyLeavesTheDocumentAlone) {

@@ -1,5 +1,7 @@
 #include "TestWorld.h"
 
+#include "runtime/ai/Agent.h"
+
 using namespace kage;
 
 TEST(Registry, ComponentTypesDescribeTheirProperties) {
@@ -81,4 +83,81 @@ TEST(Events, TypedEntityAndGlobalBuses) {
     bus.emit(Spotted{5});
     EXPECT_EQ(sum, 2);
     EXPECT_EQ(bus.subscriberCount<Spotted>(), 0u);
+}
+
+namespace {
+
+enum class Mode { Walk, Run };
+
+struct Tunables {
+    float speed = 0;
+};
+
+/** A component class whose properties are bound to members: what typed code reads. */
+struct Mover : scene::Component {
+    Mode mode = Mode::Walk;
+    glm::vec3 target{0.0f};
+    int laps = 0;
+    std::string label;
+    Tunables tunables;
+    int changes = 0;
+    float speedSeenByOnChange = -1;
+    void onPropertyChanged(int) override {
+        ++changes;
+        speedSeenByOnChange = tunables.speed;
+    }
+};
+
+void registerMover(scene::Registries& registries) {
+    registries.component("Mover", "Moves.")
+        .instances<Mover>()
+        .property("mode", "enum", "run", "Gait.")
+        .values({"walk", "run"})
+        .bind(&Mover::mode)
+        .property("target", "vec3", "1 2 3", "Goal.")
+        .bind(&Mover::target)
+        .property("laps", "int", "4", "Laps.")
+        .bind(&Mover::laps)
+        .property("label", "string", "go", "Label.")
+        .bind(&Mover::label)
+        .property("speed", "float", "1.5", "Speed.")
+        .bind(&Mover::tunables, &Tunables::speed)
+        .done();
+}
+
+} // namespace
+
+TEST(Registry, BoundPropertiesKeepTheirMembersEqualToTheValues) {
+    test::TestWorld world;
+    registerMover(world.registries);
+    world.addTemplate("P", R"(<template name="Runner"><component name="Move" type="Mover">
+        <property name="laps" value="9"/></component></template>)");
+    scene::EntityManager entities(world.registries, world.templates);
+    scene::Entity& runner = entities.create("P/Runner", "R");
+    auto* mover = runner.find<Mover>();
+    ASSERT_TRUE(mover);
+    EXPECT_EQ(runner.find<ai::Agent>(), nullptr);
+    // Defaults and the template's values are in the members from the start.
+    EXPECT_EQ(mover->mode, Mode::Run);
+    EXPECT_EQ(mover->target, glm::vec3(1, 2, 3));
+    EXPECT_EQ(mover->laps, 9);
+    EXPECT_EQ(mover->label, "go");
+    EXPECT_FLOAT_EQ(mover->tunables.speed, 1.5f);
+    // Every later set() writes the member before onPropertyChanged sees it.
+    mover->set("speed", 4.0);
+    EXPECT_FLOAT_EQ(mover->tunables.speed, 4.0f);
+    EXPECT_FLOAT_EQ(mover->speedSeenByOnChange, 4.0f);
+    mover->set("mode", core::EnumValue{"walk"});
+    EXPECT_EQ(mover->mode, Mode::Walk);
+    mover->set("label", std::string("stop"));
+    EXPECT_EQ(mover->label, "stop");
+}
+
+TEST(Registry, BindingToAClassTheTypeDoesNotMakeIsRefused) {
+    scene::Registries registries;
+    EXPECT_THROW(registries.component("Wrong", "Plain components have no members.")
+                     .property("laps", "int", "1", "Laps.")
+                     .bind(&Mover::laps)
+                     .done(),
+                 core::Error);
 }
