@@ -26,6 +26,10 @@ namespace kage::gameplay {
  *   component's friction, restitution and collision group.
  * * Every entity with a Character component and a Transform gets a character controller: the
  *   Transform's position is its feet.
+ * * Every entity with a TriggerVolume and a Transform gets a trigger volume of its extents,
+ *   detecting the groups its `filter` names (player: Player; guards: Guard; any and tag: every
+ *   solid group — the trigger system checks tags). The trigger system reads
+ *   PhysicsWorld::triggerEvents() after the step and maps ids back with entityOfTrigger().
  * * Each step: physics::PhysicsWorld::step(fixedStep); dynamic bodies' and characters' new
  *   positions (and bodies' rotations) are written back to their Transforms. A Transform edited
  *   by someone else (the console, a command) teleports the body at the next step.
@@ -54,6 +58,10 @@ public:
     physics::CharacterId characterOf(const scene::Entity& entity) const;
     /** Whose body (a RigidBody's, or a character's capsule) this is; null when nobody's. */
     scene::Entity* entityOf(physics::BodyId body) const;
+    /** The trigger volume of an entity's TriggerVolume; 0 when none. */
+    physics::TriggerId triggerOf(const scene::Entity& entity) const;
+    /** Whose TriggerVolume this is; null when nobody's. */
+    scene::Entity* entityOfTrigger(physics::TriggerId trigger) const;
 
 private:
     struct Impl;
