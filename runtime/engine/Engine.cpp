@@ -9,6 +9,7 @@
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/Module.h"
+#include "runtime/gameplay/RulesSystem.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
 #include "runtime/render/Module.h"
@@ -217,6 +218,7 @@ void Engine::tick(double dt) {
 void Engine::makeSystems() {
     m_systems.clear();
     // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
+    m_systems.push_back(std::make_unique<gameplay::RulesSystem>(m_session, m_statisticsFile));
     m_systems.push_back(std::make_unique<ai::AgentSystem>());
 }
 

@@ -148,6 +148,8 @@ public:
     /** The seed of the run's randomness (`kage play --seed`); set before loading. */
     void setSeed(std::uint64_t seed) { m_seed = seed; }
     std::uint64_t seed() const { return m_seed; }
+    /** Where the session's statistics go when the mission ends (gameplay::writeStatistics). */
+    void setStatisticsFile(std::string path) { m_statisticsFile = std::move(path); }
 
 private:
     /** The systems of a step, in their documented order. */
@@ -175,6 +177,7 @@ private:
     std::uint64_t m_hash = 0;
     std::size_t m_hashedTriggers = 0; // trigger log records already in m_hash
     gameplay::Session m_session;
+    std::string m_statisticsFile; // read by gameplay::RulesSystem when the mission ends
     std::vector<std::unique_ptr<scene::System>> m_systems;
 };
 

@@ -74,6 +74,14 @@ struct Session {
     /** Null while playing; the end reason once the mission ended ("caught", "target reached"). */
     std::optional<std::string> ended;
     long long endedTick = -1;
+    /** The end screen's title once ended: "You were caught", "Mission complete". */
+    std::string endTitle;
+
+    // ---- kept by the rules (gameplay::RulesSystem) ----
+    /** Steps run so far (the statistics' `ticks`). */
+    long long ticks = 0;
+    /** What weapon amplifiers added to the player's damage (the weapon work reads it). */
+    float damageBonus = 0.0f;
 };
 
 } // namespace kage::gameplay

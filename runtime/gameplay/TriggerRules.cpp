@@ -1,0 +1,181 @@
+#include "runtime/gameplay/TriggerRules.h"
+
+#include "runtime/ai/Agent.h"
+#include "runtime/core/Log.h"
+#include "runtime/core/Text.h"
+#include "runtime/gameplay/Events.h"
+#include "runtime/scene/Console.h"
+#include "runtime/scene/EntityManager.h"
+#include "runtime/scene/Scene.h"
+#include "runtime/scene/System.h"
+
+#include <algorithm>
+
+namespace kage::gameplay {
+
+namespace {
+
+constexpr float kDefaultCreak = 0.6f; // TriggerVolume.noise's default
+
+template <class T> T propertyOr(const scene::Component& c, std::string_view name, T fallback) {
+    int index = c.type().propertyIndex(name);
+    if (index < 0) return fallback;
+    if (const auto* v = std::get_if<T>(&c.get(index))) return *v;
+    return fallback;
+}
+
+std::string enumOr(const scene::Component& c, std::string_view name, std::string fallback) {
+    int index = c.type().propertyIndex(name);
+    if (index < 0) return fallback;
+    if (const auto* v = std::get_if<core::EnumValue>(&c.get(index))) return v->name;
+    return fallback;
+}
+
+bool matchesFilter(const scene::Component& trigger, const scene::Entity& entity) {
+    std::string filter = enumOr(trigger, "filter", "player");
+    if (filter == "any") return true;
+    if (filter == "player") return isPlayer(entity);
+    if (filter == "guards") return isGuard(entity);
+    if (filter == "tag") return hasTag(entity, propertyOr<std::string>(trigger, "tag", ""));
+    return false;
+}
+
+/** Where a property of a volume was written: its override in the scene, else the template that
+ *  set it, else the entity's element; entities made while playing have only the scene file. */
+core::SourceLocation propertyLocation(const scene::WorldContext& world, const scene::Entity& volume,
+                                      const scene::Component& trigger, std::string_view property) {
+    const scene::SceneEntity* description = world.scene.find(volume.name());
+    if (!description) return {world.scene.path, 0, 0};
+    scene::ValueOrigin origin =
+        scene::valueOrigin(*description, trigger.name(), property, world.entities.templates());
+    if (origin.kind != scene::ValueOrigin::Kind::TypeDefault && !origin.where.file.empty())
+        return origin.where;
+    return description->where;
+}
+
+glm::vec3 positionOf(const scene::Entity& entity) {
+    const scene::Component* t = entity.componentOfType("Transform");
+    return t ? t->value<glm::vec3>("position") : glm::vec3(0.0f);
+}
+
+} // namespace
+
+bool isPlayer(const scene::Entity& entity) {
+    return entity.componentOfType("PlayerController") != nullptr;
+}
+
+bool isGuard(const scene::Entity& entity) {
+    return entity.find<ai::Agent>() != nullptr && !isPlayer(entity);
+}
+
+bool hasTag(const scene::Entity& entity, std::string_view tag) {
+    const scene::Component* tags = entity.componentOfType("Tags");
+    if (!tags || tag.empty()) return false;
+    for (std::string_view label : core::splitTokens(tags->value<std::string>("tags")))
+        if (label == tag) return true;
+    return false;
+}
+
+void TriggerRules::enter(scene::WorldContext& world, scene::Entity& volume, scene::Entity& entity) {
+    const scene::Component* trigger = volume.componentOfType("TriggerVolume");
+    if (!trigger || !matchesFilter(*trigger, entity)) return;
+    std::string surface = enumOr(*trigger, "footstepSurface", "none");
+    if (surface != "none") m_surfaces[entity.serial()].push_back({volume.serial(), surface});
+    if (m_session.ended) return;
+    if (fires(*trigger, volume.serial(), entity, true)) {
+        record(world, volume, entity, true);
+        runCommands(world, volume, *trigger, "onEnter");
+    }
+    if (surface == "floorboard") creak(world, *trigger, entity);
+    world.entities.events().emit(VolumeEntered{&volume, &entity});
+}
+
+void TriggerRules::leave(scene::WorldContext& world, scene::Entity& volume, scene::Entity& entity) {
+    const scene::Component* trigger = volume.componentOfType("TriggerVolume");
+    if (!trigger || !matchesFilter(*trigger, entity)) return;
+    auto stays = m_surfaces.find(entity.serial());
+    if (stays != m_surfaces.end()) {
+        std::erase_if(stays->second, [&](const Stay& s) { return s.volume == volume.serial(); });
+        if (stays->second.empty()) m_surfaces.erase(stays);
+    }
+    if (m_session.ended) return;
+    if (fires(*trigger, volume.serial(), entity, false)) {
+        record(world, volume, entity, false);
+        runCommands(world, volume, *trigger, "onLeave");
+    }
+}
+
+bool TriggerRules::fires(const scene::Component& trigger, std::uint64_t volume,
+                         const scene::Entity& entity, bool entering) {
+    if (!propertyOr<bool>(trigger, "once", false)) return true;
+    VolumeState& state = m_volumes[volume];
+    if (entering) {
+        if (state.fired) return false;
+        state.fired = true;
+        state.firedBy = entity.serial();
+        return true;
+    }
+    if (!state.fired || state.closed || state.firedBy != entity.serial()) return false;
+    state.closed = true;
+    return true;
+}
+
+void TriggerRules::record(scene::WorldContext& world, const scene::Entity& volume,
+                          const scene::Entity& entity, bool entering) {
+    m_session.triggerLog.push_back(
+        {world.tick, volume.name(), entering ? "enter" : "leave", entity.name()});
+}
+
+void TriggerRules::runCommands(scene::WorldContext& world, const scene::Entity& volume,
+                               const scene::Component& trigger, std::string_view property) {
+    std::string script = propertyOr<std::string>(trigger, property, "");
+    scene::Console console(world.entities);
+    std::size_t start = 0;
+    for (int line = 1; start <= script.size(); ++line) {
+        std::size_t end = std::min(script.find('\n', start), script.size());
+        std::string_view text = core::trim(std::string_view(script).substr(start, end - start));
+        start = end + 1;
+        if (text.empty()) continue;
+        scene::ConsoleResult result = console.execute(text);
+        if (result.ok) continue;
+        std::string message =
+            "trigger `" + volume.name() + "`: " + std::string(property) + " line " +
+            std::to_string(line) +
+            (result.column > 0 ? ", column " + std::to_string(result.column) : std::string()) +
+            ": " + result.error;
+        core::Diagnostic diagnostic{core::Severity::Error,
+                                    propertyLocation(world, volume, trigger, property), message};
+        m_session.runtimeErrors.push_back(diagnostic.toString());
+        core::log(core::LogLevel::Error, "gameplay", diagnostic.toString());
+    }
+}
+
+void TriggerRules::creak(scene::WorldContext& world, const scene::Component& trigger,
+                         const scene::Entity& entity) {
+    float loudness = float(propertyOr<double>(trigger, "noise", kDefaultCreak));
+    NoiseEvent noise{world.tick, positionOf(entity), loudness, entity.name(), "floorboard"};
+    m_session.noises.push_back(noise);
+    m_session.noiseLog.push_back(std::move(noise));
+}
+
+std::string TriggerRules::surfaceOf(const scene::Entity& entity) const {
+    auto it = m_surfaces.find(entity.serial());
+    return it == m_surfaces.end() || it->second.empty() ? "none" : it->second.back().surface;
+}
+
+void TriggerRules::keepOnly(const std::vector<std::uint64_t>& alive) {
+    auto isAlive = [&](std::uint64_t serial) {
+        return std::binary_search(alive.begin(), alive.end(), serial);
+    };
+    std::erase_if(m_volumes, [&](const auto& v) { return !isAlive(v.first); });
+    std::erase_if(m_surfaces, [&](const auto& s) { return !isAlive(s.first); });
+    for (auto& [serial, stays] : m_surfaces)
+        std::erase_if(stays, [&](const Stay& s) { return !isAlive(s.volume); });
+}
+
+void TriggerRules::clear() {
+    m_volumes.clear();
+    m_surfaces.clear();
+}
+
+} // namespace kage::gameplay
