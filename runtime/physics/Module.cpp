@@ -49,6 +49,9 @@ void registerModule(scene::Registries& registries) {
                 "Surface under the feet inside the volume; sets footstep sounds and their noise.")
             .values({"none", "stone", "wood", "floorboard", "grass", "gravel", "water", "tatami"})
             .property("once", "bool", "false", "Whether the volume fires only the first time.")
+            .property("noise", "float", "0.6",
+                      "With footstepSurface floorboard: how loud (0..1) it creaks on each entry.")
+            .range(0, 1)
             .done();
     });
 }
