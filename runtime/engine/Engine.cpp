@@ -9,6 +9,8 @@
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/Module.h"
+#include "runtime/gameplay/PhysicsSystem.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
 #include "runtime/render/Module.h"
@@ -217,6 +219,10 @@ void Engine::tick(double dt) {
 void Engine::makeSystems() {
     m_systems.clear();
     // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
+    auto physics = std::make_unique<gameplay::PhysicsSystem>();
+    m_physics = physics.get();
+    m_systems.push_back(std::make_unique<gameplay::PlayerSystem>(m_session, *physics));
+    m_systems.push_back(std::move(physics));
     m_systems.push_back(std::make_unique<ai::AgentSystem>());
 }
 

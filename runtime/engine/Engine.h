@@ -19,6 +19,10 @@
 #include <string>
 #include <vector>
 
+namespace kage::gameplay {
+class PhysicsSystem;
+}
+
 namespace kage::engine {
 
 /** Registers every module compiled into the engine (Core, Render, Audio, Physics, Gameplay, AI). */
@@ -87,8 +91,8 @@ struct PlayReport {
  * | stage    | system                 | what it does                                          |
  * |----------|------------------------|-------------------------------------------------------|
  * | input    | (host / --input)       | the actions of this tick into Session::actions         |
- * | gameplay | gameplay systems       | player controller, health, pickups, score, mission end |
- * | physics  | physics                | bodies, characters, Bullet step, transforms written back|
+ * | gameplay | gameplay::PlayerSystem | player controller, health, pickups, score, mission end |
+ * | physics  | gameplay::PhysicsSystem| bodies, characters, Bullet step, transforms written back|
  * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
  * | AI       | ai::AgentSystem        | think ticks of every Agent                             |
  * | audio    | (joins with sound)     |                                                        |
@@ -140,6 +144,8 @@ public:
     /** The session: actions, the trigger log, noises, pickups, score, the end. */
     const gameplay::Session& session() const { return m_session; }
     gameplay::Session& session() { return m_session; }
+    /** The physics stage (bodies, characters, trigger volumes, queries); null before a load. */
+    gameplay::PhysicsSystem* physics() const { return m_physics; }
     /** The systems in the order they step. */
     const std::vector<std::unique_ptr<scene::System>>& systems() const { return m_systems; }
     /** The run's hash so far: every tick's transforms and events (same input ⇒ same hash). */
@@ -176,6 +182,7 @@ private:
     std::size_t m_hashedTriggers = 0; // trigger log records already in m_hash
     gameplay::Session m_session;
     std::vector<std::unique_ptr<scene::System>> m_systems;
+    gameplay::PhysicsSystem* m_physics = nullptr; // one of m_systems
 };
 
 /**

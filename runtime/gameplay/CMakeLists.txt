@@ -1,1 +1,7 @@
-kage_library(kage_gameplay SOURCES Module.cpp PUBLIC kage_scene)
+kage_library(kage_gameplay
+    SOURCES
+        Module.cpp
+        PhysicsSystem.cpp
+        PlayerSystem.cpp
+        FollowCamera.cpp
+    PUBLIC kage_scene kage_physics kage_geometry)

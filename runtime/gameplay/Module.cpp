@@ -1,6 +1,7 @@
 #include "runtime/gameplay/Module.h"
 
 #include "runtime/core/Text.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/Module.h"
 #include "runtime/scene/Registry.h"
@@ -32,6 +33,7 @@ scene::CommandResult heal(scene::Component& health, const std::vector<core::Prop
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Gameplay", [](scene::Registries& r) {
+        registerPlayerTypes(r);
         r.component("PlayerStart", "Where the player appears when the level starts.")
             .property("facing", "vec3", "0 0 1", "Direction the player looks at the start.")
             .done();

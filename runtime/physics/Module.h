@@ -7,9 +7,9 @@ class Registries;
 namespace kage::physics {
 
 /**
- * The module "Physics": PhysicsWorld (primary entity), RigidBody and TriggerVolume. Data only:
- * nothing simulates bodies or fires triggers yet; the studio edits them and validation checks
- * them.
+ * The module "Physics": PhysicsWorld (primary entity), RigidBody, TriggerVolume and Character,
+ * each a typed component (Components.h). gameplay::PhysicsSystem makes bodies, volumes and
+ * character controllers of them and steps the world; the studio edits them.
  */
 void registerModule(scene::Registries& registries);
 
