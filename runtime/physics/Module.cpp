@@ -43,7 +43,9 @@ void registerModule(scene::Registries& registries) {
                       "With filter=tag: the tag an entity must carry (Tags component).")
             .property("onEnter", "string", "",
                       "Commands run when a matching entity enters (one per line).")
+            .holdsCommands()
             .property("onLeave", "string", "", "Commands run when a matching entity leaves.")
+            .holdsCommands()
             .property(
                 "footstepSurface", "enum", "none",
                 "Surface under the feet inside the volume; sets footstep sounds and their noise.")

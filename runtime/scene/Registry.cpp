@@ -226,6 +226,13 @@ ComponentTypeBuilder& ComponentTypeBuilder::values(std::vector<std::string> name
     return *this;
 }
 
+ComponentTypeBuilder& ComponentTypeBuilder::holdsCommands() {
+    if (m_type.properties.empty())
+        throw core::Error("holdsCommands() before any property of `" + m_type.name + "`");
+    m_type.properties.back().holdsCommands = true;
+    return *this;
+}
+
 ComponentTypeBuilder& ComponentTypeBuilder::command(
     std::string name, std::vector<CommandArg> args, std::string doc,
     std::function<CommandResult(Component&, const std::vector<core::PropertyValue>&)> run) {
@@ -271,6 +278,9 @@ void ComponentTypeBuilder::done() {
         if (!value)
             throw core::Error("default of `" + m_type.name + "." + desc.name + "`: " + error);
         desc.defaultValue = std::move(*value);
+        if (desc.holdsCommands && !std::holds_alternative<std::string>(desc.defaultValue))
+            throw core::Error("`" + m_type.name + "." + desc.name +
+                              "` holds commands but is not a string");
     }
     for (const CommandDesc& command : m_type.commands) {
         for (const CommandArg& arg : command.args) {

@@ -46,6 +46,9 @@ struct PropertyDesc {
     std::optional<double> max;
     std::vector<std::string> enumValues; // for "enum"
     std::string doc;
+    /** A string holding command lines (one per line, the language of scene::Console): checked
+     *  against the scene before play (scene::checkSceneCommands). Set by holdsCommands(). */
+    bool holdsCommands = false;
     /** Set by ComponentTypeBuilder::bind: copies a value of this property into the member of the
      *  component's class it is bound to. Called whenever the value changes (creation included). */
     std::function<void(Component&, const core::PropertyValue&)> store;
@@ -178,6 +181,9 @@ public:
     ComponentTypeBuilder& range(double min, double max);
     /** Allowed names of the last (enum) property. */
     ComponentTypeBuilder& values(std::vector<std::string> names);
+    /** Marks the last (string) property as holding command lines, so that validation resolves
+     *  each line against the scene (a TriggerVolume's onEnter). */
+    ComponentTypeBuilder& holdsCommands();
     ComponentTypeBuilder&
     command(std::string name, std::vector<CommandArg> args, std::string doc,
             std::function<CommandResult(Component&, const std::vector<core::PropertyValue>&)> run);

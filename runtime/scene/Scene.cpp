@@ -3,6 +3,7 @@
 #include "runtime/core/Text.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/io/PackageFileSystem.h"
+#include "runtime/scene/CommandCheck.h"
 #include "runtime/scene/Registry.h"
 
 #include <algorithm>
@@ -344,6 +345,8 @@ void checkScene(const SceneDescription& scene, const TemplateLibrary& templates,
             }
         }
     }
+    // After every entity's own checks: a command line resolves against all of them.
+    checkSceneCommands(scene, templates, diagnostics);
 }
 
 ValueOrigin valueOrigin(const SceneEntity& entity, std::string_view component,

@@ -91,7 +91,8 @@ std::optional<SceneDescription> loadScene(const std::string& file, core::Diagnos
 /**
  * The semantic checks of a scene against its templates and registries: unknown template or
  * incomplete template placed, unknown component or property, values of the wrong type, bad
- * references, duplicate names, missing assets.
+ * references, duplicate names, missing assets, and command lines stored in properties that hold
+ * them (checkSceneCommands: unknown entity, component, property or command, bad arguments).
  */
 void checkScene(const SceneDescription& scene, const TemplateLibrary& templates,
                 const io::PackageFileSystem* files, core::Diagnostics& diagnostics);
