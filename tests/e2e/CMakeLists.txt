@@ -1,5 +1,6 @@
 kage_test(cli_tests LABELS e2e;io
     SOURCES CliTest.cpp ShippedFilesTest.cpp FormatSafetyTest.cpp MeshInputsTest.cpp ValidatePlayParityTest.cpp
+            CommandCheckCliTest.cpp
     LIBS kage_engine)
 if(TARGET cli_tests)
     add_dependencies(cli_tests kage kage_module_ReferenceExample)
