@@ -56,8 +56,10 @@ void registerTriggerVolume(scene::Registries& r) {
         .bind(&TriggerVolume::tag)
         .property("onEnter", "string", "",
                   "Commands run when a matching entity enters (one per line).")
+        .holdsCommands()
         .bind(&TriggerVolume::onEnter)
         .property("onLeave", "string", "", "Commands run when a matching entity leaves.")
+        .holdsCommands()
         .bind(&TriggerVolume::onLeave)
         .property("footstepSurface", "enum", "none",
                   "Surface under the feet inside the volume; sets footstep sounds and their noise.")
