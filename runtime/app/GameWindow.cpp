@@ -2,6 +2,8 @@
 
 #include "runtime/engine/Engine.h"
 #include "runtime/engine/View.h"
+#include "runtime/gameplay/InputSystem.h"
+#include "runtime/gameplay/Keys.h"
 #include "runtime/scene/Entity.h"
 
 #include <epoxy/gl.h>
@@ -16,6 +18,26 @@
 #include <vector>
 
 namespace kage::app {
+
+// The input map names keys by GLFW's tokens and stores GLFW's codes (runtime/gameplay/Keys.h),
+// so the window hands codes over unchanged; these samples from each range keep the table honest.
+static_assert(gameplay::keyCode("Space") == GLFW_KEY_SPACE &&
+              gameplay::keyCode("0") == GLFW_KEY_0 && gameplay::keyCode("W") == GLFW_KEY_W &&
+              gameplay::keyCode("GraveAccent") == GLFW_KEY_GRAVE_ACCENT &&
+              gameplay::keyCode("World2") == GLFW_KEY_WORLD_2 &&
+              gameplay::keyCode("Escape") == GLFW_KEY_ESCAPE &&
+              gameplay::keyCode("PageDown") == GLFW_KEY_PAGE_DOWN &&
+              gameplay::keyCode("PrintScreen") == GLFW_KEY_PRINT_SCREEN &&
+              gameplay::keyCode("F25") == GLFW_KEY_F25 &&
+              gameplay::keyCode("Kp0") == GLFW_KEY_KP_0 &&
+              gameplay::keyCode("KpEqual") == GLFW_KEY_KP_EQUAL &&
+              gameplay::keyCode("LeftShift") == GLFW_KEY_LEFT_SHIFT &&
+              gameplay::keyCode("RightControl") == GLFW_KEY_RIGHT_CONTROL &&
+              gameplay::keyCode("Menu") == GLFW_KEY_MENU);
+static_assert(gameplay::mouseButtonCode("left") == GLFW_MOUSE_BUTTON_LEFT &&
+              gameplay::mouseButtonCode("right") == GLFW_MOUSE_BUTTON_RIGHT &&
+              gameplay::mouseButtonCode("middle") == GLFW_MOUSE_BUTTON_MIDDLE &&
+              gameplay::mouseButtonCode("button8") == GLFW_MOUSE_BUTTON_8);
 
 namespace {
 
@@ -90,6 +112,50 @@ void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
     fly.lookAt(centre);
 }
 
+/** The free-fly spectator (--fly): the right button held looks, W/A/S/D/Q/E move. */
+void flyFrame(GLFWwindow* window, FreeFly& fly, double dt, double dx, double dy) {
+    if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
+        fly.yaw += float(dx) * 0.004f;
+        fly.pitch = std::clamp(fly.pitch - float(dy) * 0.004f, -1.55f, 1.55f);
+    }
+    glm::vec3 f = fly.forward(), right = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
+    float speed = float(dt) * (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 20.f : 6.f);
+    auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.f : 0.f; };
+    fly.position += speed * (f * (key(GLFW_KEY_W) - key(GLFW_KEY_S)) +
+                             right * (key(GLFW_KEY_D) - key(GLFW_KEY_A)) +
+                             glm::vec3(0, 1, 0) * (key(GLFW_KEY_E) - key(GLFW_KEY_Q)));
+}
+
+/** Playing: the state of every key and button the input map binds, and the mouse motion, to the
+ *  input system (it turns them into actions at the next step). */
+void sendInput(GLFWwindow* window, gameplay::InputSystem& input, double dx, double dy) {
+    for (const gameplay::InputAction& action : input.map().actions)
+        for (const gameplay::InputBinding& binding : action.bindings) {
+            if (binding.device == gameplay::InputBinding::Device::Key)
+                input.setKey(binding.code, glfwGetKey(window, binding.code) == GLFW_PRESS);
+            else
+                input.setMouseButton(binding.code,
+                                     glfwGetMouseButton(window, binding.code) == GLFW_PRESS);
+        }
+    input.addMouseMotion(dx, dy);
+}
+
+/**
+ * THE CAMERA HOOK while playing (not --fly): where the follow camera (`Camera.follow`, the
+ * third-person camera that pulls in at walls) will place `camera` each frame. Until it is wired,
+ * the view from the player's eyes along the session's look direction (yaw 0 faces −Z, 90 faces
+ * +X), or, with no player in the scene, the start camera `camera` already holds.
+ */
+void placePlayCamera(engine::Engine& engine, render::Camera& camera) {
+    engine::PlayerState player = engine.playerState();
+    if (!player.present) return;
+    const gameplay::Session& session = engine.session();
+    float yaw = glm::radians(session.lookYaw), pitch = glm::radians(session.lookPitch);
+    camera.position = player.position + glm::vec3(0, 1.6f, 0);
+    camera.forward = {std::sin(yaw) * std::cos(pitch), std::sin(pitch),
+                      -std::cos(yaw) * std::cos(pitch)};
+}
+
 } // namespace
 
 bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options,
@@ -125,6 +191,12 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options,
             FreeFly fly;
             startCamera(engine, fly, lens);
             double last = glfwGetTime();
+            // Playing with mouse look: the cursor is hidden and unbounded, so motion never stops
+            // at the window's edge (not for --frames runs, which must not grab a desktop).
+            gameplay::InputSystem* input = engine.input();
+            if (!options.fly && options.frames <= 0 && input && input->map().look.enabled &&
+                !input->scripted())
+                glfwSetInputMode(window, GLFW_CURSOR, GLFW_CURSOR_DISABLED);
             double lastX = 0, lastY = 0;
             glfwGetCursorPos(window, &lastX, &lastY);
             long long frame = 0;
@@ -133,24 +205,16 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options,
                 double now = glfwGetTime();
                 double dt = std::min(now - last, 0.25);
                 last = now;
-                // Free-fly controls.
                 double x = 0, y = 0;
                 glfwGetCursorPos(window, &x, &y);
-                if (glfwGetMouseButton(window, GLFW_MOUSE_BUTTON_RIGHT) == GLFW_PRESS) {
-                    fly.yaw += float(x - lastX) * 0.004f;
-                    fly.pitch = std::clamp(fly.pitch - float(y - lastY) * 0.004f, -1.55f, 1.55f);
-                }
+                if (options.fly)
+                    flyFrame(window, fly, dt, x - lastX, y - lastY);
+                else if (input)
+                    sendInput(window, *input, x - lastX, y - lastY);
                 lastX = x;
                 lastY = y;
-                glm::vec3 f = fly.forward(),
-                          right = glm::normalize(glm::cross(f, glm::vec3(0, 1, 0)));
-                float speed = float(dt) *
-                              (glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS ? 20.f : 6.f);
-                auto key = [&](int k) { return glfwGetKey(window, k) == GLFW_PRESS ? 1.f : 0.f; };
-                fly.position += speed * (f * (key(GLFW_KEY_W) - key(GLFW_KEY_S)) +
-                                         right * (key(GLFW_KEY_D) - key(GLFW_KEY_A)) +
-                                         glm::vec3(0, 1, 0) * (key(GLFW_KEY_E) - key(GLFW_KEY_Q)));
-                if (key(GLFW_KEY_ESCAPE) > 0) glfwSetWindowShouldClose(window, GLFW_TRUE);
+                if (glfwGetKey(window, GLFW_KEY_ESCAPE) == GLFW_PRESS)
+                    glfwSetWindowShouldClose(window, GLFW_TRUE);
 
                 if (options.frames > 0)
                     engine.step();
@@ -163,6 +227,7 @@ bool GameWindow::run(engine::Engine& engine, const GameWindowOptions& options,
                 render::Camera camera = lens;
                 camera.position = fly.position;
                 camera.forward = fly.forward();
+                if (!options.fly) placePlayCamera(engine, camera);
                 core::Diagnostics frameDiagnostics;
                 view.render(camera, width, height, glfwGetTime(), frameDiagnostics);
                 diagnostics.append(frameDiagnostics); // the renderer reports each problem once

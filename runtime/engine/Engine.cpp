@@ -8,6 +8,7 @@
 #include "runtime/audio/Module.h"
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
+#include "runtime/gameplay/InputSystem.h"
 #include "runtime/gameplay/Module.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
@@ -217,7 +218,14 @@ void Engine::tick(double dt) {
 void Engine::makeSystems() {
     m_systems.clear();
     // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
+    m_systems.push_back(std::make_unique<gameplay::InputSystem>(m_session));
     m_systems.push_back(std::make_unique<ai::AgentSystem>());
+}
+
+gameplay::InputSystem* Engine::input() {
+    for (const auto& system : m_systems)
+        if (auto* input = dynamic_cast<gameplay::InputSystem*>(system.get())) return input;
+    return nullptr;
 }
 
 scene::WorldContext Engine::worldContext() {

@@ -19,6 +19,10 @@
 #include <string>
 #include <vector>
 
+namespace kage::gameplay {
+class InputSystem;
+}
+
 namespace kage::engine {
 
 /** Registers every module compiled into the engine (Core, Render, Audio, Physics, Gameplay, AI). */
@@ -86,7 +90,7 @@ struct PlayReport {
  *
  * | stage    | system                 | what it does                                          |
  * |----------|------------------------|-------------------------------------------------------|
- * | input    | (host / --input)       | the actions of this tick into Session::actions         |
+ * | input    | gameplay::InputSystem  | the actions of this tick into Session::actions         |
  * | gameplay | gameplay systems       | player controller, health, pickups, score, mission end |
  * | physics  | physics                | bodies, characters, Bullet step, transforms written back|
  * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
@@ -140,6 +144,9 @@ public:
     /** The session: actions, the trigger log, noises, pickups, score, the end. */
     const gameplay::Session& session() const { return m_session; }
     gameplay::Session& session() { return m_session; }
+    /** The input system (the first stage) of the loaded scene, where hosts set live input or a
+     *  script; null before the first load, and a new one after each load. */
+    gameplay::InputSystem* input();
     /** The systems in the order they step. */
     const std::vector<std::unique_ptr<scene::System>>& systems() const { return m_systems; }
     /** The run's hash so far: every tick's transforms and events (same input ⇒ same hash). */

@@ -1,1 +1,7 @@
-kage_library(kage_gameplay SOURCES Module.cpp PUBLIC kage_scene)
+kage_library(kage_gameplay
+    SOURCES
+        Module.cpp
+        InputMap.cpp
+        InputScript.cpp
+        InputSystem.cpp
+    PUBLIC kage_scene)

@@ -40,7 +40,8 @@ std::optional<XmlDocument> loadKageFile(const std::string& path, std::string_vie
 
 const std::vector<std::string>& kageFileExtensions() {
     static const std::vector<std::string> extensions = {".kproject",  ".kpackage", ".kscene",
-                                                        ".ktemplate", ".ssmap",    ".kmaterial"};
+                                                        ".ktemplate", ".ssmap",    ".kmaterial",
+                                                        ".kinputmap", ".kinput"};
     return extensions;
 }
 
@@ -58,6 +59,8 @@ std::string extensionForRoot(std::string_view rootElement) {
     if (rootElement == "template") return ".ktemplate";
     if (rootElement == "SSMap") return ".ssmap";
     if (rootElement == "material") return ".kmaterial";
+    if (rootElement == "inputmap") return ".kinputmap";
+    if (rootElement == "input") return ".kinput";
     return "";
 }
 

@@ -22,7 +22,7 @@ std::optional<XmlDocument> loadKageText(std::string_view text, const std::string
                                         core::Diagnostics& diagnostics);
 
 /** The extensions of Kage's XML file kinds: .kproject .kpackage .kscene .ktemplate .ssmap
- * .kmaterial. */
+ * .kmaterial .kinputmap .kinput. */
 const std::vector<std::string>& kageFileExtensions();
 bool isKageFile(const std::string& path);
 

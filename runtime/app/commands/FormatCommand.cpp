@@ -16,8 +16,8 @@ namespace {
 
 const char* kUsage = R"(usage: kage format [--check] PATH...
 
-Rewrites Kage XML files (.kproject .kpackage .kscene .ktemplate .ssmap .kmaterial; folders are
-searched recursively) in their canonical form: an XML declaration, four-space indentation,
+Rewrites Kage XML files (.kproject .kpackage .kscene .ktemplate .ssmap .kmaterial .kinputmap
+.kinput; folders are searched recursively) in their canonical form: an XML declaration, four-space indentation,
 one element per line, attributes in their written order, empty elements self-closed, LF line
 endings and a final newline. Comments and processing instructions are kept, before and after
 the root element. Saving an unchanged file from the studio gives the same bytes, so diffs show

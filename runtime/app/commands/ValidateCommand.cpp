@@ -4,6 +4,8 @@
 #include "runtime/app/Command.h"
 #include "runtime/core/Text.h"
 #include "runtime/engine/Engine.h"
+#include "runtime/gameplay/InputMap.h"
+#include "runtime/gameplay/InputScript.h"
 #include "runtime/io/KageFile.h"
 #include "runtime/io/Schema.h"
 #include "runtime/scene/Module.h"
@@ -23,7 +25,7 @@ namespace {
 const char* kUsage = R"(usage: kage validate [--project P] [--report json] PATH...
 
 Checks Kage files: each PATH is a file or a folder (searched recursively for .kproject,
-.kpackage, .kscene, .ktemplate, .ssmap and .kmaterial files). Every file is checked against
+.kpackage, .kscene, .ktemplate, .ssmap, .kmaterial, .kinputmap and .kinput files). Every file is checked against
 the schema of the root element its extension names, then semantically: unknown component
 types, properties, templates and parents, values of the wrong type, missing assets,
 inheritance cycles, duplicate names, bad references, behaviour-table findings, and the package
@@ -34,7 +36,9 @@ A .kproject is checked exactly as `kage play` loads it (its packages, modules, t
 start scene), so validate refuses every project play refuses, with the same first error.
 
 Templates and scenes are checked in the context of --project P (its packages and modules);
-without it, of every package in the nearest packages/ folder above the first PATH.
+without it, of every package in the nearest packages/ folder above the first PATH. The action
+names of a .kinput are checked against the input map of --project P; without it, against
+Base/input/default.kinputmap when that package is there.
 
 One line per finding on stderr: file:line:col: error: message (or warning/note).
 Exit status: 0 no errors (warnings allowed), 1 errors, 2 bad usage.
@@ -79,9 +83,20 @@ void buildContext(Context& context, const std::optional<std::string>& project,
 /** The root element a file's extension promises (<scene> for .kscene), or "" for any. */
 std::string rootForExtension(const std::string& file) {
     std::string extension = fs::path(file).extension().string();
-    for (const char* root : {"project", "package", "scene", "template", "SSMap", "material"})
+    for (const char* root :
+         {"project", "package", "scene", "template", "SSMap", "material", "inputmap", "input"})
         if (!extension.empty() && io::extensionForRoot(root) == extension) return root;
     return "";
+}
+
+/** The input map a .kinput's action names are checked against: --project's, else Base's default
+ *  map when the context holds it, else none (names go unchecked). */
+std::optional<gameplay::InputMap> contextInputMap(const Context& context, bool hasProject) {
+    core::Diagnostics ignored; // a broken project map is reported with the project
+    if (hasProject) return gameplay::loadProjectInputMap(context.project, context.files, ignored);
+    auto file = context.files.tryResolve(gameplay::kDefaultInputMap);
+    if (!file || !context.files.exists(gameplay::kDefaultInputMap)) return std::nullopt;
+    return gameplay::loadInputMap(*file, ignored);
 }
 
 /**
@@ -127,6 +142,8 @@ int run(app::Arguments& args) {
 
     std::vector<const scene::SceneDescription*> scenes;
     std::vector<std::unique_ptr<scene::SceneDescription>> sceneStore;
+    std::optional<gameplay::InputMap> inputMap; // read at the first .kinput
+    bool inputMapRead = false;
     for (const std::string& file : files) {
         core::Diagnostics local;
         std::string canonical = canonicalOf(file);
@@ -166,6 +183,13 @@ int run(app::Arguments& args) {
                         local.add(d);
                     }
                 }
+            } else if (root == "inputmap") {
+                gameplay::inputMapFromXml(*document, local);
+            } else if (root == "input") {
+                if (!inputMapRead) inputMap = contextInputMap(context, bool(project));
+                inputMapRead = true;
+                gameplay::inputScriptFromXml(*document, inputMap ? &*inputMap : nullptr,
+                                             project ? context.project.fixedStepRate : 60.0, local);
             } else if (root == "SSMap") {
                 local = {};
                 ai::checkTableFile(canonical, local);
