@@ -1,0 +1,163 @@
+// kage play's input and headless options end to end: --input errors located with exit 1, the
+// trace's exact format, --seconds, --seed, usage errors (exit 2), and the same input and seed
+// giving the same hash.
+
+#include "../e2e/Run.h"
+#include "InputTree.h"
+
+#include <regex>
+#include <sstream>
+
+using kage::test::runKage;
+namespace fs = std::filesystem;
+
+namespace {
+
+const std::string kSource = KAGE_SOURCE_DIR;
+const std::string kProject = kSource + "/projects/SilenceOfNight";
+const std::regex kLocated(R"(^[^:\n]+:[0-9]+:[0-9]+: error: .+$)");
+
+std::string firstLine(const std::string& text) {
+    return text.substr(0, text.find('\n'));
+}
+
+std::vector<std::string> lines(const std::string& text) {
+    std::vector<std::string> all;
+    std::istringstream in(text);
+    for (std::string line; std::getline(in, line);)
+        all.push_back(line);
+    return all;
+}
+
+/** The value of `"key":` in a one-line JSON report, up to the next comma or brace. */
+std::string field(const std::string& json, const std::string& key) {
+    auto at = json.find("\"" + key + "\":");
+    if (at == std::string::npos) return "";
+    at += key.size() + 3;
+    return json.substr(at, json.find_first_of(",}", at) - at);
+}
+
+fs::path inputFile(const std::string& name, const std::string& content) {
+    fs::path file =
+        fs::path(testing::TempDir()) / ("kage-input-cli-" + std::to_string(getpid())) / name;
+    kage::test::writeFile(file, content);
+    return file;
+}
+
+} // namespace
+
+TEST(PlayInput, AMalformedInputFileExits1WithALocatedError) {
+    fs::path file =
+        inputFile("malformed.kinput", "<input>\n    <action t=\"0\" name=\"Run\"\n</input>\n");
+    auto r = runKage("play " + kProject + " --headless --input " + file.string());
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    std::string first = firstLine(r.err);
+    EXPECT_TRUE(std::regex_match(first, kLocated)) << r.err;
+    EXPECT_EQ(first.rfind(file.string() + ":", 0), 0u) << first;
+}
+
+TEST(PlayInput, AnUnknownActionExits1WithTheClosestName) {
+    fs::path file =
+        inputFile("unknown.kinput", "<input>\n"
+                                    "    <look t=\"0\" yaw=\"90\"/>\n"
+                                    "    <action t=\"0.5\" name=\"Sneek\" value=\"1\"/>\n"
+                                    "</input>\n");
+    auto r = runKage("play " + kProject + " --headless --report json --input " + file.string());
+    EXPECT_EQ(r.exitCode, 1) << r.err;
+    std::string first = firstLine(r.err);
+    EXPECT_TRUE(std::regex_match(first, kLocated)) << r.err;
+    EXPECT_EQ(first.rfind(file.string() + ":3:21: error: unknown action `Sneek`", 0), 0u) << first;
+    EXPECT_NE(first.find("did you mean `Sneak`?"), std::string::npos) << first;
+    EXPECT_NE(r.out.find("unknown action `Sneek`"), std::string::npos) << r.out; // in "errors"
+}
+
+TEST(PlayInput, AMissingInputFileExits1) {
+    auto r = runKage("play " + kProject + " --headless --input /nonexistent/walk.kinput");
+    EXPECT_EQ(r.exitCode, 1);
+    EXPECT_NE(r.err.find("/nonexistent/walk.kinput"), std::string::npos) << r.err;
+}
+
+TEST(PlayInput, TheTraceHasTheExactHeaderAndOneRowPerTickPerTrackedEntity) {
+    fs::path trace =
+        fs::path(testing::TempDir()) / ("kage-trace-" + std::to_string(getpid()) + ".csv");
+    fs::remove(trace);
+    auto r = runKage("play " + kProject + " --headless --ticks 7 --report json --trace " +
+                     trace.string());
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    std::vector<std::string> rows = lines(kage::test::slurp(trace.string()));
+    ASSERT_FALSE(rows.empty());
+    EXPECT_EQ(rows.front(), "tick,entity,x,y,z,state");
+    // The demo has two guards and (until the player controller lands) no player: one row per
+    // agent per tick, plus one for the player when the report has one.
+    bool player = field(r.out, "player") != "null";
+    std::size_t perTick = 2 + (player ? 1 : 0);
+    ASSERT_EQ(rows.size(), 1 + 7 * perTick) << kage::test::slurp(trace.string());
+    const std::regex row(
+        R"(^([0-9]+),([A-Za-z0-9_]+),(-?[0-9.e+-]+),(-?[0-9.e+-]+),(-?[0-9.e+-]+),(.*)$)");
+    for (std::size_t i = 1; i < rows.size(); ++i) {
+        std::smatch m;
+        ASSERT_TRUE(std::regex_match(rows[i], m, row)) << rows[i];
+        EXPECT_EQ(m[1].str(), std::to_string((i - 1) / perTick)) << rows[i];
+    }
+    EXPECT_EQ(rows[player ? 2 : 1], "0,Guard1,-6,0,0,StatePatrol");
+    EXPECT_EQ(rows.back().substr(0, 9), "6,Guard2,");
+}
+
+TEST(PlayInput, SecondsConvertToTicksByTheStepRateRoundingUp) {
+    auto one = runKage("play " + kProject + " --headless --seconds 1 --report json");
+    ASSERT_EQ(one.exitCode, 0) << one.err;
+    EXPECT_EQ(field(one.out, "ticks"), "60");
+    EXPECT_EQ(field(one.out, "seconds"), "1");
+    auto bit = runKage("play " + kProject + " --headless --seconds 0.01 --report json");
+    ASSERT_EQ(bit.exitCode, 0) << bit.err;
+    EXPECT_EQ(field(bit.out, "ticks"), "1");
+    auto tenth = runKage("play " + kProject + " --headless --seconds 0.1 --report json");
+    EXPECT_EQ(field(tenth.out, "ticks"), "6");
+}
+
+TEST(PlayInput, UsageErrorsExit2) {
+    for (const char* args :
+         {" --headless --ticks 5 --seconds 1", " --headless --seconds -1",
+          " --headless --seconds 1e3", " --headless --seed -3",
+          " --headless --seed 18446744073709551616", " --headless --seed x", " --headless --fly",
+          " --seconds 1", " --trace t.csv", " --headless --input"}) {
+        auto r = runKage("play " + kProject + args);
+        EXPECT_EQ(r.exitCode, 2) << args << "\n" << r.err;
+        EXPECT_NE(r.err.find("usage: kage play"), std::string::npos) << args;
+    }
+}
+
+TEST(PlayInput, TheSeedIsReported) {
+    auto r = runKage("play " + kProject +
+                     " --headless --ticks 1 --seed 18446744073709551615 "
+                     "--report json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_EQ(field(r.out, "seed"), "18446744073709551615");
+}
+
+TEST(PlayInput, TheSameInputAndSeedGiveTheSameHashAndOtherInputAnother) {
+    // The test map's Nudge moves the Dummy (a command line): the input reaches the world, so the
+    // hash sees it.
+    fs::path root = kage::test::writeTree("cli-hash", kage::test::inputTestTree());
+    std::string project = (root / "projects/Game").string();
+    fs::path nudge = inputFile("nudge.kinput", "<input>\n"
+                                               "    <look t=\"0\" yaw=\"45\"/>\n"
+                                               "    <action t=\"0.5\" name=\"Nudge\"/>\n"
+                                               "    <action t=\"0.75\" name=\"Hurt\"/>\n"
+                                               "</input>\n");
+    fs::path later = inputFile("later.kinput", "<input>\n"
+                                               "    <action t=\"0.75\" name=\"Nudge\"/>\n"
+                                               "</input>\n");
+    auto run = [&](const fs::path& input, const char* seed) {
+        auto r = runKage("play " + project + " --headless --seconds 1 --seed " + seed +
+                         " --report json --input " + input.string());
+        EXPECT_EQ(r.exitCode, 0) << r.err;
+        return field(r.out, "hash");
+    };
+    std::string first = run(nudge, "7");
+    ASSERT_EQ(first.size(), 18u) << first; // "0123456789abcdef" with its quotes
+    EXPECT_EQ(run(nudge, "7"), first);
+    EXPECT_NE(run(later, "7"), first);
+    auto none = runKage("play " + project + " --headless --seconds 1 --seed 7 --report json");
+    EXPECT_NE(field(none.out, "hash"), first);
+}
