@@ -15,7 +15,7 @@ while IFS= read -r file; do
     xmllint --noout --nonet --schema "$schema" "$file" 2>&1 | grep -v ' validates$' && fail=1
     count=$((count + 1))
 done < <(find "$root/projects" "$root/packages" -type f \( -name '*.kproject' -o -name '*.kpackage' -o -name '*.kscene' \
-          -o -name '*.ktemplate' -o -name '*.ssmap' -o -name '*.kmaterial' \) | sort)
+          -o -name '*.ktemplate' -o -name '*.ssmap' -o -name '*.kmaterial' -o -name '*.kinputmap' -o -name '*.kinput' \) | sort)
 echo "xmllint: $count shipped file(s) checked"
 [ $count -gt 0 ] || fail=1
 exit $fail
