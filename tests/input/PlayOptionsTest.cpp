@@ -161,3 +161,32 @@ TEST(PlayInput, TheSameInputAndSeedGiveTheSameHashAndOtherInputAnother) {
     auto none = runKage("play " + project + " --headless --seconds 1 --seed 7 --report json");
     EXPECT_NE(field(none.out, "hash"), first);
 }
+
+TEST(PlayInput, ValidateAndFormatKnowTheInputKinds) {
+    fs::path script = inputFile("typo.kinput", "<input>\n"
+                                               "    <action t=\"0\" name=\"Jmup\"/>\n"
+                                               "</input>\n");
+    auto v = runKage("validate --project " + kProject + " " + script.string());
+    EXPECT_EQ(v.exitCode, 1) << v.err;
+    EXPECT_EQ(firstLine(v.err).rfind(script.string() + ":2:19: error: unknown action `Jmup`", 0),
+              0u)
+        << v.err;
+    fs::path map =
+        inputFile("typo.kinputmap", "<inputmap name=\"M\">\n"
+                                    "    <action name=\"Jump\"><key name=\"Spcae\"/></action>\n"
+                                    "</inputmap>\n");
+    auto m = runKage("validate " + map.string());
+    EXPECT_EQ(m.exitCode, 1) << m.err;
+    EXPECT_NE(m.err.find(map.string() + ":2:30: error: unknown key `Spcae` — did you mean "
+                                        "`Space`?"),
+              std::string::npos)
+        << m.err;
+    // Neither file is canonical (no XML declaration): format --check says so, and a folder
+    // holding them is searched for both kinds.
+    auto f = runKage("format --check " + script.parent_path().string());
+    EXPECT_EQ(f.exitCode, 1);
+    EXPECT_NE(f.out.find("typo.kinput\n"), std::string::npos) << f.out;
+    EXPECT_NE(f.out.find("typo.kinputmap"), std::string::npos) << f.out;
+    auto shipped = runKage("validate " + kSource + "/packages/Base/input");
+    EXPECT_EQ(shipped.exitCode, 0) << shipped.err;
+}
