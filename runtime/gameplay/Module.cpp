@@ -3,6 +3,7 @@
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/Components.h"
 #include "runtime/gameplay/Events.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/EntityManager.h"
 #include "runtime/scene/Module.h"
@@ -20,7 +21,7 @@ void Health::onPropertyChanged(int /*index*/) {
     if (m_dead || health > 0.0f) return;
     m_dead = true;
     scene::Entity& self = entity();
-    Died died{&self, self.name(), self.componentOfType("PlayerController") != nullptr};
+    Died died{&self, self.name(), self.find<PlayerController>() != nullptr};
     self.events().emit(died);
     self.manager().events().emit(died);
 }
@@ -142,6 +143,7 @@ void registerScore(scene::Registries& r) {
 
 void registerModule(scene::Registries& registries) {
     scene::registerModule(registries, "Gameplay", [](scene::Registries& r) {
+        registerPlayerTypes(r);
         r.component("PlayerStart", "Where the player appears when the level starts.")
             .property("facing", "vec3", "0 0 1", "Direction the player looks at the start.")
             .done();

@@ -6,6 +6,7 @@
 #include "runtime/gameplay/Events.h"
 #include "runtime/gameplay/Statistics.h"
 #include "runtime/gameplay/TriggerRules.h"
+#include "runtime/physics/Components.h"
 #include "runtime/scene/EntityManager.h"
 
 #include <glm/geometric.hpp>
@@ -16,15 +17,10 @@ namespace kage::gameplay {
 
 namespace {
 
-constexpr float kCapsuleRadius = 0.3f; // the player's capsule without a Character component
-constexpr float kCapsuleHeight = 1.8f;
-
-float characterProperty(const scene::Entity& entity, std::string_view name, float fallback) {
-    const scene::Component* character = entity.componentOfType("Character");
-    int index = character ? character->type().propertyIndex(name) : -1;
-    if (index < 0) return fallback;
-    const auto* value = std::get_if<double>(&character->get(index));
-    return value ? float(*value) : fallback;
+/** The player's capsule: its Character's, or the default character's without one. */
+physics::CharacterDesc capsuleOf(const scene::Entity& entity) {
+    const auto* character = entity.find<physics::Character>();
+    return character ? character->desc : physics::CharacterDesc{};
 }
 
 glm::vec3 positionOf(const scene::Entity& entity) {
@@ -134,9 +130,9 @@ void RulesSystem::step(scene::WorldContext& world) {
 void RulesSystem::collect(scene::EntityManager& entities, scene::Entity& player, Pickup& pickup) {
     scene::Entity& item = pickup.entity();
     if (item.isPendingDestroy()) return;
-    float radius = characterProperty(player, "radius", kCapsuleRadius);
-    float height = characterProperty(player, "height", kCapsuleHeight);
-    if (distanceToCapsule(positionOf(item), positionOf(player), radius, height) > pickup.radius)
+    physics::CharacterDesc capsule = capsuleOf(player);
+    if (distanceToCapsule(positionOf(item), positionOf(player), capsule.radius, capsule.height) >
+        pickup.radius)
         return;
     if (pickup.kind == PickupKind::Health)
         if (Health* health = player.find<Health>())
@@ -156,8 +152,7 @@ void RulesSystem::collect(scene::EntityManager& entities, scene::Entity& player,
 void RulesSystem::checkTarget(scene::Entity& player) {
     if (!m_score || m_score->target.empty()) return;
     const scene::Entity* target = player.manager().find(m_score->target);
-    if (!target || target->componentOfType("TriggerVolume") ||
-        !target->componentOfType("Transform"))
+    if (!target || target->find<physics::TriggerVolume>() || !target->componentOfType("Transform"))
         return; // a volume's target is reached when the player enters it (VolumeEntered)
     if (glm::length(positionOf(*target) - positionOf(player)) <= m_score->targetRadius)
         endMission("target reached");

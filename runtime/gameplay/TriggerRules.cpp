@@ -4,6 +4,8 @@
 #include "runtime/core/Log.h"
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/Events.h"
+#include "runtime/gameplay/PlayerSystem.h"
+#include "runtime/physics/Components.h"
 #include "runtime/scene/Console.h"
 #include "runtime/scene/EntityManager.h"
 #include "runtime/scene/Scene.h"
@@ -17,26 +19,24 @@ namespace {
 
 constexpr float kDefaultCreak = 0.6f; // TriggerVolume.noise's default
 
-template <class T> T propertyOr(const scene::Component& c, std::string_view name, T fallback) {
-    int index = c.type().propertyIndex(name);
-    if (index < 0) return fallback;
-    if (const auto* v = std::get_if<T>(&c.get(index))) return *v;
-    return fallback;
+/** TriggerVolume.noise: an unbound property (read only on a floorboard's entry). */
+float creakLoudness(const physics::TriggerVolume& trigger) {
+    int index = trigger.type().propertyIndex("noise");
+    const auto* value = index < 0 ? nullptr : std::get_if<double>(&trigger.get(index));
+    return value ? float(*value) : kDefaultCreak;
 }
 
-std::string enumOr(const scene::Component& c, std::string_view name, std::string fallback) {
-    int index = c.type().propertyIndex(name);
-    if (index < 0) return fallback;
-    if (const auto* v = std::get_if<core::EnumValue>(&c.get(index))) return v->name;
-    return fallback;
-}
-
-bool matchesFilter(const scene::Component& trigger, const scene::Entity& entity) {
-    std::string filter = enumOr(trigger, "filter", "player");
-    if (filter == "any") return true;
-    if (filter == "player") return isPlayer(entity);
-    if (filter == "guards") return isGuard(entity);
-    if (filter == "tag") return hasTag(entity, propertyOr<std::string>(trigger, "tag", ""));
+bool matchesFilter(const physics::TriggerVolume& trigger, const scene::Entity& entity) {
+    switch (trigger.filter) {
+    case physics::TriggerFilter::Player:
+        return isPlayer(entity);
+    case physics::TriggerFilter::Guards:
+        return isGuard(entity);
+    case physics::TriggerFilter::Any:
+        return true;
+    case physics::TriggerFilter::Tag:
+        return hasTag(entity, trigger.tag);
+    }
     return false;
 }
 
@@ -61,7 +61,7 @@ glm::vec3 positionOf(const scene::Entity& entity) {
 } // namespace
 
 bool isPlayer(const scene::Entity& entity) {
-    return entity.componentOfType("PlayerController") != nullptr;
+    return entity.find<PlayerController>() != nullptr;
 }
 
 bool isGuard(const scene::Entity& entity) {
@@ -77,21 +77,21 @@ bool hasTag(const scene::Entity& entity, std::string_view tag) {
 }
 
 void TriggerRules::enter(scene::WorldContext& world, scene::Entity& volume, scene::Entity& entity) {
-    const scene::Component* trigger = volume.componentOfType("TriggerVolume");
+    const auto* trigger = volume.find<physics::TriggerVolume>();
     if (!trigger || !matchesFilter(*trigger, entity)) return;
-    std::string surface = enumOr(*trigger, "footstepSurface", "none");
+    const std::string& surface = trigger->footstepSurface;
     if (surface != "none") m_surfaces[entity.serial()].push_back({volume.serial(), surface});
     if (m_session.ended) return;
     if (fires(*trigger, volume.serial(), entity, true)) {
         record(world, volume, entity, true);
-        runCommands(world, volume, *trigger, "onEnter");
+        runCommands(world, volume, *trigger, "onEnter", trigger->onEnter);
     }
     if (surface == "floorboard") creak(world, *trigger, entity);
     world.entities.events().emit(VolumeEntered{&volume, &entity});
 }
 
 void TriggerRules::leave(scene::WorldContext& world, scene::Entity& volume, scene::Entity& entity) {
-    const scene::Component* trigger = volume.componentOfType("TriggerVolume");
+    const auto* trigger = volume.find<physics::TriggerVolume>();
     if (!trigger || !matchesFilter(*trigger, entity)) return;
     auto stays = m_surfaces.find(entity.serial());
     if (stays != m_surfaces.end()) {
@@ -101,13 +101,13 @@ void TriggerRules::leave(scene::WorldContext& world, scene::Entity& volume, scen
     if (m_session.ended) return;
     if (fires(*trigger, volume.serial(), entity, false)) {
         record(world, volume, entity, false);
-        runCommands(world, volume, *trigger, "onLeave");
+        runCommands(world, volume, *trigger, "onLeave", trigger->onLeave);
     }
 }
 
-bool TriggerRules::fires(const scene::Component& trigger, std::uint64_t volume,
+bool TriggerRules::fires(const physics::TriggerVolume& trigger, std::uint64_t volume,
                          const scene::Entity& entity, bool entering) {
-    if (!propertyOr<bool>(trigger, "once", false)) return true;
+    if (!trigger.once) return true;
     VolumeState& state = m_volumes[volume];
     if (entering) {
         if (state.fired) return false;
@@ -127,8 +127,8 @@ void TriggerRules::record(scene::WorldContext& world, const scene::Entity& volum
 }
 
 void TriggerRules::runCommands(scene::WorldContext& world, const scene::Entity& volume,
-                               const scene::Component& trigger, std::string_view property) {
-    std::string script = propertyOr<std::string>(trigger, property, "");
+                               const physics::TriggerVolume& trigger, std::string_view property,
+                               const std::string& script) {
     scene::Console console(world.entities);
     std::size_t start = 0;
     for (int line = 1; start <= script.size(); ++line) {
@@ -150,10 +150,10 @@ void TriggerRules::runCommands(scene::WorldContext& world, const scene::Entity& 
     }
 }
 
-void TriggerRules::creak(scene::WorldContext& world, const scene::Component& trigger,
+void TriggerRules::creak(scene::WorldContext& world, const physics::TriggerVolume& trigger,
                          const scene::Entity& entity) {
-    float loudness = float(propertyOr<double>(trigger, "noise", kDefaultCreak));
-    NoiseEvent noise{world.tick, positionOf(entity), loudness, entity.name(), "floorboard"};
+    NoiseEvent noise{world.tick, positionOf(entity), creakLoudness(trigger), entity.name(),
+                     "floorboard"};
     m_session.noises.push_back(noise);
     m_session.noiseLog.push_back(std::move(noise));
 }

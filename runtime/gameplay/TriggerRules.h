@@ -10,9 +10,12 @@
 
 namespace kage::scene {
 class Entity;
-class Component;
 struct WorldContext;
 } // namespace kage::scene
+
+namespace kage::physics {
+class TriggerVolume;
+}
 
 namespace kage::gameplay {
 
@@ -74,13 +77,14 @@ private:
         std::string surface;
     };
 
-    bool fires(const scene::Component& trigger, std::uint64_t volume, const scene::Entity& entity,
-               bool entering);
+    bool fires(const physics::TriggerVolume& trigger, std::uint64_t volume,
+               const scene::Entity& entity, bool entering);
     void record(scene::WorldContext& world, const scene::Entity& volume,
                 const scene::Entity& entity, bool entering);
     void runCommands(scene::WorldContext& world, const scene::Entity& volume,
-                     const scene::Component& trigger, std::string_view property);
-    void creak(scene::WorldContext& world, const scene::Component& trigger,
+                     const physics::TriggerVolume& trigger, std::string_view property,
+                     const std::string& script);
+    void creak(scene::WorldContext& world, const physics::TriggerVolume& trigger,
                const scene::Entity& entity);
 
     Session& m_session;
