@@ -2,5 +2,8 @@
 # floorboard noise — on hand-made worlds and on the Reference scenes through the engine.
 kage_test(gameplay_tests
     LABELS gameplay;unit
-    SOURCES TriggerRulesTest.cpp RulesTest.cpp
+    SOURCES TriggerRulesTest.cpp RulesTest.cpp PlayTest.cpp
     LIBS kage_engine)
+if(TARGET gameplay_tests)
+    add_dependencies(gameplay_tests kage_module_ReferenceExample)
+endif()
