@@ -12,4 +12,5 @@ kage_library(kage_gameplay
         TriggerSystem.cpp
         RulesSystem.cpp
         Statistics.cpp
+        Footsteps.cpp
     PUBLIC kage_io kage_scene kage_physics kage_geometry kage_ai)

@@ -12,8 +12,11 @@ void TriggerSystem::step(scene::WorldContext& world) {
     if (m_generation != world.entities.generation()) {
         // Volumes or visitors that went away hold no surface or `once` stay any more.
         std::vector<std::uint64_t> alive;
-        for (const scene::Entity* entity : world.entities.entities())
+        m_player = nullptr;
+        for (const scene::Entity* entity : world.entities.entities()) {
             alive.push_back(entity->serial());
+            if (!m_player && isPlayer(*entity)) m_player = entity;
+        }
         std::sort(alive.begin(), alive.end());
         m_rules.keepOnly(alive);
         m_generation = world.entities.generation();
@@ -27,10 +30,13 @@ void TriggerSystem::step(scene::WorldContext& world) {
         else
             m_rules.leave(world, *volume, *entity);
     }
+    if (m_player) m_footsteps.step(world.tick, *m_player, m_rules.surfaceOf(*m_player));
 }
 
 void TriggerSystem::clear() {
     m_rules.clear();
+    m_footsteps.clear();
+    m_player = nullptr;
     m_generation = ~std::uint64_t(0);
 }
 

@@ -10,6 +10,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <cstdlib>
 #include <filesystem>
 #include <string>
@@ -68,6 +69,14 @@ std::string records(const gameplay::Session& session) {
     return text;
 }
 
+std::vector<gameplay::NoiseEvent> noisesOf(const std::vector<gameplay::NoiseEvent>& noises,
+                                           const std::string& kind) {
+    std::vector<gameplay::NoiseEvent> chosen;
+    for (const auto& n : noises)
+        if (n.kind == kind) chosen.push_back(n);
+    return chosen;
+}
+
 const gameplay::TriggerSystem* triggers(const engine::Engine& engine) {
     for (const auto& system : engine.systems())
         if (auto* t = dynamic_cast<const gameplay::TriggerSystem*>(system.get())) return t;
@@ -101,13 +110,14 @@ TEST(Play, AFloorboardCreaksWhereThePlayerStepsOnIt) {
     const scene::Entity& player = *play.engine.entities().find("Player");
     const scene::Component& transform = *player.component("Transform");
     glm::vec3 stepped{0.0f};
-    while (play.session().noiseLog.empty() && play.engine.ticks() < 200) {
+    auto creaks = [&] { return noisesOf(play.session().noiseLog, "floorboard"); };
+    while (creaks().empty() && play.engine.ticks() < 200) {
         play.run(1);
         stepped = transform.value<glm::vec3>("position");
     }
-    ASSERT_EQ(play.session().noiseLog.size(), 1u);
-    EXPECT_EQ(play.session().noises.size(), 1u); // this tick's
-    const gameplay::NoiseEvent creak = play.session().noiseLog[0];
+    ASSERT_EQ(creaks().size(), 1u);
+    EXPECT_EQ(noisesOf(play.session().noises, "floorboard").size(), 1u); // this tick's
+    const gameplay::NoiseEvent creak = creaks()[0];
     // The boards span z -2..-4: the capsule touches them from z = -1.7, after 68 ticks.
     EXPECT_EQ(creak.tick, 68);
     EXPECT_EQ(creak.position, stepped); // where the player stood when it creaked
@@ -117,8 +127,8 @@ TEST(Play, AFloorboardCreaksWhereThePlayerStepsOnIt) {
     EXPECT_EQ(creak.kind, "floorboard");
     EXPECT_EQ(triggers(play.engine)->surfaceOf(player), "floorboard");
     play.run(131);
-    EXPECT_TRUE(play.session().noises.empty()); // cleared each step
-    EXPECT_EQ(play.session().noiseLog.size(), 1u);
+    EXPECT_TRUE(noisesOf(play.session().noises, "floorboard").empty()); // cleared each step
+    EXPECT_EQ(creaks().size(), 1u);
     EXPECT_EQ(records(play.session()), "68 Boards enter Player\n171 Boards leave Player\n");
     EXPECT_EQ(triggers(play.engine)->surfaceOf(player), "none");
 }
@@ -182,4 +192,27 @@ TEST(Play, DeathEndsTheRunCaught) {
     // The player walks on (the player system is not the rules') through the exit at tick 127,
     // but after the end no trigger fires.
     EXPECT_EQ(records(play.session()), "48 Spikes enter Player\n");
+}
+
+TEST(Play, FootstepsEveryStrideAreLouderOnTheBoards) {
+    // 0.025 m a tick: a footstep each 30 ticks (0.75 m), walking (loudness 0.3), on the
+    // floorboards 1.5 times as loud.
+    Play play("Floorboard.kscene", {{0, "MoveForward", 1}});
+    play.run(240);
+    std::string steps;
+    for (const gameplay::NoiseEvent& n : noisesOf(play.session().noiseLog, "footstep")) {
+        EXPECT_EQ(n.source, "Player");
+        steps += std::to_string(n.tick) + "@" + std::to_string(std::lround(n.loudness * 100)) + " ";
+    }
+    // Tick 0 only finds the player; 0.75 m is walked (in float sums) by tick 31, then every 30
+    // ticks. The boards are under the player from tick 68 to 171.
+    EXPECT_EQ(steps, "31@30 61@30 91@45 120@45 150@45 180@30 210@30 ");
+}
+
+TEST(Play, SneakingIsQuieter) {
+    Play play("Floorboard.kscene", {{0, "MoveForward", 1}, {0, "Sneak", 1}});
+    play.run(120);
+    auto steps = noisesOf(play.session().noiseLog, "footstep");
+    ASSERT_FALSE(steps.empty());
+    EXPECT_FLOAT_EQ(steps[0].loudness, 0.1f);
 }

@@ -5,6 +5,7 @@
 
 #include "runtime/core/Log.h"
 #include "runtime/gameplay/Events.h"
+#include "runtime/gameplay/Footsteps.h"
 #include "runtime/gameplay/TriggerRules.h"
 
 #include <memory>
@@ -226,4 +227,40 @@ TEST(TriggerRules, AfterTheEndNothingFires) {
     EXPECT_EQ(w.session.noiseLog.size(), 1u);
     EXPECT_EQ(entered, 1);
     EXPECT_DOUBLE_EQ(w.health("Player"), 60);
+}
+
+TEST(Footsteps, LoudnessIsTheGaitsTimesTheSurfacesAtMostOne) {
+    using gameplay::Footsteps;
+    EXPECT_FLOAT_EQ(Footsteps::loudness("walk", "none"), 0.3f);
+    EXPECT_FLOAT_EQ(Footsteps::loudness("walk", "floorboard"), 0.45f);
+    EXPECT_FLOAT_EQ(Footsteps::loudness("sneak", "tatami"), 0.05f);
+    EXPECT_FLOAT_EQ(Footsteps::loudness("crouch", "grass"), 0.09f);
+    EXPECT_FLOAT_EQ(Footsteps::loudness("run", "gravel"), 0.84f);
+    EXPECT_FLOAT_EQ(Footsteps::loudness("run", "floorboard"), 0.9f);
+    gameplay::Session session;
+    session.actions["Run"] = 1;
+    EXPECT_EQ(Footsteps::gaitOf(session), "run");
+    session.actions["Sneak"] = 1;
+    EXPECT_EQ(Footsteps::gaitOf(session), "sneak");
+    session.actions["Crouch"] = 1;
+    EXPECT_EQ(Footsteps::gaitOf(session), "crouch");
+}
+
+TEST(Footsteps, EveryStrideWalkedButNotATeleport) {
+    test::GameplayWorld w;
+    w.load(entityXml("Player", "Hero"));
+    gameplay::Footsteps footsteps(w.session);
+    scene::Entity& player = w.entity("Player");
+    for (int i = 0; i <= 8; ++i) {
+        w.moveTo("Player", {0.25f * float(i), 5.0f * float(i), 0}); // climbing is not walking
+        footsteps.step(i, player, "wood");
+    }
+    w.moveTo("Player", {30, 0, 0}); // a teleport
+    footsteps.step(9, player, "wood");
+    ASSERT_EQ(w.session.noiseLog.size(), 2u);
+    EXPECT_EQ(w.session.noiseLog[0].tick, 3); // 0.75 m
+    EXPECT_EQ(w.session.noiseLog[1].tick, 6);
+    EXPECT_EQ(w.session.noiseLog[1].position, glm::vec3(1.5f, 30, 0));
+    EXPECT_FLOAT_EQ(w.session.noiseLog[1].loudness, 0.36f);
+    EXPECT_EQ(w.session.noiseLog[1].kind, "footstep");
 }
