@@ -153,6 +153,21 @@ std::vector<Case> cases() {
                    "packages/Game/scenes/Level.kscene:6:39",
                    "`Common/meshes/box.obj`: package `Game` does not depend on `Common`",
                    ""});
+    all.push_back({"trigger-command-unknown-entity",
+                   {{"packages/Game/scenes/Level.kscene",
+                     kHeader + "<scene name=\"Level\">\n"
+                               "    <entities>\n"
+                               "        <entity name=\"A\" template=\"Common/Thing\">\n"
+                               "            <component name=\"Trigger\" type=\"TriggerVolume\">\n"
+                               "                <property name=\"onLeave\" "
+                               "value=\"Nobody.Health.Heel 10\"/>\n"
+                               "            </component>\n"
+                               "        </entity>\n"
+                               "    </entities>\n"
+                               "</scene>\n"}},
+                   "packages/Game/scenes/Level.kscene:6:49",
+                   "`A.Trigger.onLeave`: unknown entity `Nobody`",
+                   ""});
     all.push_back({"parent-from-undeclared-package",
                    {{"packages/Game/package.kpackage", noDependency},
                     {"packages/Game/templates/Crate.ktemplate",
