@@ -8,51 +8,15 @@
 
 namespace kage::ai {
 
-namespace {
-
-float number(const scene::Component& component, std::string_view name, float fallback) {
-    if (component.type().propertyIndex(name) < 0) return fallback;
-    const core::PropertyValue& value = component.get(name);
-    if (const double* d = std::get_if<double>(&value)) return float(*d);
-    if (const long long* i = std::get_if<long long>(&value)) return float(*i);
-    return fallback;
-}
-
-std::string text(const scene::Component& component, std::string_view name) {
-    if (component.type().propertyIndex(name) < 0) return {};
-    if (const std::string* s = std::get_if<std::string>(&component.get(name))) return *s;
-    return {};
-}
-
-} // namespace
-
 Agent::~Agent() {
     if (m_manager) m_manager->unregisterAgent(this);
-}
-
-AgentProperties Agent::tunables() const {
-    AgentProperties p;
-    p.sightRadius = number(*this, "sightRadius", p.sightRadius);
-    p.loseSightRadius = number(*this, "loseSightRadius", p.loseSightRadius);
-    p.peripheralHalfAngle = number(*this, "peripheralHalfAngle", p.peripheralHalfAngle);
-    p.lightThreshold = number(*this, "lightThreshold", p.lightThreshold);
-    p.hearingThreshold = number(*this, "hearingThreshold", p.hearingThreshold);
-    p.nearDistance = number(*this, "nearDistance", p.nearDistance);
-    p.farDistance = number(*this, "farDistance", p.farDistance);
-    p.astrayThreshold = number(*this, "astrayThreshold", p.astrayThreshold);
-    p.timedAlertDuration = number(*this, "timedAlertDuration", p.timedAlertDuration);
-    p.health = number(*this, "health", p.health);
-    p.lowHealthLevel = number(*this, "lowHealthLevel", p.lowHealthLevel);
-    p.faintDuration = number(*this, "faintDuration", p.faintDuration);
-    p.fellowRadius = number(*this, "fellowRadius", p.fellowRadius);
-    return p;
 }
 
 bool Agent::setTables(std::shared_ptr<const TableSet> tables, core::Diagnostics& diagnostics) {
     if (!tables || tables->tableCount() == 0) return false;
     const Library& library = tables->library();
     core::SourceLocation where{tables->table(0).path, 0, 0};
-    std::string defaultName = text(*this, "defaultState");
+    const std::string& defaultName = m_defaultState;
     int defaultState =
         defaultName.empty() ? tables->table(0).startState : library.stateIndex(defaultName);
     if (defaultState < 0) {
@@ -62,14 +26,14 @@ bool Agent::setTables(std::shared_ptr<const TableSet> tables, core::Diagnostics&
                               : "unknown default state `" + defaultName + "`");
         return false;
     }
-    std::string globalName = text(*this, "globalState");
+    const std::string& globalName = m_globalState;
     int globalState = globalName.empty() ? -1 : library.stateIndex(globalName);
     if (!globalName.empty() && globalState < 0) {
         diagnostics.error(where, "unknown global state `" + globalName + "`");
         return false;
     }
     m_brain = std::make_unique<AgentBrain>(std::move(tables), defaultState, globalState);
-    m_brain->properties() = tunables();
+    m_brain->properties() = m_tunables;
     if (m_manager) m_brain->context().fellows = m_manager;
     m_sinceThink = 0.0;
     m_brain->start();
@@ -78,7 +42,7 @@ bool Agent::setTables(std::shared_ptr<const TableSet> tables, core::Diagnostics&
 
 void Agent::update(double seconds) {
     if (!m_brain) return;
-    double interval = std::max(0.01, double(number(*this, "thinkInterval", 0.1f)));
+    double interval = std::max(0.01, double(m_thinkInterval));
     m_sinceThink += seconds;
     // A long frame runs the ticks it owes, but never more than a few (no spiral after a stall).
     for (int i = 0; m_sinceThink >= interval && i < 4; ++i) {
@@ -103,9 +67,8 @@ std::string Agent::globalState() const {
 }
 
 AIManager* Agent::findManager() const {
-    std::string name = text(*this, "aiManager");
-    if (name.empty()) return nullptr;
-    scene::Entity* entity = this->entity().manager().find(name);
+    if (m_aiManager.empty()) return nullptr;
+    scene::Entity* entity = this->entity().manager().find(m_aiManager);
     if (!entity) return nullptr;
     return dynamic_cast<AIManager*>(entity->componentOfType("AIManager"));
 }
@@ -116,7 +79,8 @@ void Agent::onCreate() {
 }
 
 void Agent::onPropertyChanged(int /*index*/) {
-    if (m_brain) m_brain->properties() = tunables();
+    // The bound members already hold the new value; the brain thinks with its own copy.
+    if (m_brain) m_brain->properties() = m_tunables;
 }
 
 void Agent::onDestroy() {

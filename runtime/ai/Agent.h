@@ -19,6 +19,10 @@ class AIManager;
  * `aiManager` property. The table is compiled by whoever resolves package paths (the engine)
  * and handed over with setTables(); from then on update() runs think ticks every
  * `thinkInterval` seconds. The world it perceives is plugged into brain()->context().
+ *
+ * Every property is bound to a member (ai/Module.cpp: the tunables to the fields of
+ * `m_tunables`, declared once in AgentProperties with their defaults), so the members always
+ * equal the component's values; an edit reaches the brain's copy in onPropertyChanged.
  */
 class Agent : public scene::Component {
 public:
@@ -38,14 +42,28 @@ public:
     std::string globalState() const;
 
     /** The designer-tunable properties as currently set on the component. */
-    AgentProperties tunables() const;
+    const AgentProperties& tunables() const { return m_tunables; }
+    /** The behaviour table's package path ("" for none). */
+    const std::string& table() const { return m_table; }
+    float thinkInterval() const { return m_thinkInterval; }
 
     void onCreate() override;
     void onPropertyChanged(int index) override;
     void onDestroy() override;
 
 private:
+    // The registration binds the properties to these members.
+    friend void registerModule(scene::Registries& registries);
+
     AIManager* findManager() const;
+
+    std::string m_table;
+    std::string m_defaultState;
+    std::string m_globalState = "StateGlobal";
+    float m_thinkInterval = 0.1f;
+    std::string m_aiManager = "AIManager";
+    AgentProperties m_tunables;
+
     AIManager* m_manager = nullptr;
     std::unique_ptr<AgentBrain> m_brain;
     double m_sinceThink = 0.0;

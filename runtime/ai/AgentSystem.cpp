@@ -21,7 +21,7 @@ void AgentSystem::load(scene::WorldContext& world, core::Diagnostics& diagnostic
     std::map<std::string, std::shared_ptr<const TableSet>> compiled;
     for (Agent* agent : agents(world.entities)) {
         scene::Entity& entity = agent->entity();
-        const std::string& table = agent->value<core::AssetPath>("table").path;
+        const std::string& table = agent->table();
         if (table.empty()) continue;
         const scene::SceneEntity* description = world.scene.find(entity.name());
         core::SourceLocation where =

@@ -12,24 +12,24 @@ class Library;
 
 /**
  * The designer-tunable properties of one agent (the thesis's personalisation: agents sharing a
- * table still differ). The Agent component exposes each as a property with these defaults and
- * ranges; distances are metres, times seconds, angles degrees.
+ * table still differ). The Agent component exposes each field as the property of the same name,
+ * bound to it (ai/Module.cpp, where each one's range and description are written): the defaults
+ * here are the properties' defaults. Distances are metres, times seconds, angles degrees.
  */
 struct AgentProperties {
-    float sightRadius = 15.0f;         // sees the player up to here (0..200)
-    float loseSightRadius = 20.0f;     // keeps seeing an already-seen player up to here (0..300)
-    float peripheralHalfAngle = 60.0f; // half the field of view (0..180)
-    float lightThreshold = 0.25f; // the player is visible where the light is at least this (0..1)
-    float hearingThreshold =
-        0.2f;                  // noises at least this loud where the agent stands are heard (0..1)
-    float nearDistance = 2.0f; // SensePlayerNear (0..50)
-    float farDistance = 12.0f; // SensePlayerFar (0..500)
-    float astrayThreshold = 25.0f;   // SenseAgentAstray: distance from home (0..1000)
-    float timedAlertDuration = 6.0f; // SenseTimedAlertTooLong (0..600)
-    float health = 100.0f;           // hit points at start (0..10000)
-    float lowHealthLevel = 25.0f;    // SenseAgentLowHealth at or below this (0..10000)
-    float faintDuration = 8.0f;      // SenseFaintTooLong (0..600)
-    float fellowRadius = 10.0f; // SenseFellowAgents: how near an alarmed fellow must be (0..200)
+    float sightRadius = 15.0f;
+    float loseSightRadius = 20.0f;
+    float peripheralHalfAngle = 60.0f;
+    float lightThreshold = 0.25f;
+    float hearingThreshold = 0.2f;
+    float nearDistance = 2.0f;
+    float farDistance = 12.0f;
+    float astrayThreshold = 25.0f;
+    float timedAlertDuration = 6.0f;
+    float health = 100.0f;
+    float lowHealthLevel = 25.0f;
+    float faintDuration = 8.0f;
+    float fellowRadius = 10.0f;
 };
 
 /**

@@ -11,6 +11,7 @@
 #include "runtime/gameplay/Module.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
+#include "runtime/render/Components.h"
 #include "runtime/render/Module.h"
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/ProjectContext.h"
@@ -189,16 +190,16 @@ bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
 void Engine::checkMeshAssets(core::Diagnostics& diagnostics) const {
     std::set<std::string> checked;
     for (const scene::Entity* entity : m_entities->entities()) {
-        const scene::Component* mesh = entity->componentOfType("Mesh");
+        const auto* mesh = entity->find<render::MeshComponent>();
         if (!mesh) continue;
-        for (const char* name : {"mesh", "lod1Mesh", "lod2Mesh", "lod3Mesh"}) {
-            int index = mesh->type().propertyIndex(name);
-            const auto* asset =
-                index < 0 ? nullptr : std::get_if<core::AssetPath>(&mesh->get(index));
-            if (!asset || asset->path.empty() || !checked.insert(asset->path).second) continue;
+        std::vector<const std::string*> files{&mesh->mesh};
+        for (const render::LodLevel& lod : mesh->lods)
+            files.push_back(&lod.mesh);
+        for (const std::string* path : files) {
+            if (path->empty() || !checked.insert(*path).second) continue;
             // A missing file was reported by the scene check; only files that exist are read.
-            if (auto file = m_files.tryResolve(asset->path, nullptr))
-                geometry::importMesh(*file, diagnostics, asset->path);
+            if (auto file = m_files.tryResolve(*path, nullptr))
+                geometry::importMesh(*file, diagnostics, *path);
         }
     }
 }

@@ -10,58 +10,80 @@ namespace kage::engine {
 
 namespace {
 
-template <class T> const T* property(const scene::Component& c, const char* name) {
+/** Transform and SoundSource are plain components of the Core and Audio modules (no classes of
+ *  their own yet): still read by name. */
+const double* number(const scene::Component& c, const char* name) {
     int index = c.type().propertyIndex(name);
-    return index < 0 ? nullptr : std::get_if<T>(&c.get(index));
+    return index < 0 ? nullptr : std::get_if<double>(&c.get(index));
 }
 
 glm::vec3 positionOf(const scene::Entity& e) {
     if (const scene::Component* t = e.componentOfType("Transform"))
-        if (const glm::vec3* p = property<glm::vec3>(*t, "position")) return *p;
+        if (const auto* p = std::get_if<glm::vec3>(&t->get("position"))) return *p;
     return glm::vec3(0);
+}
+
+/** The player's loudness now: its SoundSource noises and its recent noise events, fading. */
+float playerLoudness(Engine& engine, const scene::Entity& player) {
+    float loudest = 0;
+    for (const auto& c : player.components())
+        if (c->type().name == "SoundSource")
+            if (const double* noise = number(*c, "noise")) loudest = std::max(loudest, float(*noise));
+    const auto& log = engine.session().noiseLog;
+    const double window = kHudNoiseSeconds / engine.fixedStep(); // in ticks
+    for (auto it = log.rbegin(); it != log.rend(); ++it) {
+        double age = double(engine.ticks() - it->tick);
+        if (age >= window) break; // the log is in tick order: older ones are out of the window
+        if (it->source == player.name())
+            loudest = std::max(loudest, it->loudness * float(1 - std::max(0.0, age) / window));
+    }
+    return std::clamp(loudest, 0.0f, 1.0f);
 }
 
 } // namespace
 
 render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient) {
     render::HudValues values;
-    scene::Entity* player = engine.entities().find("Player");
-    if (player && player->isPendingDestroy()) player = nullptr;
+    const PlayerState state = engine.playerState();
+    scene::Entity* player = state.present ? engine.entities().find(state.name) : nullptr;
     glm::vec3 at(0);
-    bool placed = false;
-    std::vector<render::Light> lights;
-    const double time = engine.simulatedSeconds();
-    for (scene::Entity* e : engine.entities().entities()) {
-        if (e->isPendingDestroy()) continue;
-        if (render::Light light; render::entityLight(*e, positionOf(*e), time, light))
-            lights.push_back(light);
-        if (!player && !placed && e->componentOfType("PlayerStart")) {
-            at = positionOf(*e);
-            placed = true;
-        }
-    }
     if (player) {
-        at = positionOf(*player);
-        if (const scene::Component* h = player->componentOfType("Health")) {
-            const double* health = property<double>(*h, "health");
-            const double* maxHealth = property<double>(*h, "maxHealth");
-            if (health && maxHealth && *maxHealth > 0)
-                values.health = float(std::clamp(*health / *maxHealth, 0.0, 1.0));
-        }
-        float loudest = 0;
-        for (const auto& c : player->components())
-            if (c->type().name == "SoundSource")
-                if (const double* noise = property<double>(*c, "noise"))
-                    loudest = std::max(loudest, float(*noise));
-        values.sound = std::clamp(loudest, 0.0f, 1.0f);
+        at = state.position;
+        if (state.maxHealth > 0)
+            values.health = std::clamp(state.health / state.maxHealth, 0.0f, 1.0f);
+        values.sound = playerLoudness(engine, *player);
+    } else {
+        for (const scene::Entity* e : engine.entities().entities())
+            if (!e->isPendingDestroy() && e->componentOfType("PlayerStart")) {
+                at = positionOf(*e);
+                break;
+            }
     }
-    values.light = render::lightLevelAt(lights, at, ambient);
+    values.light = lighting::lightLevelAt(engine.entities(), at, engine.simulatedSeconds(), ambient);
     return values;
+}
+
+render::EndSummary endSummary(const gameplay::Session& session) {
+    render::EndSummary summary;
+    const std::string reason = session.ended.value_or("");
+    summary.title = reason == "caught"           ? "You were caught"
+                    : reason == "target reached" ? "Mission complete"
+                                                 : reason;
+    const gameplay::ScoreState& score = session.score;
+    summary.lines = {"Points " + std::to_string(score.points),
+                     "Pickups " + std::to_string(score.pickups),
+                     "Detections " + std::to_string(score.detections),
+                     "Alerts " + std::to_string(score.alerts),
+                     "Kills " + std::to_string(score.kills)};
+    for (const std::string& award : score.awards)
+        summary.lines.push_back("Award: " + award);
+    return summary;
 }
 
 View::View(Engine& engine)
     : m_engine(engine), m_renderer(std::make_unique<render::Renderer>(engine.files())),
-      m_particleTicks(engine.ticks()) {}
+      m_particleTicks(engine.ticks()),
+      m_notificationsShown(engine.session().notifications.size()) {}
 
 View::~View() = default;
 
@@ -77,7 +99,20 @@ void View::update() {
     if (ticks < m_particleTicks) m_particleTicks = ticks; // a new play
     for (; m_particleTicks < ticks; ++m_particleTicks)
         m_particles.update(float(m_engine.fixedStep()));
-    if (m_hudFromGame) m_hud.setValues(playerHudValues(m_engine, m_renderer->ambient()));
+    if (m_hudFromGame) updateHud();
+}
+
+void View::updateHud() {
+    m_hud.setValues(playerHudValues(m_engine, m_renderer->ambient()));
+    const gameplay::Session& session = m_engine.session();
+    // A new play starts its list afresh: only what appears from then on is new.
+    if (session.notifications.size() < m_notificationsShown) m_notificationsShown = 0;
+    for (; m_notificationsShown < session.notifications.size(); ++m_notificationsShown)
+        m_hud.notify(session.notifications[m_notificationsShown]);
+    if (session.ended)
+        m_hud.showEnd(endSummary(session));
+    else if (m_hud.screen() == render::HudScreen::End)
+        m_hud.showScreen(render::HudScreen::Playing);
 }
 
 void View::render(const render::Camera& camera, int width, int height, double hudClock,

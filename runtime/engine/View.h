@@ -1,6 +1,8 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+#include "runtime/gameplay/Session.h"
+#include "runtime/lighting/LightComponents.h"
 #include "runtime/render/Hud.h"
 #include "runtime/render/Particles.h"
 #include "runtime/render/Renderer.h"
@@ -15,16 +17,24 @@ class Engine;
 
 /**
  * What the HUD shows for the player, each 0..1, read from the game:
- * * health: the player's Health component, health / maxHealth (1 without one);
- * * light: how lit the player stands, render::lightLevelAt over the scene's lights (Light
- *   components, sound halos excluded) and `ambient`, at the player's position;
- * * sound: how loud the player is, the loudest `noise` of the SoundSource components on the
- *   player entity (clamped to 0..1).
- * The player is the entity named "Player"; without one, health is full and light and sound
- * are measured at the PlayerStart (nothing is heard there).
+ * * health: Engine::playerState()'s health / maxHealth (1 without a player or a Health);
+ * * light: how lit the player stands, lighting::lightLevelAt (the scene's Light components, sound
+ *   halos excluded, and `ambient`) at the player's position: the same function perception reads;
+ * * sound: how loud the player is, the louder of (a) the loudest `noise` of the SoundSource
+ *   components on the player entity and (b) the player's noise events in the session's log
+ *   (footsteps, landings…), each fading linearly to 0 over kHudNoiseSeconds after its tick.
+ * The player is the entity with a PlayerController (Engine::playerState); without one, health is
+ * full and light is measured at the PlayerStart (nothing is heard there).
  */
-render::HudValues playerHudValues(Engine& engine,
-                                  glm::vec3 ambient = glm::vec3(0.04f, 0.045f, 0.06f));
+render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient = lighting::kDefaultAmbient);
+
+/** Seconds a noise event of the player's keeps the HUD's sound bar up (fading linearly). */
+inline constexpr double kHudNoiseSeconds = 0.5;
+
+/** The end screen's text for a session that ended: "You were caught" (reason `caught`),
+ *  "Mission complete" (`target reached`; any other reason is shown as it is), then the score's
+ *  counters and awards. */
+render::EndSummary endSummary(const gameplay::Session& session);
 
 /**
  * The render façade hosts draw the engine's game through (`kage play`'s window, the studio's
@@ -51,8 +61,9 @@ public:
     bool initialize(core::Diagnostics& diagnostics);
 
     /** Advances the particle systems by the fixed steps the engine ran since the last call
-     * (systems follow the scene's ParticleSystem entities and outlive them) and reads the
-     * HUD's values from the game. */
+     * (systems follow the scene's ParticleSystem entities and outlive them) and, with the HUD
+     * from the game, reads its values, turns the session's new notifications into HUD
+     * notifications (each once, in order) and shows the end screen once the session ended. */
     void update();
 
     /**
@@ -75,7 +86,11 @@ private:
     std::unique_ptr<render::Renderer> m_renderer;
     render::ParticleWorld m_particles;
     render::Hud m_hud;
+    /** The HUD's part of update(): values, new notifications, the end screen. */
+    void updateHud();
+
     long long m_particleTicks = 0; // the engine step the particles have reached
+    std::size_t m_notificationsShown = 0; // session notifications already handed to the HUD
     bool m_hudFromGame = true;
 };
 

@@ -10,7 +10,7 @@ endif()
 set(kage_geometry_sources
     Mesh.cpp Topology.cpp Primitives.cpp Bounds.cpp Bvh.cpp
     ObjFormat.cpp MeshImport.cpp ModelChecks.cpp GltfImport.cpp
-    HalfEdge.cpp Lod.cpp MeshReport.cpp)
+    HalfEdge.cpp Lod.cpp MeshReport.cpp Lighting.cpp)
 
 kage_library(kage_geometry
     SOURCES ${kage_geometry_sources}

@@ -17,9 +17,19 @@ struct HudValues {
 
 enum class HudScreen { Playing, Loading, End };
 
+/** What the end screen says: a title ("Mission complete", "You were caught") and the lines under
+ *  it (the score). */
+struct EndSummary {
+    std::string title;
+    std::vector<std::string> lines;
+};
+
 /**
  * The game's 2D layer (thesis 6.4): health, light and sound bars on a translucent panel,
  * pickup notifications, and the loading and end screens, as overlay quads for the renderer.
+ * Text (notification captions, the end screen) is drawn with HudText.h's built-in pixel font.
+ * The end screen dims the game's frame and writes its summary over it; the loading screen covers
+ * the window with its image.
  *
  * A pickup notification is an animated texture (frames stacked vertically). The thesis's
  * notification started mid-animation because its texture's clock ran from load time; here a
@@ -28,8 +38,9 @@ enum class HudScreen { Playing, Loading, End };
  * \code
  * Hud hud;
  * hud.setValues({.health = 0.8f, .light = 0.3f});
- * hud.notifyPickup();
+ * hud.notify("Health pack");
  * hud.submit(renderer, now); // each frame, after the scene
+ * hud.showEnd({"Mission complete", {"Pickups 3"}});
  * \endcode
  */
 class Hud {
@@ -38,8 +49,13 @@ public:
     const HudValues& values() const { return m_values; }
     void showScreen(HudScreen screen) { m_screen = screen; }
     HudScreen screen() const { return m_screen; }
-    /** Queues a pickup notification; it starts when next drawn. */
-    void notifyPickup();
+    /** Shows the end screen with `summary`. */
+    void showEnd(EndSummary summary);
+    const EndSummary& endSummary() const { return m_end; }
+    /** Queues a pickup notification with a caption under its animation ("" for none); it starts
+     *  when next drawn. */
+    void notify(std::string caption);
+    void notifyPickup() { notify({}); }
     int pendingNotifications() const { return int(m_notifications.size()); }
 
     /** The quads of this frame for a `width` x `height` window; starts and retires notifications.
@@ -53,10 +69,16 @@ public:
 
 private:
     struct Notification {
+        std::string caption;
         std::optional<double> start; // set on the first frame drawn
     };
+    void addBars(std::vector<OverlayQuad>& quads, float width, float height) const;
+    void addNotification(std::vector<OverlayQuad>& quads, double time, float width, float height);
+    void addEndScreen(std::vector<OverlayQuad>& quads, float width, float height) const;
+
     HudValues m_values;
     HudScreen m_screen = HudScreen::Playing;
+    EndSummary m_end;
     std::vector<Notification> m_notifications;
 };
 

@@ -1,5 +1,6 @@
 #include "runtime/render/Particles.h"
 
+#include "runtime/render/Components.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/EntityManager.h"
 
@@ -194,30 +195,28 @@ std::size_t ParticleWorld::particleCount() const {
 }
 
 namespace {
-template <class T> const T* property(const scene::Component& c, const char* name) {
-    int index = c.type().propertyIndex(name);
-    return index < 0 ? nullptr : std::get_if<T>(&c.get(index));
+/** Transform is the Core module's plain component: still read by name. */
+glm::vec3 positionOf(const scene::Entity& entity) {
+    if (const scene::Component* t = entity.componentOfType("Transform"))
+        if (const auto* p = std::get_if<glm::vec3>(&t->get("position"))) return *p;
+    return glm::vec3(0);
 }
 } // namespace
 
 void syncParticles(scene::EntityManager& entities, ParticleWorld& world) {
     std::vector<std::string> alive;
     for (scene::Entity* e : entities.entities()) {
-        const scene::Component* c = e->componentOfType("ParticleSystem");
+        const auto* c = e->find<ParticleSystemComponent>();
         if (!c || e->isPendingDestroy()) continue;
-        const core::EnumValue* preset = property<core::EnumValue>(*c, "preset");
-        auto settings = particlePreset(preset ? preset->name : "torch");
+        auto settings = particlePreset(c->preset);
         if (!settings) continue;
-        if (const double* rate = property<double>(*c, "rate"); rate && *rate >= 0) {
+        if (c->rate >= 0) {
             // A rate of its own keeps the emitter running, one-shot presets (blood, wood
             // chips, sawdust) included: their burst, then this rate until the entity goes.
-            settings->rate = float(*rate);
+            settings->rate = c->rate;
             settings->emitterDuration = -1;
         }
-        glm::vec3 position(0);
-        if (const scene::Component* t = e->componentOfType("Transform"))
-            if (const glm::vec3* p = property<glm::vec3>(*t, "position")) position = *p;
-        world.system(e->name(), *settings, position);
+        world.system(e->name(), *settings, positionOf(*e));
         alive.push_back(e->name());
     }
     world.retireAllBut(alive);

@@ -4,6 +4,7 @@
 #include "runtime/geometry/Mesh.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/io/PackageFileSystem.h"
+#include "runtime/render/Components.h"
 #include "runtime/render/DrawContext.h"
 #include "runtime/render/GlowPass.h"
 #include "runtime/render/LitPass.h"
@@ -22,74 +23,30 @@ namespace kage::render {
 
 namespace {
 
-template <class T> const T* property(const scene::Component& c, const char* name) {
-    int index = c.type().propertyIndex(name);
-    return index < 0 ? nullptr : std::get_if<T>(&c.get(index));
-}
+/** An entity's Transform. Transform is the Core module's plain component (no class of its own
+ *  yet), so it is still read by name; the Render module's components are read as members. */
+struct Placement {
+    glm::vec3 position{0};
+    glm::mat4 model{1.0f};
+};
 
-template <class T> T propertyOr(const scene::Component& c, const char* name, T fallback) {
-    const T* v = property<T>(c, name);
-    return v ? *v : fallback;
+Placement placementOf(const scene::Entity& entity) {
+    Placement p;
+    const scene::Component* t = entity.componentOfType("Transform");
+    if (!t) return p;
+    auto read = [t]<class T>(const char* name, T fallback) {
+        const T* v = std::get_if<T>(&t->get(name));
+        return v ? *v : fallback;
+    };
+    p.position = read("position", glm::vec3(0));
+    glm::quat rotation = read("rotation", glm::quat(1, 0, 0, 0));
+    glm::vec3 scale = read("scale", glm::vec3(1));
+    p.model = glm::translate(glm::mat4(1.0f), p.position) * glm::mat4_cast(rotation) *
+              glm::scale(glm::mat4(1.0f), scale);
+    return p;
 }
 
 } // namespace
-
-bool entityLight(const scene::Entity& entity, const glm::vec3& position, double time, Light& out) {
-    const scene::Component* l = entity.componentOfType("Light");
-    if (!l) return false;
-    Light light;
-    std::string type = propertyOr<core::EnumValue>(*l, "type", {"point"}).name;
-    light.type = type == "box"           ? LightType::Box
-                 : type == "directional" ? LightType::Directional
-                                         : LightType::Point;
-    core::Colour c = propertyOr<core::Colour>(*l, "colour", {});
-    light.colour = {c.r, c.g, c.b};
-    light.intensity = float(propertyOr<double>(*l, "intensity", 1));
-    light.range = float(propertyOr<double>(*l, "range", 10));
-    light.extents = propertyOr<glm::vec3>(*l, "extents", glm::vec3(1));
-    light.direction = propertyOr<glm::vec3>(*l, "direction", glm::vec3(0, -1, 0));
-    light.position = position;
-    bool on = true;
-    if (scene::Component* h = entity.componentOfType("SoundHalo")) {
-        SoundHalo halo;
-        halo.start = propertyOr<double>(*h, "start", 0);
-        halo.end = propertyOr<double>(*h, "end", 1);
-        halo.startExtents = propertyOr<glm::vec3>(*h, "startExtents", halo.startExtents);
-        halo.endExtents = propertyOr<glm::vec3>(*h, "endExtents", halo.endExtents);
-        halo.startIntensity = float(propertyOr<double>(*h, "startIntensity", halo.startIntensity));
-        halo.endIntensity = float(propertyOr<double>(*h, "endIntensity", halo.endIntensity));
-        on = halo.at(time, light);
-    }
-    if (on) out = light;
-    return on;
-}
-
-float lightLevelAt(const std::vector<Light>& lights, const glm::vec3& point, glm::vec3 ambient) {
-    // The lit shader's terms without the surface: colour x intensity x attenuation, summed,
-    // as luminance (Rec. 709 weights). Point: (1 - d / range)^2 as in lighting.glsl; box:
-    // inside the box only, the shader's attenuation and falloff textures approximated by
-    // linear ramps to the box's edges; directional: full. Sound halos are not light.
-    auto luminance = [](glm::vec3 c) { return 0.2126f * c.r + 0.7152f * c.g + 0.0722f * c.b; };
-    float sum = luminance(ambient);
-    for (const Light& light : lights) {
-        if (light.halo) continue;
-        float a = 0;
-        if (light.type == LightType::Point) {
-            float x = std::clamp(1.0f - glm::distance(point, light.position) /
-                                            std::max(1e-4f, light.range),
-                                 0.0f, 1.0f);
-            a = x * x;
-        } else if (light.type == LightType::Box) {
-            glm::vec3 q =
-                glm::abs(point - light.position) / glm::max(light.extents, glm::vec3(1e-4f));
-            if (q.x <= 1 && q.y <= 1 && q.z <= 1) a = (1 - std::max(q.x, q.z)) * (1 - q.y);
-        } else {
-            a = 1;
-        }
-        sum += luminance(light.colour) * light.intensity * a;
-    }
-    return std::clamp(sum, 0.0f, 1.0f);
-}
 
 Camera Camera::lookAt(glm::vec3 eye, glm::vec3 target, glm::vec3 up) {
     Camera c;
@@ -115,16 +72,6 @@ int flipbookFrame(const MaterialTexture& texture, double start, double time) {
     long long frame = (long long)(std::floor(elapsed + 1e-9));
     return texture.loop ? int(frame % texture.frames)
                         : int(std::min<long long>(frame, texture.frames - 1));
-}
-
-bool SoundHalo::at(double time, Light& light) const {
-    if (time < start || time > end || end <= start) return false;
-    float a = float((time - start) / (end - start));
-    light.type = LightType::Box;
-    light.halo = true;
-    light.extents = glm::mix(startExtents, endExtents, a);
-    light.intensity = startIntensity + (endIntensity - startIntensity) * a;
-    return true;
 }
 
 /** The passes of a frame and the context they draw with (the skydome and the overlays are drawn
@@ -273,75 +220,59 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
     const std::uint64_t pass = ++m_submitPass;
     for (scene::Entity* entity : entities.entities()) {
         if (entity->isPendingDestroy()) continue;
-        glm::mat4 model(1.0f);
-        glm::vec3 position(0);
-        glm::quat rotation(1, 0, 0, 0);
-        if (scene::Component* t = entity->componentOfType("Transform")) {
-            position = propertyOr<glm::vec3>(*t, "position", glm::vec3(0));
-            rotation = propertyOr<glm::quat>(*t, "rotation", glm::quat(1, 0, 0, 0));
-            glm::vec3 scale = propertyOr<glm::vec3>(*t, "scale", glm::vec3(1));
-            model = glm::translate(glm::mat4(1.0f), position) * glm::mat4_cast(rotation) *
-                    glm::scale(glm::mat4(1.0f), scale);
-        }
-        if (scene::Component* m = entity->componentOfType("Mesh");
-            m && propertyOr<bool>(*m, "visible", true)) {
-            std::array<std::string, 4> files{propertyOr<core::AssetPath>(*m, "mesh", {}).path};
-            std::array<float, 3> distances{};
-            int levels = 0;
-            for (int level = 1; level <= 3; ++level) {
-                std::string n = std::to_string(level);
-                files[std::size_t(level)] =
-                    propertyOr<core::AssetPath>(*m, ("lod" + n + "Mesh").c_str(), {}).path;
-                distances[std::size_t(level - 1)] =
-                    float(propertyOr<double>(*m, ("lod" + n + "Distance").c_str(), 20.0 * level));
-                if (!files[std::size_t(level)].empty() && levels == level - 1) levels = level;
-            }
-            auto [slot, fresh] = m_drawState.try_emplace(entity->name());
-            EntityDrawState& drawn = slot->second;
-            // A name seen for the first time, or now another entity's: start afresh. The
-            // clock going back (a replay) restarts the flip-books too.
-            if (fresh || drawn.serial != entity->serial() || time < drawn.firstSeen)
-                drawn = EntityDrawState{entity->serial(), time, 0, pass};
-            drawn.lastPass = pass;
-            int& state = drawn.lod;
-            float distance = glm::distance(camera.position, position);
-            state =
-                geometry::selectLevelOfDetail(distance, state, distances, levels,
-                                              float(propertyOr<double>(*m, "lodHysteresis", 0.1)));
-            if (!files[std::size_t(state)].empty()) {
-                MeshId id = meshFile(files[std::size_t(state)], diagnostics);
-                if (id >= 0) {
-                    m_items.push_back({id, propertyOr<core::AssetPath>(*m, "material", {}).path,
-                                       model, drawn.firstSeen});
-                    ++m_statistics.meshesPerLod[std::size_t(state)];
-                }
-            }
-        }
-        if (Light light; entityLight(*entity, position, time, light)) m_lights.push_back(light);
-        if (scene::Component* w = entity->componentOfType("Water")) {
-            glm::vec2 size = propertyOr<glm::vec2>(*w, "size", glm::vec2(10));
-            std::string material = propertyOr<core::AssetPath>(*w, "material", {}).path;
-            m_items.push_back({planeMesh(size.x, size.y),
-                               material.empty() ? "Base/materials/Water.kmaterial" : material,
-                               glm::translate(glm::mat4(1.0f), position)});
-        }
-        if (scene::Component* sky = entity->componentOfType("Skydome")) {
-            std::string material = propertyOr<core::AssetPath>(*sky, "material", {}).path;
-            m_skyMaterial = material.empty() ? "Base/materials/Sky.kmaterial" : material;
-        }
-        if (scene::Component* w = entity->componentOfType("SoundWave")) {
+        const Placement placed = placementOf(*entity);
+        if (const auto* mesh = entity->find<MeshComponent>(); mesh && mesh->visible)
+            submitMesh(*entity, *mesh, placed.model, glm::distance(camera.position, placed.position),
+                       time, pass, diagnostics);
+        if (Light light; lighting::entityLight(*entity, placed.position, time, light))
+            m_lights.push_back(light);
+        if (const auto* water = entity->find<WaterComponent>())
+            m_items.push_back({planeMesh(water->size.x, water->size.y),
+                               water->material.empty() ? "Base/materials/Water.kmaterial"
+                                                       : water->material,
+                               glm::translate(glm::mat4(1.0f), placed.position)});
+        if (const auto* sky = entity->find<SkydomeComponent>())
+            m_skyMaterial = sky->material.empty() ? "Base/materials/Sky.kmaterial" : sky->material;
+        if (const auto* wave = entity->find<SoundWaveComponent>()) {
             SoundWaveSource s;
-            s.position = position;
-            s.startTime = propertyOr<double>(*w, "startTime", 0);
-            s.speed = float(propertyOr<double>(*w, "speed", 8));
-            s.duration = float(propertyOr<double>(*w, "duration", 0.25));
-            s.range = float(propertyOr<double>(*w, "range", 10));
-            s.intensity = float(propertyOr<double>(*w, "intensity", 1));
-            s.waveform = propertyOr<core::AssetPath>(*w, "waveform", {}).path;
+            s.position = placed.position;
+            s.startTime = wave->startTime;
+            s.speed = wave->speed;
+            s.duration = wave->duration;
+            s.range = wave->range;
+            s.intensity = wave->intensity;
+            s.waveform = wave->waveform;
             m_sources.push_back(s);
         }
     }
     std::erase_if(m_drawState, [pass](const auto& entry) { return entry.second.lastPass != pass; });
+}
+
+void Renderer::submitMesh(const scene::Entity& entity, const MeshComponent& mesh,
+                          const glm::mat4& model, float distance, double time, std::uint64_t pass,
+                          core::Diagnostics& diagnostics) {
+    std::array<float, MeshComponent::kLodLevels> distances{};
+    int levels = 0; // levels in use: 1..n each with a mesh, without gaps
+    for (int level = 1; level <= MeshComponent::kLodLevels; ++level) {
+        const LodLevel& lod = mesh.lods[std::size_t(level - 1)];
+        distances[std::size_t(level - 1)] = lod.distance;
+        if (!lod.mesh.empty() && levels == level - 1) levels = level;
+    }
+    auto [slot, fresh] = m_drawState.try_emplace(entity.name());
+    EntityDrawState& drawn = slot->second;
+    // A name seen for the first time, or now another entity's: start afresh. The clock going
+    // back (a replay) restarts the flip-books too.
+    if (fresh || drawn.serial != entity.serial() || time < drawn.firstSeen)
+        drawn = EntityDrawState{entity.serial(), time, 0, pass};
+    drawn.lastPass = pass;
+    drawn.lod =
+        geometry::selectLevelOfDetail(distance, drawn.lod, distances, levels, mesh.lodHysteresis);
+    const std::string& file = drawn.lod == 0 ? mesh.mesh : mesh.lods[std::size_t(drawn.lod - 1)].mesh;
+    if (file.empty()) return;
+    MeshId id = meshFile(file, diagnostics);
+    if (id < 0) return;
+    m_items.push_back({id, mesh.material, model, drawn.firstSeen});
+    ++m_statistics.meshesPerLod[std::size_t(drawn.lod)];
 }
 
 void Renderer::setSoundWaveMode(SoundWaveMode mode) {

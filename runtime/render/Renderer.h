@@ -1,6 +1,8 @@
 #pragma once
 
 #include "runtime/core/Error.h"
+#include "runtime/geometry/Lighting.h"
+#include "runtime/lighting/LightComponents.h"
 #include "runtime/render/Image.h"
 #include "runtime/render/Material.h"
 #include "runtime/render/Shader.h"
@@ -34,6 +36,7 @@ namespace kage::render {
 
 struct GpuMesh;
 class ParticleSystem;
+class MeshComponent;
 
 /** A viewpoint: position, looking along `forward`, with a vertical field of view in degrees. */
 struct Camera {
@@ -49,45 +52,11 @@ struct Camera {
     glm::mat4 projection(float aspect) const;
 };
 
-enum class LightType { Point, Box, Directional };
-
-/** A light as the renderer draws it (the Light component, resolved to world space). */
-struct Light {
-    LightType type = LightType::Point;
-    glm::vec3 position{0, 0, 0};
-    glm::vec3 colour{1, 1, 1};
-    float intensity = 1;
-    float range = 10;              // point
-    glm::vec3 extents{1, 1, 1};    // box: half size
-    glm::vec3 direction{0, -1, 0}; // directional
-    bool halo = false;             // box: use the sound halo attenuation texture
-};
-
-/** The light an entity's Light component gives at `time` at `position` (a SoundHalo on the
- * same entity grows and fades it); false when the entity has no light or it is off then. */
-bool entityLight(const scene::Entity& entity, const glm::vec3& position, double time, Light& out);
-
-/**
- * How lit a point is, 0..1 (the HUD's light bar, what guards see): the luminance of the
- * ambient term plus every light's colour x intensity x attenuation at the point, clamped.
- * Sound halos (Light::halo) do not count.
- */
-float lightLevelAt(const std::vector<Light>& lights, const glm::vec3& point,
-                   glm::vec3 ambient = glm::vec3(0));
-
-/**
- * The sound halo light (the thesis's chosen approach, 6.3.3.2): a box light whose half
- * extents and intensity are interpolated linearly between `start` and `end` seconds; outside
- * that interval it is off.
- */
-struct SoundHalo {
-    double start = 0, end = 1;
-    glm::vec3 startExtents{0.5f, 1, 0.5f}, endExtents{6, 2, 6};
-    float startIntensity = 2, endIntensity = 0;
-
-    /** The box light at `time`, or false when the halo is not alive then. */
-    bool at(double time, Light& light) const;
-};
+/** The renderer's lights are plain records below it (geometry/Lighting.h), made from the
+ *  scene's Light components by lighting::collectLights or by hand. */
+using LightType = geometry::LightType;
+using Light = geometry::Light;
+using SoundHalo = geometry::SoundHalo;
 
 /** Handle of a mesh uploaded with Renderer::uploadMesh. */
 using MeshId = int;
@@ -222,6 +191,10 @@ public:
 
 private:
     struct Passes;
+    /** Submits a Mesh component at the level of detail `distance` selects (submitScene's). */
+    void submitMesh(const scene::Entity& entity, const MeshComponent& mesh, const glm::mat4& model,
+                    float distance, double time, std::uint64_t pass,
+                    core::Diagnostics& diagnostics);
 
     const io::PackageFileSystem& m_files;
     std::unique_ptr<MaterialLibrary> m_materials;
@@ -251,7 +224,7 @@ private:
 
     bool m_glow = false;
     float m_glowIntensity = 1.5f;
-    glm::vec3 m_ambient{0.04f, 0.045f, 0.06f};
+    glm::vec3 m_ambient = lighting::kDefaultAmbient;
     glm::vec4 m_clearColour{0.02f, 0.02f, 0.035f, 1};
     int m_width = 1, m_height = 1;
     FrameStatistics m_statistics;

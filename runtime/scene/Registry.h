@@ -4,6 +4,7 @@
 #include "runtime/core/Property.h"
 
 #include <any>
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -209,6 +210,15 @@ public:
      *  the struct is handed whole to the code that reads it. */
     template <class C, class S, class M> ComponentTypeBuilder& bind(S C::*outer, M S::*field) {
         return bindWith<C>([outer, field](C& c) -> M& { return (c.*outer).*field; });
+    }
+    /** Binds to a field of one element of an array member (`&MeshComponent::lods`, level 0,
+     *  `&LodLevel::mesh`): numbered properties ("lod1Mesh", "lod2Mesh", …) fill one array. */
+    template <class C, class S, std::size_t N, class M>
+    ComponentTypeBuilder& bind(std::array<S, N> C::*array, std::size_t index, M S::*field) {
+        if (index >= N)
+            throw core::Error("bind() past the end of an array member of `" + m_type.name + "`");
+        return bindWith<C>(
+            [array, index, field](C& c) -> M& { return (c.*array)[index].*field; });
     }
     ComponentTypeBuilder&
     serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,

@@ -4,6 +4,7 @@
 
 #include "runtime/engine/Engine.h"
 #include "runtime/engine/View.h"
+#include "runtime/geometry/Lighting.h"
 #include "runtime/io/Xml.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/Scene.h"
@@ -23,28 +24,28 @@ render::Light pointLight(glm::vec3 at, float range, float intensity = 1) {
 
 TEST(LightLevel, FollowsTheLitShadersAttenuationAndClamps) {
     std::vector<render::Light> lights{pointLight({0, 0, 0}, 10)};
-    EXPECT_FLOAT_EQ(render::lightLevelAt(lights, {0, 0, 0}), 1.0f);
-    EXPECT_FLOAT_EQ(render::lightLevelAt(lights, {5, 0, 0}), 0.25f); // (1 - 5/10)^2
-    EXPECT_FLOAT_EQ(render::lightLevelAt(lights, {12, 0, 0}), 0.0f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt(lights, {0, 0, 0}), 1.0f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt(lights, {5, 0, 0}), 0.25f); // (1 - 5/10)^2
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt(lights, {12, 0, 0}), 0.0f);
     // Colour counts as luminance; ambient adds; the sum is clamped to 1.
     lights[0].colour = {0, 0, 1};
-    EXPECT_NEAR(render::lightLevelAt(lights, {0, 0, 0}), 0.0722f, 1e-5f);
-    EXPECT_NEAR(render::lightLevelAt(lights, {20, 0, 0}, glm::vec3(0.1f)), 0.1f, 1e-5f);
+    EXPECT_NEAR(geometry::lightLevelAt(lights, {0, 0, 0}), 0.0722f, 1e-5f);
+    EXPECT_NEAR(geometry::lightLevelAt(lights, {20, 0, 0}, glm::vec3(0.1f)), 0.1f, 1e-5f);
     lights.push_back(pointLight({0, 0, 0}, 10, 5));
-    EXPECT_FLOAT_EQ(render::lightLevelAt(lights, {1, 0, 0}), 1.0f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt(lights, {1, 0, 0}), 1.0f);
     // A box lights only inside; a sound halo is not light.
     render::Light box;
     box.type = render::LightType::Box;
     box.position = {0, 0, 0};
     box.extents = {2, 2, 2};
-    EXPECT_GT(render::lightLevelAt({box}, {0.5f, 0, 0}), 0.5f);
-    EXPECT_FLOAT_EQ(render::lightLevelAt({box}, {2.5f, 0, 0}), 0.0f);
+    EXPECT_GT(geometry::lightLevelAt({box}, {0.5f, 0, 0}), 0.5f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt({box}, {2.5f, 0, 0}), 0.0f);
     box.halo = true;
-    EXPECT_FLOAT_EQ(render::lightLevelAt({box}, {0, 0, 0}), 0.0f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt({box}, {0, 0, 0}), 0.0f);
     render::Light moon;
     moon.type = render::LightType::Directional;
     moon.intensity = 0.3f;
-    EXPECT_FLOAT_EQ(render::lightLevelAt({moon}, {100, 0, 100}), 0.3f);
+    EXPECT_FLOAT_EQ(geometry::lightLevelAt({moon}, {100, 0, 100}), 0.3f);
 }
 
 class EngineView : public ::testing::Test {
