@@ -113,8 +113,15 @@ void Hud::addEndScreen(std::vector<OverlayQuad>& quads, float w, float h) const 
     dim.material = "Base/materials/UnlitAlpha.kmaterial";
     dim.colour = {0, 0, 0, 0.7f};
     quads.push_back(dim);
-    float title = std::max(2.0f, std::floor(h / 45));
+    // Letters as large as the height allows, smaller where a line would not fit the width.
+    auto fit = [w](std::string_view text, float pixel) {
+        float widest = std::floor(w * 0.9f / std::max(1.0f, textWidth(text, 1)));
+        return std::max(1.0f, std::min(pixel, widest));
+    };
+    float title = fit(m_end.title, std::max(2.0f, std::floor(h / 45)));
     float line = std::max(1.0f, std::floor(title / 2));
+    for (const std::string& text : m_end.lines)
+        line = fit(text, line);
     float y = h * 0.3f;
     addCentredText(quads, m_end.title, w / 2, y, title, {1, 0.9f, 0.6f, 1});
     y += float(kGlyphRows + 5) * title;

@@ -13,7 +13,7 @@ kage_test(render_test LABELS render
 target_include_directories(render_test PRIVATE ${PROJECT_SOURCE_DIR})
 # The render façade hosts draw through (engine::View) and the HUD's values from the game.
 kage_test(engine_view_test LABELS render
-    SOURCES EglContext.cpp EngineViewTest.cpp
+    SOURCES EglContext.cpp EngineViewTest.cpp RenderComponentsTest.cpp
     LIBS kage_engine kage_render PkgConfig::KAGE_RENDER_TEST_GL)
 target_include_directories(engine_view_test PRIVATE ${PROJECT_SOURCE_DIR})
 # The renderer's wavefront benchmark: its source is with the other benchmarks in

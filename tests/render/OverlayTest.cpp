@@ -1,6 +1,7 @@
 // Unlit 2D shaders (opaque, 1-bit alpha test, 8-bit alpha), the HUD and the skydome.
 
 #include "runtime/render/Hud.h"
+#include "runtime/render/HudText.h"
 #include "tests/render/RenderTestSupport.h"
 
 #include <fstream>
@@ -140,19 +141,88 @@ TEST_F(Overlay, PickupNotificationStartsOnItsFirstFrame) {
     EXPECT_EQ(hud.pendingNotifications(), 0);
 }
 
-TEST_F(Overlay, LoadingAndEndScreensCoverTheWindow) {
+TEST_F(Overlay, LoadingScreenCoversTheWindow) {
     Hud hud;
-    for (HudScreen screen : {HudScreen::Loading, HudScreen::End}) {
-        hud.showScreen(screen);
+    hud.showScreen(HudScreen::Loading);
+    m_renderer->beginFrame();
+    hud.submit(*m_renderer, 0);
+    Image image = draw();
+    test::expectMatchesBaseline(image, "loading_screen");
+    EXPECT_NE(std::vector<std::uint8_t>(image.at(0, 0), image.at(0, 0) + 3),
+              std::vector<std::uint8_t>(image.at(kWidth - 1, kHeight - 1),
+                                        image.at(kWidth - 1, kHeight - 1) + 3));
+}
+
+TEST_F(Overlay, TheEndScreenDimsTheFrameAndWritesItsSummary) {
+    Hud hud;
+    hud.showEnd({"Mission complete", {"Pickups 3", "Kills 0"}});
+    EXPECT_EQ(hud.screen(), HudScreen::End);
+    auto quads = hud.build(0, kWidth, kHeight);
+    ASSERT_GT(quads.size(), 30u);
+    // First the dimming veil over the whole frame, then the letters; no bars.
+    EXPECT_EQ(quads[0].size, glm::vec2(kWidth, kHeight));
+    EXPECT_LT(quads[0].colour.a, 1.0f);
+    EXPECT_GT(quads[0].colour.a, 0.3f);
+    EXPECT_EQ(quads[0].material, "Base/materials/UnlitAlpha.kmaterial");
+    for (std::size_t i = 1; i < quads.size(); ++i)
+        EXPECT_NE(quads[i].material, "Base/materials/HudPanel.kmaterial");
+
+    test::LitScene scene;
+    scene.upload(*m_renderer);
+    auto frame = [&](bool ended) {
         m_renderer->beginFrame();
-        hud.submit(*m_renderer, 0);
-        Image image = draw();
-        test::expectMatchesBaseline(image,
-                                    screen == HudScreen::Loading ? "loading_screen" : "end_screen");
-        EXPECT_NE(std::vector<std::uint8_t>(image.at(0, 0), image.at(0, 0) + 3),
-                  std::vector<std::uint8_t>(image.at(kWidth - 1, kHeight - 1),
-                                            image.at(kWidth - 1, kHeight - 1) + 3));
-    }
+        scene.submit(*m_renderer);
+        if (ended) {
+            Hud h;
+            h.showEnd({"Mission complete", {}});
+            h.submit(*m_renderer, 0);
+        }
+        return draw();
+    };
+    Image playing = frame(false), ended = frame(true);
+    // Away from the letters every pixel is darker than in the game's frame (or black in both).
+    for (int y = kHeight * 3 / 4; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+            for (int c = 0; c < 3; ++c)
+                EXPECT_LE(ended.at(x, y)[c], playing.at(x, y)[c]) << x << "," << y;
+    long long before = 0, after = 0;
+    for (int y = kHeight * 3 / 4; y < kHeight; ++y)
+        for (int x = 0; x < kWidth; ++x)
+            for (int c = 0; c < 3; ++c) {
+                before += playing.at(x, y)[c];
+                after += ended.at(x, y)[c];
+            }
+    EXPECT_LT(after * 2, before);
+}
+
+TEST(HudText, GlyphRowsBecomeQuadsOfTheirRuns) {
+    // I: ".###." then five "..#.." then ".###.": one run per row.
+    auto quads = textQuads("I", {10, 20}, 2, {1, 1, 1, 1});
+    ASSERT_EQ(quads.size(), 7u);
+    EXPECT_EQ(quads[0].position, glm::vec2(12, 20));
+    EXPECT_EQ(quads[0].size, glm::vec2(6, 2));
+    EXPECT_EQ(quads[1].position, glm::vec2(14, 22));
+    EXPECT_EQ(quads[1].size, glm::vec2(2, 2));
+    // Lower case draws as capitals; a space draws nothing but advances.
+    EXPECT_EQ(textQuads("k", {0, 0}, 1, {}).size(), textQuads("K", {0, 0}, 1, {}).size());
+    EXPECT_TRUE(textQuads(" ", {0, 0}, 1, {}).empty());
+    auto spaced = textQuads(" I", {0, 0}, 1, {});
+    ASSERT_FALSE(spaced.empty());
+    EXPECT_FLOAT_EQ(spaced[0].position.x, 7); // 6 for the space, 1 into the I
+    EXPECT_FLOAT_EQ(textWidth("AB", 2), 22);
+    // Unknown characters are drawn as `?`.
+    EXPECT_EQ(textQuads("~", {0, 0}, 1, {}).size(), textQuads("?", {0, 0}, 1, {}).size());
+}
+
+TEST(HudText, ANotificationCaptionIsWrittenUnderItsAnimation) {
+    Hud hud;
+    hud.notify("Scroll");
+    auto quads = hud.build(0, kWidth, kHeight);
+    EXPECT_EQ(quads.back().material, "Base/materials/PickupNotice.kmaterial");
+    std::size_t letters = 0;
+    for (const OverlayQuad& q : quads)
+        if (q.position.y > quads.back().position.y + quads.back().size.y) ++letters;
+    EXPECT_GT(letters, 20u);
 }
 
 TEST_F(Overlay, SkydomeFollowsTheViewDirectionNotThePosition) {
