@@ -17,17 +17,17 @@ void registerModule(scene::Registries& registries) {
     const Agent defaults;
     const AgentProperties& d = defaults.m_tunables;
     auto number = [](float value) { return core::formatFloat(value); };
-    auto tunable = [&](scene::ComponentTypeBuilder& agent, const char* name, float AgentProperties::*field,
-                       double max, const char* doc) -> scene::ComponentTypeBuilder& {
+    auto tunable = [&](scene::ComponentTypeBuilder& agent, const char* name,
+                       float AgentProperties::*field, double max,
+                       const char* doc) -> scene::ComponentTypeBuilder& {
         return agent.property(name, "float", number(d.*field), doc)
             .range(0, max)
             .bind(&Agent::m_tunables, field);
     };
     scene::ComponentTypeBuilder agent = registries.component(
-        "Agent",
-        "Runs a behaviour table (SSMap): senses are checked every think tick and their "
-        "reactions change the agent's state (docs/behaviour.md). In play the senses that "
-        "need the world (sight, hearing, light) are false: guards do not perceive yet.");
+        "Agent", "Runs a behaviour table (SSMap): senses are checked every think tick and their "
+                 "reactions change the agent's state (docs/behaviour.md). In play the senses that "
+                 "need the world (sight, hearing, light) are false: guards do not perceive yet.");
     agent.module("ai")
         .template instances<Agent>()
         .property("table", "asset", defaults.m_table,

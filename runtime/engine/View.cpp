@@ -28,7 +28,8 @@ float playerLoudness(Engine& engine, const scene::Entity& player) {
     float loudest = 0;
     for (const auto& c : player.components())
         if (c->type().name == "SoundSource")
-            if (const double* noise = number(*c, "noise")) loudest = std::max(loudest, float(*noise));
+            if (const double* noise = number(*c, "noise"))
+                loudest = std::max(loudest, float(*noise));
     const auto& log = engine.session().noiseLog;
     const double window = kHudNoiseSeconds / engine.fixedStep(); // in ticks
     for (auto it = log.rbegin(); it != log.rend(); ++it) {
@@ -59,7 +60,8 @@ render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient) {
                 break;
             }
     }
-    values.light = lighting::lightLevelAt(engine.entities(), at, engine.simulatedSeconds(), ambient);
+    values.light =
+        lighting::lightLevelAt(engine.entities(), at, engine.simulatedSeconds(), ambient);
     return values;
 }
 
@@ -70,11 +72,10 @@ render::EndSummary endSummary(const gameplay::Session& session) {
                     : reason == "target reached" ? "Mission complete"
                                                  : reason;
     const gameplay::ScoreState& score = session.score;
-    summary.lines = {"Points " + std::to_string(score.points),
-                     "Pickups " + std::to_string(score.pickups),
-                     "Detections " + std::to_string(score.detections),
-                     "Alerts " + std::to_string(score.alerts),
-                     "Kills " + std::to_string(score.kills)};
+    summary.lines = {
+        "Points " + std::to_string(score.points), "Pickups " + std::to_string(score.pickups),
+        "Detections " + std::to_string(score.detections), "Alerts " + std::to_string(score.alerts),
+        "Kills " + std::to_string(score.kills)};
     for (const std::string& award : score.awards)
         summary.lines.push_back("Award: " + award);
     return summary;
@@ -82,8 +83,8 @@ render::EndSummary endSummary(const gameplay::Session& session) {
 
 View::View(Engine& engine)
     : m_engine(engine), m_renderer(std::make_unique<render::Renderer>(engine.files())),
-      m_particleTicks(engine.ticks()),
-      m_notificationsShown(engine.session().notifications.size()) {}
+      m_particleTicks(engine.ticks()), m_notificationsShown(engine.session().notifications.size()) {
+}
 
 View::~View() = default;
 

@@ -89,7 +89,7 @@ private:
     /** The HUD's part of update(): values, new notifications, the end screen. */
     void updateHud();
 
-    long long m_particleTicks = 0; // the engine step the particles have reached
+    long long m_particleTicks = 0;        // the engine step the particles have reached
     std::size_t m_notificationsShown = 0; // session notifications already handed to the HUD
     bool m_hudFromGame = true;
 };

@@ -21,14 +21,15 @@ namespace kage::lighting {
  * the player sees is the number guards see. The types are registered by the Render module
  * (render/Module.cpp, which binds each property to a member here); this layer only reads them.
  * \code
- * float level = lighting::lightLevelAt(engine.entities(), playerPosition, engine.simulatedSeconds());
- * \endcode
+ * float level = lighting::lightLevelAt(engine.entities(), playerPosition,
+ * engine.simulatedSeconds()); \endcode
  */
 
 /** The Light component (point, box or directional): each member is its property of that name. */
 class LightComponent : public scene::Component {
 public:
-    geometry::LightType type = geometry::LightType::Point; // values() order: point, box, directional
+    geometry::LightType type =
+        geometry::LightType::Point; // values() order: point, box, directional
     core::Colour colour;
     float intensity = 1;
     float range = 10;

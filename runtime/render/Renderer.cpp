@@ -222,15 +222,15 @@ void Renderer::submitScene(scene::EntityManager& entities, const Camera& camera,
         if (entity->isPendingDestroy()) continue;
         const Placement placed = placementOf(*entity);
         if (const auto* mesh = entity->find<MeshComponent>(); mesh && mesh->visible)
-            submitMesh(*entity, *mesh, placed.model, glm::distance(camera.position, placed.position),
-                       time, pass, diagnostics);
+            submitMesh(*entity, *mesh, placed.model,
+                       glm::distance(camera.position, placed.position), time, pass, diagnostics);
         if (Light light; lighting::entityLight(*entity, placed.position, time, light))
             m_lights.push_back(light);
         if (const auto* water = entity->find<WaterComponent>())
-            m_items.push_back({planeMesh(water->size.x, water->size.y),
-                               water->material.empty() ? "Base/materials/Water.kmaterial"
-                                                       : water->material,
-                               glm::translate(glm::mat4(1.0f), placed.position)});
+            m_items.push_back(
+                {planeMesh(water->size.x, water->size.y),
+                 water->material.empty() ? "Base/materials/Water.kmaterial" : water->material,
+                 glm::translate(glm::mat4(1.0f), placed.position)});
         if (const auto* sky = entity->find<SkydomeComponent>())
             m_skyMaterial = sky->material.empty() ? "Base/materials/Sky.kmaterial" : sky->material;
         if (const auto* wave = entity->find<SoundWaveComponent>()) {
@@ -267,7 +267,8 @@ void Renderer::submitMesh(const scene::Entity& entity, const MeshComponent& mesh
     drawn.lastPass = pass;
     drawn.lod =
         geometry::selectLevelOfDetail(distance, drawn.lod, distances, levels, mesh.lodHysteresis);
-    const std::string& file = drawn.lod == 0 ? mesh.mesh : mesh.lods[std::size_t(drawn.lod - 1)].mesh;
+    const std::string& file =
+        drawn.lod == 0 ? mesh.mesh : mesh.lods[std::size_t(drawn.lod - 1)].mesh;
     if (file.empty()) return;
     MeshId id = meshFile(file, diagnostics);
     if (id < 0) return;

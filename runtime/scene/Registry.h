@@ -217,8 +217,7 @@ public:
     ComponentTypeBuilder& bind(std::array<S, N> C::*array, std::size_t index, M S::*field) {
         if (index >= N)
             throw core::Error("bind() past the end of an array member of `" + m_type.name + "`");
-        return bindWith<C>(
-            [array, index, field](C& c) -> M& { return (c.*array)[index].*field; });
+        return bindWith<C>([array, index, field](C& c) -> M& { return (c.*array)[index].*field; });
     }
     ComponentTypeBuilder&
     serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,

@@ -99,7 +99,8 @@ TEST(AiModule, AgentPropertiesAreBoundToTheAgentsMembersAndReachTheBrain) {
     EXPECT_FLOAT_EQ(registered("hearingThreshold"), defaults.hearingThreshold);
     EXPECT_FLOAT_EQ(registered("fellowRadius"), defaults.fellowRadius);
     EXPECT_FLOAT_EQ(registered("thinkInterval"), 0.1f);
-    EXPECT_EQ(type.property("globalState")->defaultValue, core::PropertyValue(std::string("StateGlobal")));
+    EXPECT_EQ(type.property("globalState")->defaultValue,
+              core::PropertyValue(std::string("StateGlobal")));
     EXPECT_FLOAT_EQ(agent->tunables().sightRadius, 30.0f);
     EXPECT_FLOAT_EQ(agent->tunables().farDistance, defaults.farDistance);
     EXPECT_FLOAT_EQ(agent->thinkInterval(), 0.5f);

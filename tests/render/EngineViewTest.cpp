@@ -6,8 +6,8 @@
 #include "runtime/engine/Engine.h"
 #include "runtime/engine/View.h"
 #include "runtime/geometry/Lighting.h"
-#include "runtime/lighting/LightComponents.h"
 #include "runtime/io/Xml.h"
+#include "runtime/lighting/LightComponents.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/Scene.h"
 #include "tests/render/RenderTestSupport.h"
@@ -113,7 +113,7 @@ protected:
 
 TEST_F(EngineView, HudValuesComeFromThePlayersHealthLightAndNoise) {
     render::HudValues v = engine::playerHudValues(m_engine, glm::vec3(0));
-    EXPECT_FLOAT_EQ(v.health, 0.5f); // Hero's 40 / 80: the entity named Player is not the player
+    EXPECT_FLOAT_EQ(v.health, 0.5f);    // Hero's 40 / 80: the entity named Player is not the player
     EXPECT_FLOAT_EQ(v.sound, 0.6f);     // the loudest of the player's sounds
     EXPECT_NEAR(v.light, 0.25f, 1e-5f); // (1 - 3/6)^2 from the lamp, no ambient
     scene::Entity* player = m_engine.entities().find("Hero");
