@@ -2,6 +2,7 @@
 
 #include "runtime/engine/Engine.h"
 #include "runtime/engine/View.h"
+#include "runtime/render/Components.h"
 #include "runtime/scene/Entity.h"
 
 #include <epoxy/gl.h>
@@ -60,20 +61,16 @@ void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
             start = *p;
             hasStart = true;
         }
-        if (const scene::Component* c = e->componentOfType("Camera")) {
-            const bool* active = property<bool>(*c, "active");
-            if (active && *active) {
-                fly.position = *p;
-                if (const glm::quat* q = property<glm::quat>(*t, "rotation")) {
-                    glm::vec3 f = *q * glm::vec3(0, 0, -1);
-                    fly.lookAt(*p + f);
-                }
-                if (const double* v = property<double>(*c, "fieldOfView"))
-                    lens.fieldOfView = float(*v);
-                if (const double* v = property<double>(*c, "near")) lens.nearPlane = float(*v);
-                if (const double* v = property<double>(*c, "far")) lens.farPlane = float(*v);
-                return;
+        if (const auto* c = e->find<render::CameraComponent>(); c && c->active) {
+            fly.position = *p;
+            if (const glm::quat* q = property<glm::quat>(*t, "rotation")) {
+                glm::vec3 f = *q * glm::vec3(0, 0, -1);
+                fly.lookAt(*p + f);
             }
+            lens.fieldOfView = c->fieldOfView;
+            lens.nearPlane = c->nearPlane;
+            lens.farPlane = c->farPlane;
+            return;
         }
     }
     if (count) centre /= float(count);
