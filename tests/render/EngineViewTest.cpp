@@ -60,12 +60,6 @@ protected:
         ASSERT_TRUE(
             m_engine.loadProject(std::string(KAGE_SOURCE_DIR) + "/projects/SilenceOfNight", "", d))
             << d.toString();
-        // The player is the entity with a PlayerController; until gameplay registers the type,
-        // the test does (a marker without properties is all playerState() looks for).
-        if (!m_engine.registries().componentTypes.find("PlayerController"))
-            m_engine.registries()
-                .component("PlayerController", "Marks the player (the HUD test's stand-in).")
-                .done();
         const char* xml = R"(<?xml version="1.0" encoding="UTF-8"?>
 <scene name="HudValues">
     <entities>
@@ -75,11 +69,12 @@ protected:
                 <property name="health" value="10"/>
             </component>
         </entity>
+        <!-- The player: the Ninja has the PlayerController (the entity named Player above is not
+             the player). -->
         <entity name="Hero" template="SilenceOfNight/Ninja">
             <component name="Transform">
                 <property name="position" value="0 0 0"/>
             </component>
-            <component name="Control" type="PlayerController"/>
             <component name="Health">
                 <property name="maxHealth" value="80"/>
                 <property name="health" value="40"/>
