@@ -37,8 +37,8 @@ void registerBuiltinModules(scene::Registries& registries) {
 namespace {
 
 std::string jsonVec3(const glm::vec3& v) {
-    return "[" + core::formatNumber(v.x) + "," + core::formatNumber(v.y) + "," +
-           core::formatNumber(v.z) + "]";
+    return "[" + core::formatFloat(v.x) + "," + core::formatFloat(v.y) + "," +
+           core::formatFloat(v.z) + "]";
 }
 
 template <class List, class Item>
@@ -86,7 +86,7 @@ std::string PlayReport::toJson() const {
     if (player.present)
         json += ",\"player\":{\"name\":" + core::jsonQuote(player.name) +
                 ",\"position\":" + jsonVec3(player.position) +
-                ",\"health\":" + core::formatNumber(player.health) +
+                ",\"health\":" + core::formatFloat(player.health) +
                 ",\"dead\":" + (player.dead ? "true" : "false") + "}";
     else
         json += ",\"player\":null";

@@ -185,8 +185,8 @@ public:
 private:
     void row(long long tick, const std::string& name, const glm::vec3& p,
              const std::string& state) {
-        m_text += std::to_string(tick) + "," + name + "," + core::formatNumber(p.x) + "," +
-                  core::formatNumber(p.y) + "," + core::formatNumber(p.z) + "," + state + "\n";
+        m_text += std::to_string(tick) + "," + name + "," + core::formatFloat(p.x) + "," +
+                  core::formatFloat(p.y) + "," + core::formatFloat(p.z) + "," + state + "\n";
     }
     std::string m_text;
 };
