@@ -176,7 +176,9 @@ std::optional<InputMap> loadProjectInputMap(const io::Project& project,
                           "input map `" + *setting + "`: " + (error.empty() ? "not found" : error));
         return std::nullopt;
     }
-    return loadInputMap(*file, diagnostics);
+    auto map = loadInputMap(*file, diagnostics);
+    if (map) map->packagePath = *setting;
+    return map;
 }
 
 } // namespace kage::gameplay

@@ -64,6 +64,7 @@ struct MouseLook {
 struct InputMap {
     std::string name;
     std::string file;                 // where it was read from ("" for the empty map)
+    std::string packagePath;          // the package path a project named it by, else ""
     std::vector<InputAction> actions; // in file order
     MouseLook look;
 

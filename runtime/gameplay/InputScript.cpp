@@ -108,6 +108,10 @@ std::optional<InputScript> inputScriptFromXml(const io::XmlDocument& document, c
     script.file = document.path;
     std::optional<std::size_t> previous; // index of the event before this one
     std::vector<std::string> actionNames = map ? map->actionNames() : std::vector<std::string>{};
+    std::string mapName = !map                        ? ""
+                          : !map->packagePath.empty() ? map->packagePath
+                          : !map->file.empty()        ? map->file
+                                                      : "(none: the project has no input map)";
     for (const io::XmlElement& element : document.root.children) {
         if (element.name != "action" && element.name != "look") continue;
         InputEvent event;
@@ -126,8 +130,7 @@ std::optional<InputScript> inputScriptFromXml(const io::XmlDocument& document, c
             if (map && !map->find(event.action))
                 diagnostics.error(locateAttribute(document, element, "name"),
                                   "unknown action `" + event.action + "` (not in the input map " +
-                                      (map->file.empty() ? std::string("(none)") : map->file) +
-                                      ")" + core::didYouMean(event.action, actionNames));
+                                      mapName + ")" + core::didYouMean(event.action, actionNames));
         } else {
             event.kind = InputEvent::Kind::Look;
             event.yaw = readFloat(element, "yaw");
