@@ -190,3 +190,33 @@ TEST(PlayInput, ValidateAndFormatKnowTheInputKinds) {
     auto shipped = runKage("validate " + kSource + "/packages/Base/input");
     EXPECT_EQ(shipped.exitCode, 0) << shipped.err;
 }
+
+TEST(PlayInput, ABrokenInputMapIsRefusedByPlayAndValidateWithTheSameFirstError) {
+    std::string broken = kage::test::kXmlHeader +
+                         "<inputmap name=\"Broken\">\n"
+                         "    <action name=\"Jump\"><key name=\"Spcae\"/></action>\n"
+                         "</inputmap>\n";
+    fs::path root = kage::test::writeTree("cli-broken-map", kage::test::inputTestTree(),
+                                          {{"packages/Game/input/test.kinputmap", broken}});
+    std::string project = (root / "projects/Game").string();
+    auto play = runKage("play " + project + " --headless --ticks 1");
+    auto validate = runKage("validate " + project + "/Game.kproject");
+    EXPECT_EQ(play.exitCode, 1) << play.err;
+    EXPECT_EQ(validate.exitCode, 1) << validate.err;
+    std::string expected = (root / "packages/Game/input/test.kinputmap").string() +
+                           ":3:30: error: unknown key `Spcae` — did you mean `Space`?";
+    EXPECT_EQ(firstLine(play.err), expected);
+    EXPECT_EQ(firstLine(validate.err), expected);
+
+    // A setting naming no file: located at the setting's value in the project.
+    fs::path missing = kage::test::writeTree("cli-missing-map", kage::test::inputTestTree(),
+                                             {{"packages/Game/input/test.kinputmap", ""}});
+    auto none = runKage("play " + (missing / "projects/Game").string() + " --headless");
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_EQ(firstLine(none.err).rfind((missing / "projects/Game/Game.kproject").string() +
+                                            ":5:30: error: input map "
+                                            "`Game/input/test.kinputmap`",
+                                        0),
+              0u)
+        << none.err;
+}
