@@ -10,8 +10,11 @@
 #include "runtime/core/Text.h"
 #include "runtime/gameplay/InputSystem.h"
 #include "runtime/gameplay/Module.h"
+#include "runtime/gameplay/PhysicsSystem.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/geometry/MeshImport.h"
 #include "runtime/physics/Module.h"
+#include "runtime/render/Components.h"
 #include "runtime/render/Module.h"
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/ProjectContext.h"
@@ -34,8 +37,8 @@ void registerBuiltinModules(scene::Registries& registries) {
 namespace {
 
 std::string jsonVec3(const glm::vec3& v) {
-    return "[" + core::formatNumber(v.x) + "," + core::formatNumber(v.y) + "," +
-           core::formatNumber(v.z) + "]";
+    return "[" + core::formatFloat(v.x) + "," + core::formatFloat(v.y) + "," +
+           core::formatFloat(v.z) + "]";
 }
 
 template <class List, class Item>
@@ -83,7 +86,7 @@ std::string PlayReport::toJson() const {
     if (player.present)
         json += ",\"player\":{\"name\":" + core::jsonQuote(player.name) +
                 ",\"position\":" + jsonVec3(player.position) +
-                ",\"health\":" + core::formatNumber(player.health) +
+                ",\"health\":" + core::formatFloat(player.health) +
                 ",\"dead\":" + (player.dead ? "true" : "false") + "}";
     else
         json += ",\"player\":null";
@@ -190,16 +193,16 @@ bool Engine::instantiate(const scene::SceneDescription& scene, int errorsBefore,
 void Engine::checkMeshAssets(core::Diagnostics& diagnostics) const {
     std::set<std::string> checked;
     for (const scene::Entity* entity : m_entities->entities()) {
-        const scene::Component* mesh = entity->componentOfType("Mesh");
+        const auto* mesh = entity->find<render::MeshComponent>();
         if (!mesh) continue;
-        for (const char* name : {"mesh", "lod1Mesh", "lod2Mesh", "lod3Mesh"}) {
-            int index = mesh->type().propertyIndex(name);
-            const auto* asset =
-                index < 0 ? nullptr : std::get_if<core::AssetPath>(&mesh->get(index));
-            if (!asset || asset->path.empty() || !checked.insert(asset->path).second) continue;
+        std::vector<const std::string*> files{&mesh->mesh};
+        for (const render::LodLevel& lod : mesh->lods)
+            files.push_back(&lod.mesh);
+        for (const std::string* path : files) {
+            if (path->empty() || !checked.insert(*path).second) continue;
             // A missing file was reported by the scene check; only files that exist are read.
-            if (auto file = m_files.tryResolve(asset->path, nullptr))
-                geometry::importMesh(*file, diagnostics, asset->path);
+            if (auto file = m_files.tryResolve(*path, nullptr))
+                geometry::importMesh(*file, diagnostics, *path);
         }
     }
 }
@@ -219,6 +222,10 @@ void Engine::makeSystems() {
     m_systems.clear();
     // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
     m_systems.push_back(std::make_unique<gameplay::InputSystem>(m_session));
+    auto physics = std::make_unique<gameplay::PhysicsSystem>();
+    m_physics = physics.get();
+    m_systems.push_back(std::make_unique<gameplay::PlayerSystem>(m_session, *physics));
+    m_systems.push_back(std::move(physics));
     m_systems.push_back(std::make_unique<ai::AgentSystem>());
 }
 

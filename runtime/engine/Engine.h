@@ -20,6 +20,7 @@
 #include <vector>
 
 namespace kage::gameplay {
+class PhysicsSystem;
 class InputSystem;
 }
 
@@ -91,8 +92,8 @@ struct PlayReport {
  * | stage    | system                 | what it does                                          |
  * |----------|------------------------|-------------------------------------------------------|
  * | input    | gameplay::InputSystem  | the actions of this tick into Session::actions         |
- * | gameplay | gameplay systems       | player controller, health, pickups, score, mission end |
- * | physics  | physics                | bodies, characters, Bullet step, transforms written back|
+ * | gameplay | gameplay::PlayerSystem | player controller, health, pickups, score, mission end |
+ * | physics  | gameplay::PhysicsSystem| bodies, characters, Bullet step, transforms written back|
  * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
  * | AI       | ai::AgentSystem        | think ticks of every Agent                             |
  * | audio    | (joins with sound)     |                                                        |
@@ -144,6 +145,8 @@ public:
     /** The session: actions, the trigger log, noises, pickups, score, the end. */
     const gameplay::Session& session() const { return m_session; }
     gameplay::Session& session() { return m_session; }
+    /** The physics stage (bodies, characters, trigger volumes, queries); null before a load. */
+    gameplay::PhysicsSystem* physics() const { return m_physics; }
     /** The input system (the first stage) of the loaded scene, where hosts set live input or a
      *  script; null before the first load, and a new one after each load. */
     gameplay::InputSystem* input();
@@ -183,6 +186,7 @@ private:
     std::size_t m_hashedTriggers = 0; // trigger log records already in m_hash
     gameplay::Session m_session;
     std::vector<std::unique_ptr<scene::System>> m_systems;
+    gameplay::PhysicsSystem* m_physics = nullptr; // one of m_systems
 };
 
 /**
