@@ -99,8 +99,28 @@ TEST(PlayInput, TheTraceHasTheExactHeaderAndOneRowPerTickPerTrackedEntity) {
         ASSERT_TRUE(std::regex_match(rows[i], m, row)) << rows[i];
         EXPECT_EQ(m[1].str(), std::to_string((i - 1) / perTick)) << rows[i];
     }
-    EXPECT_EQ(rows[player ? 2 : 1], "0,Guard1,-6,0,0,StatePatrol");
-    EXPECT_EQ(rows.back().substr(0, 9), "6,Guard2,");
+    // Each tick: the player (state empty), then the agents by name; the last tick's rows are
+    // the positions the report ends with, written the same way.
+    for (std::size_t tick = 0; tick < 7; ++tick) {
+        std::size_t at = 1 + tick * perTick;
+        std::string prefix = std::to_string(tick) + ",";
+        if (player) {
+            EXPECT_EQ(rows[at].rfind(prefix + "Player,", 0), 0u) << rows[at];
+            EXPECT_EQ(rows[at].back(), ',') << rows[at]; // state empty
+        }
+        EXPECT_EQ(rows[at + perTick - 2].rfind(prefix + "Guard1,", 0), 0u);
+        EXPECT_EQ(rows[at + perTick - 1].rfind(prefix + "Guard2,", 0), 0u);
+        EXPECT_NE(rows[at + perTick - 1].find(",StatePatrol"), std::string::npos);
+    }
+    auto position = [&](const std::string& key) { // "[x,y,z]" of the report → "x,y,z"
+        auto at = r.out.find(key);
+        at = r.out.find("\"position\":[", at) + 12;
+        return r.out.substr(at, r.out.find(']', at) - at);
+    };
+    EXPECT_EQ(rows.back(), "6,Guard2," + position("\"Guard2\":") + ",StatePatrol");
+    if (player) {
+        EXPECT_EQ(rows[rows.size() - perTick], "6,Player," + position("\"player\":") + ",");
+    }
 }
 
 TEST(PlayInput, SecondsConvertToTicksByTheStepRateRoundingUp) {
