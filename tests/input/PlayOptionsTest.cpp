@@ -240,3 +240,32 @@ TEST(PlayInput, ABrokenInputMapIsRefusedByPlayAndValidateWithTheSameFirstError) 
               0u)
         << none.err;
 }
+
+TEST(PlayInput, TheIssuesScriptWalksTheDemoPlayerAlongPlusX) {
+    // yaw 90 faces +X: half a second walking, then sneaking, for two seconds in all. The player
+    // controller reads the actions the input system wrote; without the script it stands still.
+    fs::path walk =
+        inputFile("walk.kinput", "<input>\n"
+                                 "    <look t=\"0\" yaw=\"90\"/>\n"
+                                 "    <action t=\"0\" name=\"MoveForward\" value=\"1\"/>\n"
+                                 "    <action t=\"0.5\" name=\"Sneak\" value=\"1\"/>\n"
+                                 "    <action t=\"4\" name=\"MoveForward\" value=\"0\"/>\n"
+                                 "</input>\n");
+    auto position = [](const std::string& json) {
+        auto at = json.find("\"player\":{");
+        if (at == std::string::npos) return std::string();
+        at = json.find("\"position\":[", at) + 12;
+        return json.substr(at, json.find(']', at) - at);
+    };
+    auto still = runKage("play " + kProject + " --headless --seconds 2 --report json");
+    auto walked = runKage("play " + kProject + " --headless --seconds 2 --report json --input " +
+                          walk.string());
+    ASSERT_EQ(walked.exitCode, 0) << walked.err;
+    std::string from = position(still.out), to = position(walked.out);
+    if (from.empty()) GTEST_SKIP() << "the demo scene has no player";
+    float x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+    ASSERT_EQ(std::sscanf(from.c_str(), "%f,%*f,%f", &x0, &z0), 2) << from;
+    ASSERT_EQ(std::sscanf(to.c_str(), "%f,%*f,%f", &x1, &z1), 2) << to;
+    EXPECT_GT(x1 - x0, 1.0f) << from << " → " << to;
+    EXPECT_NEAR(z1, z0, 1e-3f) << from << " → " << to;
+}
