@@ -138,19 +138,12 @@ void sendInput(GLFWwindow* window, gameplay::InputSystem& input, double dx, doub
 }
 
 /**
- * THE CAMERA HOOK while playing (not --fly): where the follow camera (`Camera.follow`, the
- * third-person camera that pulls in at walls) will place `camera` each frame. Until it is wired,
- * the view from the player's eyes along the session's look direction (yaw 0 faces −Z, 90 faces
- * +X), or, with no player in the scene, the start camera `camera` already holds.
+ * The camera while playing (not --fly): the engine's follow camera (engine::followCamera: behind
+ * whom `Camera.follow` names, else the player, pulled in at walls, never by a trigger volume),
+ * or, with nobody to follow, the start camera `camera` already holds.
  */
 void placePlayCamera(engine::Engine& engine, render::Camera& camera) {
-    engine::PlayerState player = engine.playerState();
-    if (!player.present) return;
-    const gameplay::Session& session = engine.session();
-    float yaw = glm::radians(session.lookYaw), pitch = glm::radians(session.lookPitch);
-    camera.position = player.position + glm::vec3(0, 1.6f, 0);
-    camera.forward = {std::sin(yaw) * std::cos(pitch), std::sin(pitch),
-                      -std::cos(yaw) * std::cos(pitch)};
+    engine::followCamera(engine, camera);
 }
 
 } // namespace

@@ -1,12 +1,35 @@
 #include "runtime/engine/View.h"
 
 #include "runtime/engine/Engine.h"
+#include "runtime/gameplay/FollowCamera.h"
+#include "runtime/render/Components.h"
 #include "runtime/scene/Entity.h"
 
 #include <algorithm>
 #include <vector>
 
 namespace kage::engine {
+
+bool followCamera(Engine& engine, render::Camera& camera) {
+    if (!engine.physics()) return false;
+    const scene::Entity* active = nullptr;
+    for (const scene::Entity* e : engine.entities().entities())
+        if (const auto* c = e->find<render::CameraComponent>(); c && c->active) {
+            active = e;
+            break;
+        }
+    scene::Entity* subject = gameplay::FollowCamera::subject(engine.entities(), active);
+    if (!subject) return false;
+    const gameplay::Session& session = engine.session();
+    gameplay::CameraPose pose = gameplay::FollowCamera().pose(*engine.physics(), *subject,
+                                                              session.lookYaw, session.lookPitch);
+    render::Camera placed = render::Camera::lookAt(pose.eye, pose.target);
+    placed.fieldOfView = camera.fieldOfView;
+    placed.nearPlane = camera.nearPlane;
+    placed.farPlane = camera.farPlane;
+    camera = placed;
+    return true;
+}
 
 namespace {
 

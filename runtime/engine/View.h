@@ -28,6 +28,15 @@ class Engine;
  */
 render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient = lighting::kDefaultAmbient);
 
+/**
+ * The game's camera while playing (not spectating): the third-person follow camera
+ * (gameplay::FollowCamera) behind whom the scene's active Camera follows (`Camera.follow`), else
+ * the player, turned by the session's look yaw and pitch and pulled in where the static world is
+ * in the way (never by a trigger volume). `lens` gives the field of view and clip planes. Returns
+ * false, leaving `camera` alone, when there is nobody to follow or no physics yet.
+ */
+bool followCamera(Engine& engine, render::Camera& camera);
+
 /** Seconds a noise event of the player's keeps the HUD's sound bar up (fading linearly). */
 inline constexpr double kHudNoiseSeconds = 0.5;
 

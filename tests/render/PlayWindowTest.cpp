@@ -6,6 +6,7 @@
 #include <gtest/gtest.h>
 
 #include <cstdio>
+#include <cstdlib>
 #include <filesystem>
 #include <optional>
 #include <string>
@@ -25,7 +26,8 @@ std::string kage() {
 TEST(PlayWindow, ScreenshotOfTheDemoAfterNFrames) {
     std::string out = std::string(KAGE_BINARY_DIR) + "/play-window-test.png";
     std::filesystem::remove(out);
-    ASSERT_EQ(runShell(kage() + " --size 320x180 --frames 3 --screenshot " + out), 0);
+    // The spectator (--fly) starts above and behind the player start, looking at the level.
+    ASSERT_EQ(runShell(kage() + " --fly --size 320x180 --frames 3 --screenshot " + out), 0);
     kage::core::Diagnostics d;
     auto image = kage::render::loadImage(out, d);
     ASSERT_TRUE(image) << d.toString();
@@ -99,6 +101,28 @@ TEST(PlayWindow, RenderDemoScenesShowSkyWaterAndParticles) {
             red += p[0] > p[1] + 50 && p[0] > p[2] + 50;
         }
     EXPECT_GE(red, 8) << "blood-red pixels where the Blood entity spurts";
+}
+
+// Without --fly the game's follow camera stands behind the player (the Ninja, a dark figure)
+// looking over its shoulder: its body fills the lower middle of the frame, darker than the lit
+// ground on either side, and the frame is not the spectator's.
+TEST(PlayWindow, TheFollowCameraLooksOverThePlayersShoulder) {
+    std::string follow = std::string(KAGE_BINARY_DIR) + "/play-window-follow.png";
+    std::string fly = std::string(KAGE_BINARY_DIR) + "/play-window-fly.png";
+    ASSERT_EQ(runShell(kage() + " --size 320x180 --frames 3 --screenshot " + follow), 0);
+    ASSERT_EQ(runShell(kage() + " --fly --size 320x180 --frames 3 --screenshot " + fly), 0);
+    kage::core::Diagnostics d;
+    auto image = kage::render::loadImage(follow, d);
+    auto spectator = kage::render::loadImage(fly, d);
+    ASSERT_TRUE(image && spectator) << d.toString();
+    int body = brightness(*image, 150, 120, 170, 170);
+    int groundLeft = brightness(*image, 40, 150, 100, 170);
+    int groundRight = brightness(*image, 220, 150, 280, 170);
+    EXPECT_LT(body + 15, groundLeft);
+    EXPECT_LT(body + 15, groundRight);
+    EXPECT_GT(std::abs(brightness(*image, 150, 120, 170, 170) -
+                       brightness(*spectator, 150, 120, 170, 170)),
+              10);
 }
 
 TEST(PlayWindow, WindowFlagsAreUsageErrorsWhereTheyMakeNoSense) {
