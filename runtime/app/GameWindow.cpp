@@ -4,6 +4,7 @@
 #include "runtime/engine/View.h"
 #include "runtime/gameplay/InputSystem.h"
 #include "runtime/gameplay/Keys.h"
+#include "runtime/render/Components.h"
 #include "runtime/scene/Entity.h"
 
 #include <epoxy/gl.h>
@@ -82,20 +83,16 @@ void startCamera(engine::Engine& engine, FreeFly& fly, render::Camera& lens) {
             start = *p;
             hasStart = true;
         }
-        if (const scene::Component* c = e->componentOfType("Camera")) {
-            const bool* active = property<bool>(*c, "active");
-            if (active && *active) {
-                fly.position = *p;
-                if (const glm::quat* q = property<glm::quat>(*t, "rotation")) {
-                    glm::vec3 f = *q * glm::vec3(0, 0, -1);
-                    fly.lookAt(*p + f);
-                }
-                if (const double* v = property<double>(*c, "fieldOfView"))
-                    lens.fieldOfView = float(*v);
-                if (const double* v = property<double>(*c, "near")) lens.nearPlane = float(*v);
-                if (const double* v = property<double>(*c, "far")) lens.farPlane = float(*v);
-                return;
+        if (const auto* c = e->find<render::CameraComponent>(); c && c->active) {
+            fly.position = *p;
+            if (const glm::quat* q = property<glm::quat>(*t, "rotation")) {
+                glm::vec3 f = *q * glm::vec3(0, 0, -1);
+                fly.lookAt(*p + f);
             }
+            lens.fieldOfView = c->fieldOfView;
+            lens.nearPlane = c->nearPlane;
+            lens.farPlane = c->farPlane;
+            return;
         }
     }
     if (count) centre /= float(count);
@@ -141,19 +138,12 @@ void sendInput(GLFWwindow* window, gameplay::InputSystem& input, double dx, doub
 }
 
 /**
- * THE CAMERA HOOK while playing (not --fly): where the follow camera (`Camera.follow`, the
- * third-person camera that pulls in at walls) will place `camera` each frame. Until it is wired,
- * the view from the player's eyes along the session's look direction (yaw 0 faces −Z, 90 faces
- * +X), or, with no player in the scene, the start camera `camera` already holds.
+ * The camera while playing (not --fly): the engine's follow camera (engine::followCamera: behind
+ * whom `Camera.follow` names, else the player, pulled in at walls, never by a trigger volume),
+ * or, with nobody to follow, the start camera `camera` already holds.
  */
 void placePlayCamera(engine::Engine& engine, render::Camera& camera) {
-    engine::PlayerState player = engine.playerState();
-    if (!player.present) return;
-    const gameplay::Session& session = engine.session();
-    float yaw = glm::radians(session.lookYaw), pitch = glm::radians(session.lookPitch);
-    camera.position = player.position + glm::vec3(0, 1.6f, 0);
-    camera.forward = {std::sin(yaw) * std::cos(pitch), std::sin(pitch),
-                      -std::cos(yaw) * std::cos(pitch)};
+    engine::followCamera(engine, camera);
 }
 
 } // namespace

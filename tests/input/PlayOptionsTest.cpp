@@ -99,8 +99,28 @@ TEST(PlayInput, TheTraceHasTheExactHeaderAndOneRowPerTickPerTrackedEntity) {
         ASSERT_TRUE(std::regex_match(rows[i], m, row)) << rows[i];
         EXPECT_EQ(m[1].str(), std::to_string((i - 1) / perTick)) << rows[i];
     }
-    EXPECT_EQ(rows[player ? 2 : 1], "0,Guard1,-6,0,0,StatePatrol");
-    EXPECT_EQ(rows.back().substr(0, 9), "6,Guard2,");
+    // Each tick: the player (state empty), then the agents by name; the last tick's rows are
+    // the positions the report ends with, written the same way.
+    for (std::size_t tick = 0; tick < 7; ++tick) {
+        std::size_t at = 1 + tick * perTick;
+        std::string prefix = std::to_string(tick) + ",";
+        if (player) {
+            EXPECT_EQ(rows[at].rfind(prefix + "Player,", 0), 0u) << rows[at];
+            EXPECT_EQ(rows[at].back(), ',') << rows[at]; // state empty
+        }
+        EXPECT_EQ(rows[at + perTick - 2].rfind(prefix + "Guard1,", 0), 0u);
+        EXPECT_EQ(rows[at + perTick - 1].rfind(prefix + "Guard2,", 0), 0u);
+        EXPECT_NE(rows[at + perTick - 1].find(",StatePatrol"), std::string::npos);
+    }
+    auto position = [&](const std::string& key) { // "[x,y,z]" of the report → "x,y,z"
+        auto at = r.out.find(key);
+        at = r.out.find("\"position\":[", at) + 12;
+        return r.out.substr(at, r.out.find(']', at) - at);
+    };
+    EXPECT_EQ(rows.back(), "6,Guard2," + position("\"Guard2\":") + ",StatePatrol");
+    if (player) {
+        EXPECT_EQ(rows[rows.size() - perTick], "6,Player," + position("\"player\":") + ",");
+    }
 }
 
 TEST(PlayInput, SecondsConvertToTicksByTheStepRateRoundingUp) {
@@ -189,4 +209,63 @@ TEST(PlayInput, ValidateAndFormatKnowTheInputKinds) {
     EXPECT_NE(f.out.find("typo.kinputmap"), std::string::npos) << f.out;
     auto shipped = runKage("validate " + kSource + "/packages/Base/input");
     EXPECT_EQ(shipped.exitCode, 0) << shipped.err;
+}
+
+TEST(PlayInput, ABrokenInputMapIsRefusedByPlayAndValidateWithTheSameFirstError) {
+    std::string broken = kage::test::kXmlHeader +
+                         "<inputmap name=\"Broken\">\n"
+                         "    <action name=\"Jump\"><key name=\"Spcae\"/></action>\n"
+                         "</inputmap>\n";
+    fs::path root = kage::test::writeTree("cli-broken-map", kage::test::inputTestTree(),
+                                          {{"packages/Game/input/test.kinputmap", broken}});
+    std::string project = (root / "projects/Game").string();
+    auto play = runKage("play " + project + " --headless --ticks 1");
+    auto validate = runKage("validate " + project + "/Game.kproject");
+    EXPECT_EQ(play.exitCode, 1) << play.err;
+    EXPECT_EQ(validate.exitCode, 1) << validate.err;
+    std::string expected = (root / "packages/Game/input/test.kinputmap").string() +
+                           ":3:30: error: unknown key `Spcae` — did you mean `Space`?";
+    EXPECT_EQ(firstLine(play.err), expected);
+    EXPECT_EQ(firstLine(validate.err), expected);
+
+    // A setting naming no file: located at the setting's value in the project.
+    fs::path missing = kage::test::writeTree("cli-missing-map", kage::test::inputTestTree(),
+                                             {{"packages/Game/input/test.kinputmap", ""}});
+    auto none = runKage("play " + (missing / "projects/Game").string() + " --headless");
+    EXPECT_EQ(none.exitCode, 1);
+    EXPECT_EQ(firstLine(none.err).rfind((missing / "projects/Game/Game.kproject").string() +
+                                            ":5:30: error: input map "
+                                            "`Game/input/test.kinputmap`",
+                                        0),
+              0u)
+        << none.err;
+}
+
+TEST(PlayInput, TheIssuesScriptWalksTheDemoPlayerAlongPlusX) {
+    // yaw 90 faces +X: half a second walking, then sneaking, for two seconds in all. The player
+    // controller reads the actions the input system wrote; without the script it stands still.
+    fs::path walk =
+        inputFile("walk.kinput", "<input>\n"
+                                 "    <look t=\"0\" yaw=\"90\"/>\n"
+                                 "    <action t=\"0\" name=\"MoveForward\" value=\"1\"/>\n"
+                                 "    <action t=\"0.5\" name=\"Sneak\" value=\"1\"/>\n"
+                                 "    <action t=\"4\" name=\"MoveForward\" value=\"0\"/>\n"
+                                 "</input>\n");
+    auto position = [](const std::string& json) {
+        auto at = json.find("\"player\":{");
+        if (at == std::string::npos) return std::string();
+        at = json.find("\"position\":[", at) + 12;
+        return json.substr(at, json.find(']', at) - at);
+    };
+    auto still = runKage("play " + kProject + " --headless --seconds 2 --report json");
+    auto walked = runKage("play " + kProject + " --headless --seconds 2 --report json --input " +
+                          walk.string());
+    ASSERT_EQ(walked.exitCode, 0) << walked.err;
+    std::string from = position(still.out), to = position(walked.out);
+    if (from.empty()) GTEST_SKIP() << "the demo scene has no player";
+    float x0 = 0, x1 = 0, z0 = 0, z1 = 0;
+    ASSERT_EQ(std::sscanf(from.c_str(), "%f,%*f,%f", &x0, &z0), 2) << from;
+    ASSERT_EQ(std::sscanf(to.c_str(), "%f,%*f,%f", &x1, &z1), 2) << to;
+    EXPECT_GT(x1 - x0, 1.0f) << from << " → " << to;
+    EXPECT_NEAR(z1, z0, 1e-3f) << from << " → " << to;
 }
