@@ -92,9 +92,11 @@ struct PlayReport {
  * | stage    | system                 | what it does                                          |
  * |----------|------------------------|-------------------------------------------------------|
  * | input    | gameplay::InputSystem  | the actions of this tick into Session::actions         |
- * | gameplay | gameplay::PlayerSystem | player controller, health, pickups, score, mission end |
+ * | gameplay | gameplay::PlayerSystem | the player controller                                  |
+ * |          | gameplay::RulesSystem  | death, pickups, score, mission end (docs/gameplay.md)  |
  * | physics  | gameplay::PhysicsSystem| bodies, characters, Bullet step, transforms written back|
- * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
+ * | triggers | gameplay::TriggerSystem| enter/leave of trigger volumes, their commands, the log,|
+ * |          |                        | floorboard creaks and footsteps                        |
  * | AI       | ai::AgentSystem        | think ticks of every Agent                             |
  * | audio    | (joins with sound)     |                                                        |
  * | particles| (the View's, for now)  |                                                        |
