@@ -85,6 +85,7 @@ void TriggerRules::enter(scene::WorldContext& world, scene::Entity& volume, scen
     if (fires(*trigger, volume.serial(), entity, true)) {
         record(world, volume, entity, true);
         runCommands(world, volume, *trigger, "onEnter", trigger->onEnter);
+        if (m_session.ended) return; // a command ended the mission (it killed the player)
     }
     if (surface == "floorboard") creak(world, *trigger, entity);
     world.entities.events().emit(VolumeEntered{&volume, &entity});
