@@ -269,3 +269,32 @@ TEST(PlayInput, TheIssuesScriptWalksTheDemoPlayerAlongPlusX) {
     EXPECT_GT(x1 - x0, 1.0f) << from << " → " << to;
     EXPECT_NEAR(z1, z0, 1e-3f) << from << " → " << to;
 }
+
+// The demo game end to end: scripted input walks the Ninja from the player start (z 15) straight
+// to the house's door (z −2.4, the Score's target): the mission ends "target reached" at the
+// tick the player's capsule enters the door's volume, the statistics file says the same, and a
+// run cut short before the door has not ended.
+TEST(PlayInput, TheNinjaWalksToTheDoorAndTheMissionEnds) {
+    fs::path walk =
+        inputFile("to-door.kinput", "<input>\n"
+                                    "    <action t=\"0\" name=\"MoveForward\" value=\"1\"/>\n"
+                                    "</input>\n");
+    fs::path stats =
+        fs::path(testing::TempDir()) / ("kage-stats-" + std::to_string(getpid()) + ".json");
+    fs::remove(stats);
+    auto r = runKage("play " KAGE_SOURCE_DIR "/projects/SilenceOfNight --headless --seconds 14 "
+                     "--input " +
+                     walk.string() + " --stats " + stats.string() + " --report json");
+    ASSERT_EQ(r.exitCode, 0) << r.err;
+    EXPECT_NE(r.out.find("\"ended\":\"target reached\""), std::string::npos) << r.out;
+    EXPECT_NE(r.out.find("\"trigger\":\"Door\",\"event\":\"enter\",\"entity\":\"Player\""),
+              std::string::npos)
+        << r.out;
+    std::string written = kage::test::slurp(stats.string());
+    EXPECT_NE(written.find("\"ended\":\"target reached\""), std::string::npos) << written;
+    auto early = runKage("play " KAGE_SOURCE_DIR "/projects/SilenceOfNight --headless --seconds 5 "
+                         "--input " +
+                         walk.string() + " --report json");
+    ASSERT_EQ(early.exitCode, 0) << early.err;
+    EXPECT_NE(early.out.find("\"ended\":null"), std::string::npos) << early.out;
+}

@@ -1,5 +1,5 @@
 // kage play PROJECT [--scene S] --headless [--ticks N | --seconds T] [--input F] [--seed N]
-//           [--report json] [--trace FILE.csv]
+//           [--report json] [--trace FILE.csv] [--stats F]
 // kage play PROJECT [--scene S] [--size WxH] [--frames N --screenshot PNG] [--input F] [--seed N]
 //           [--report json] [--fly]
 
@@ -22,9 +22,9 @@ namespace {
 
 const char* kUsage =
     R"(usage: kage play PROJECT [--scene S] --headless [--ticks N | --seconds T] [--input FILE.kinput]
-                 [--seed N] [--report json] [--trace FILE.csv]
+                 [--seed N] [--report json] [--trace FILE.csv] [--stats FILE.json]
        kage play PROJECT [--scene S] [--size WxH] [--frames N [--screenshot PNG]]
-                 [--input FILE.kinput] [--seed N] [--report json] [--fly]
+                 [--input FILE.kinput] [--seed N] [--report json] [--stats FILE.json] [--fly]
 
 Loads a project and plays a scene. PROJECT is a .kproject file or its folder; S is a scene's
 package path (default: the project's start scene). The same scene, input and seed give the same
@@ -57,6 +57,8 @@ Both ways:
   --report json        print one JSON object: project, scene, entities, primary_entities, ticks,
                        seconds (simulated), seed, components, player, agents, triggers, pickups,
                        score, ended, hash, errors
+  --stats FILE.json    when the mission ends (target reached, or caught), write its statistics
+                       there: points, counters, awards, the end and its tick (docs/gameplay.md)
 
 A bad project, scene, input map or input file gives file:line:col: error: lines and exit 1.
 )";
@@ -72,6 +74,7 @@ struct PlayOptions {
     std::uint64_t seed = 0;
     bool report = false;
     std::optional<std::string> trace;
+    std::optional<std::string> stats;
     app::GameWindowOptions window;
 };
 
@@ -131,6 +134,7 @@ PlayOptions parseOptions(app::Arguments& args) {
     auto seedText = args.value("--seed");
     auto report = args.value("--report");
     options.trace = args.value("--trace");
+    options.stats = args.value("--stats");
     parseWindowOptions(args, options);
     if (ticksText && options.seconds)
         throw app::UsageError{"--ticks and --seconds both say how long to play: give one"};
@@ -145,6 +149,7 @@ PlayOptions parseOptions(app::Arguments& args) {
     if (report && *report != "json") throw app::UsageError{"--report takes `json`"};
     options.report = bool(report);
     if (options.trace && options.trace->empty()) throw app::UsageError{"--trace takes a FILE.csv"};
+    if (options.stats && options.stats->empty()) throw app::UsageError{"--stats takes a FILE.json"};
     if (options.input && options.input->empty())
         throw app::UsageError{"--input takes a FILE.kinput"};
     if (seedText) options.seed = parseSeed(*seedText);
@@ -194,6 +199,7 @@ private:
 /** Loads the project and, with --input, the script (checked against the project's input map). */
 bool load(engine::Engine& engine, const PlayOptions& options, core::Diagnostics& diagnostics) {
     engine.setSeed(options.seed);
+    if (options.stats) engine.setStatisticsFile(*options.stats);
     if (!engine.loadProject(options.project, options.scene.value_or(""), diagnostics)) return false;
     if (!options.input) return true;
     gameplay::InputSystem& input = *engine.input();
