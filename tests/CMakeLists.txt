@@ -4,7 +4,7 @@ if(NOT KAGE_FUZZ)
 endif()
 
 # One folder per area, each with its unit tests, benchmarks and fuzz targets.
-foreach(area IN ITEMS layering style core io scene geometry cutting physics ai fsm-reference render e2e bench fuzz)
+foreach(area IN ITEMS layering style core io scene geometry cutting physics world ai fsm-reference render e2e bench fuzz)
     add_subdirectory(${area})
 endforeach()
 if(KAGE_BUILD_STUDIO)

@@ -47,11 +47,11 @@ struct CameraPose {
  */
 class FollowCamera {
 public:
-    float distance = 3.0f;     // metres behind the target
-    float height = 0.5f;       // metres above the line behind the target
-    float radius = 0.2f;       // the swept sphere: how far the eye keeps from walls
-    float minDistance = 0.3f;  // never closer to the target than this
-    float headHeight = 1.6f;   // above the feet, without a Character
+    float distance = 3.0f;    // metres behind the target
+    float height = 0.5f;      // metres above the line behind the target
+    float radius = 0.2f;      // the swept sphere: how far the eye keeps from walls
+    float minDistance = 0.3f; // never closer to the target than this
+    float headHeight = 1.6f;  // above the feet, without a Character
     float headBelowTop = 0.15f;
     float targetLift = 0.0f;
 

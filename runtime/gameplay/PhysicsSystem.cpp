@@ -1,9 +1,9 @@
 #include "runtime/gameplay/PhysicsSystem.h"
 
 #include "runtime/core/Log.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/geometry/Mesh.h"
 #include "runtime/geometry/MeshImport.h"
-#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/io/PackageFileSystem.h"
 #include "runtime/io/Project.h"
 #include "runtime/physics/Components.h"
@@ -50,8 +50,8 @@ struct PhysicsSystem::Impl {
     const scene::SceneDescription* scene = nullptr;
     TransformIndices transform;
     std::uint64_t generation = ~std::uint64_t(0);
-    std::vector<Tracked> tracked; // by serial (entities are created in serial order)
-    std::vector<std::size_t> dynamics;   // indices into tracked: dynamic bodies and characters
+    std::vector<Tracked> tracked;      // by serial (entities are created in serial order)
+    std::vector<std::size_t> dynamics; // indices into tracked: dynamic bodies and characters
     std::map<std::uint32_t, std::size_t> byBody;    // body id → tracked index
     std::map<std::uint32_t, std::size_t> byTrigger; // trigger id → tracked index
     physics::PhysicsWorldComponent* settings = nullptr;
@@ -135,7 +135,8 @@ void PhysicsSystem::load(scene::WorldContext& world, core::Diagnostics& diagnost
     s.entities = &world.entities;
     s.files = &world.files;
     s.scene = &world.scene;
-    if (const scene::ComponentType* t = world.entities.registries().componentTypes.find("Transform"))
+    if (const scene::ComponentType* t =
+            world.entities.registries().componentTypes.find("Transform"))
         s.transform = {t->propertyIndex("position"), t->propertyIndex("rotation"),
                        t->propertyIndex("scale")};
     for (scene::Entity* e : world.entities.entities())
@@ -144,7 +145,8 @@ void PhysicsSystem::load(scene::WorldContext& world, core::Diagnostics& diagnost
             break;
         }
     // The world is made with the settings; sync() keeps following the component after that.
-    m_world = std::make_unique<physics::PhysicsWorld>(worldSettings(world, s.settings, diagnostics));
+    m_world =
+        std::make_unique<physics::PhysicsWorld>(worldSettings(world, s.settings, diagnostics));
     s.world = m_world.get();
     s.sync(&diagnostics);
 }
@@ -217,15 +219,15 @@ void PhysicsSystem::Impl::make(Tracked& t, core::Diagnostics* diagnostics) {
             return;
         }
         t.body = world->addBody({.shape = r.shape,
-                                   .extents = r.extents,
-                                   .mesh = mesh.get(),
-                                   .mass = r.mass,
-                                   .friction = r.friction,
-                                   .restitution = r.restitution,
-                                   .group = r.group,
-                                   .position = t.position,
-                                   .rotation = t.rotation,
-                                   .scale = t.scale});
+                                 .extents = r.extents,
+                                 .mesh = mesh.get(),
+                                 .mass = r.mass,
+                                 .friction = r.friction,
+                                 .restitution = r.restitution,
+                                 .group = r.group,
+                                 .position = t.position,
+                                 .rotation = t.rotation,
+                                 .scale = t.scale});
         if (!t.body)
             report(*t.entity, "`" + t.entity->name() + ".RigidBody`: " + world->lastError(),
                    diagnostics);
@@ -234,9 +236,9 @@ void PhysicsSystem::Impl::make(Tracked& t, core::Diagnostics* diagnostics) {
     }
     if (t.volume) {
         t.trigger = world->addTrigger({.extents = t.volume->extents,
-                                         .position = t.position,
-                                         .rotation = t.rotation,
-                                         .detects = t.volume->detects()});
+                                       .position = t.position,
+                                       .rotation = t.rotation,
+                                       .detects = t.volume->detects()});
         t.volume->rebuild = false;
     }
 }

@@ -36,11 +36,16 @@ void registerPlayerTypes(scene::Registries& r) {
 
 std::string_view gaitName(Gait gait) {
     switch (gait) {
-    case Gait::Walk: return "walk";
-    case Gait::Run: return "run";
-    case Gait::Sneak: return "sneak";
-    case Gait::Crouch: return "crouch";
-    case Gait::Idle: break;
+    case Gait::Walk:
+        return "walk";
+    case Gait::Run:
+        return "run";
+    case Gait::Sneak:
+        return "sneak";
+    case Gait::Crouch:
+        return "crouch";
+    case Gait::Idle:
+        break;
     }
     return "idle";
 }
@@ -69,11 +74,16 @@ Gait gaitOf(const Session& session, bool moving) {
 
 float speedOf(const PlayerController& controller, Gait gait) {
     switch (gait) {
-    case Gait::Walk: return controller.walkSpeed;
-    case Gait::Run: return controller.runSpeed;
-    case Gait::Sneak: return controller.sneakSpeed;
-    case Gait::Crouch: return controller.crouchSpeed;
-    case Gait::Idle: break;
+    case Gait::Walk:
+        return controller.walkSpeed;
+    case Gait::Run:
+        return controller.runSpeed;
+    case Gait::Sneak:
+        return controller.sneakSpeed;
+    case Gait::Crouch:
+        return controller.crouchSpeed;
+    case Gait::Idle:
+        break;
     }
     return 0.0f;
 }
@@ -85,7 +95,8 @@ PlayerSystem::PlayerSystem(Session& session, PhysicsSystem& physics)
 
 void PlayerSystem::load(scene::WorldContext& world, core::Diagnostics& /*diagnostics*/) {
     clear();
-    if (const scene::ComponentType* t = world.entities.registries().componentTypes.find("Transform"))
+    if (const scene::ComponentType* t =
+            world.entities.registries().componentTypes.find("Transform"))
         m_rotationIndex = t->propertyIndex("rotation");
 }
 

@@ -46,7 +46,7 @@ std::string_view gaitName(Gait gait);
 
 /** The player's motion as the player system last commanded it. */
 struct PlayerMotion {
-    bool present = false;  // a player with a character exists
+    bool present = false; // a player with a character exists
     Gait gait = Gait::Idle;
     float speed = 0.0f;    // commanded horizontal speed, m/s
     bool grounded = false; // standing on walkable ground at the end of the last physics step

@@ -76,9 +76,12 @@ public:
      *  tags): player → Player, guards → Guard, any and tag → every solid group. */
     std::uint32_t detects() const {
         switch (filter) {
-        case TriggerFilter::Player: return CollisionMask::Player;
-        case TriggerFilter::Guards: return CollisionMask::Guard;
-        default: return CollisionMask::Solid;
+        case TriggerFilter::Player:
+            return CollisionMask::Player;
+        case TriggerFilter::Guards:
+            return CollisionMask::Guard;
+        default:
+            return CollisionMask::Solid;
         }
     }
 };

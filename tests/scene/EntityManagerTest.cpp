@@ -95,7 +95,11 @@ TEST(Engine, PlaysTheDemoHeadless) {
     scene::Entity* guard = engine.entities().find("Guard1");
     ASSERT_TRUE(guard);
     EXPECT_DOUBLE_EQ(guard->component("Health")->value<double>("maxHealth"), 80);
-    EXPECT_EQ(guard->component("Transform")->value<glm::vec3>("position"), glm::vec3(-6, 0, 0));
+    // The guard's capsule stands on the ground (top at y = 0), a skin of 1 cm above it.
+    const glm::vec3 feet = guard->component("Transform")->value<glm::vec3>("position");
+    EXPECT_NEAR(feet.x, -6, 1e-4);
+    EXPECT_NEAR(feet.y, 0, 0.02);
+    EXPECT_NEAR(feet.z, 0, 1e-4);
     // The guards run the thesis's table; with nothing perceived they keep to their default state.
     ASSERT_EQ(report.agents.size(), 2u);
     EXPECT_EQ(report.agents[0].name, "Guard1");
