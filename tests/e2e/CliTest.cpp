@@ -73,8 +73,9 @@ TEST(Cli, PlayPrintsTheDemoReport) {
     for (const char* key :
          {"\"scene\":\"SilenceOfNight/scenes/Village.kscene\"", "\"entities\":", "\"ticks\":30",
           "\"seconds\":0.5", "\"components\":{", "\"Transform\":", "\"errors\":[]",
-          "\"agents\":{\"Guard1\":{\"state\":\"StatePatrol\",\"position\":[-6,0,0]},"
-          "\"Guard2\":{\"state\":\"StatePatrol\""})
+          // The guards' capsules stand on the ground, a 1 cm skin above it.
+          "\"agents\":{\"Guard1\":{\"state\":\"StatePatrol\",\"position\":[-6,0.0099",
+          "\"Guard2\":{\"state\":\"StatePatrol\"", "\"player\":{\"name\":\"Player\""})
         EXPECT_NE(r.out.find(key), std::string::npos) << key << " in " << r.out;
     auto file = runKage("play " + kSource +
                         "/projects/SilenceOfNight/SilenceOfNight.kproject --scene "
