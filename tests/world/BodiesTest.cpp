@@ -7,6 +7,8 @@
 #include "runtime/scene/EntityManager.h"
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
 
 namespace kage {
 namespace {
@@ -83,6 +85,35 @@ TEST(PhysicsSystem, TheWorldComponentsGravityIsFollowed) {
     w.steps(60);
     EXPECT_FLOAT_EQ(w.position("Crate").y, 3.0f); // weightless: it stays up
     EXPECT_EQ(w.physics().world().settings().gravity, glm::vec3(0, 0, 0));
+}
+
+TEST(PhysicsSystem, WithoutAWorldComponentTheProjectsGravitySettingApplies) {
+    // A project of the tree's Base and Reference packages whose gravity is a third of Earth's.
+    const std::filesystem::path folder =
+        std::filesystem::temp_directory_path() / "kage-world-tests" / "LowGravity";
+    std::filesystem::create_directories(folder);
+    std::ofstream(folder / "LowGravity.kproject")
+        << "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
+           "<project name=\"LowGravity\" startScene=\"Reference/scenes/WorldFall.kscene\">\n"
+           "    <packageFolder path=\"" KAGE_SOURCE_DIR "/packages\"/>\n"
+           "    <package name=\"Base\"/>\n    <package name=\"Reference\"/>\n"
+           "    <module name=\"ReferenceExample\"/>\n"
+           "    <setting name=\"gravity\" value=\"0 -3 0\"/>\n</project>\n";
+    engine::Engine engine;
+    core::Diagnostics d;
+    ASSERT_TRUE(engine.loadProject(folder.string(), "", d)) << d.toString();
+    // With the scene's PhysicsWorld the component wins (its default is Earth's)...
+    EXPECT_EQ(engine.physics()->world().settings().gravity, glm::vec3(0, -9.81f, 0));
+    // ...without it, the project's setting.
+    scene::SceneDescription scene = engine.scene();
+    scene.primary.clear();
+    ASSERT_TRUE(engine.loadScene(scene, d)) << d.toString();
+    EXPECT_EQ(engine.physics()->world().settings().gravity, glm::vec3(0, -3, 0));
+    for (int i = 0; i < 30; ++i)
+        engine.step();
+    const float y =
+        engine.entities().find("Crate")->component("Transform")->value<glm::vec3>("position").y;
+    EXPECT_NEAR(y, 3.0f - 0.5f * 3.0f * 0.25f, 0.05f); // half a second at 3 m/s²
 }
 
 TEST(PhysicsSystem, ADestroyedEntityLosesItsBody) {
