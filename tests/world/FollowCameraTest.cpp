@@ -6,6 +6,8 @@
 #include "runtime/gameplay/FollowCamera.h"
 #include "runtime/scene/EntityManager.h"
 
+#include <cmath>
+
 namespace kage {
 namespace {
 
