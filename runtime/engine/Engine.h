@@ -21,6 +21,7 @@
 
 namespace kage::gameplay {
 class PhysicsSystem;
+class InputSystem;
 }
 
 namespace kage::engine {
@@ -90,7 +91,7 @@ struct PlayReport {
  *
  * | stage    | system                 | what it does                                          |
  * |----------|------------------------|-------------------------------------------------------|
- * | input    | (host / --input)       | the actions of this tick into Session::actions         |
+ * | input    | gameplay::InputSystem  | the actions of this tick into Session::actions         |
  * | gameplay | gameplay::PlayerSystem | player controller, health, pickups, score, mission end |
  * | physics  | gameplay::PhysicsSystem| bodies, characters, Bullet step, transforms written back|
  * | triggers | triggers               | enter/leave of trigger volumes, their commands, the log |
@@ -146,6 +147,9 @@ public:
     gameplay::Session& session() { return m_session; }
     /** The physics stage (bodies, characters, trigger volumes, queries); null before a load. */
     gameplay::PhysicsSystem* physics() const { return m_physics; }
+    /** The input system (the first stage) of the loaded scene, where hosts set live input or a
+     *  script; null before the first load, and a new one after each load. */
+    gameplay::InputSystem* input();
     /** The systems in the order they step. */
     const std::vector<std::unique_ptr<scene::System>>& systems() const { return m_systems; }
     /** The run's hash so far: every tick's transforms and events (same input ⇒ same hash). */

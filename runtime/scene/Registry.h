@@ -4,6 +4,7 @@
 #include "runtime/core/Property.h"
 
 #include <any>
+#include <array>
 #include <functional>
 #include <map>
 #include <memory>
@@ -46,6 +47,9 @@ struct PropertyDesc {
     std::optional<double> max;
     std::vector<std::string> enumValues; // for "enum"
     std::string doc;
+    /** A string holding command lines (one per line, the language of scene::Console): checked
+     *  against the scene before play (scene::checkSceneCommands). Set by holdsCommands(). */
+    bool holdsCommands = false;
     /** Set by ComponentTypeBuilder::bind: copies a value of this property into the member of the
      *  component's class it is bound to. Called whenever the value changes (creation included). */
     std::function<void(Component&, const core::PropertyValue&)> store;
@@ -178,6 +182,9 @@ public:
     ComponentTypeBuilder& range(double min, double max);
     /** Allowed names of the last (enum) property. */
     ComponentTypeBuilder& values(std::vector<std::string> names);
+    /** Marks the last (string) property as holding command lines, so that validation resolves
+     *  each line against the scene (a TriggerVolume's onEnter). */
+    ComponentTypeBuilder& holdsCommands();
     ComponentTypeBuilder&
     command(std::string name, std::vector<CommandArg> args, std::string doc,
             std::function<CommandResult(Component&, const std::vector<core::PropertyValue>&)> run);
@@ -209,6 +216,14 @@ public:
      *  the struct is handed whole to the code that reads it. */
     template <class C, class S, class M> ComponentTypeBuilder& bind(S C::*outer, M S::*field) {
         return bindWith<C>([outer, field](C& c) -> M& { return (c.*outer).*field; });
+    }
+    /** Binds to a field of one element of an array member (`&MeshComponent::lods`, level 0,
+     *  `&LodLevel::mesh`): numbered properties ("lod1Mesh", "lod2Mesh", …) fill one array. */
+    template <class C, class S, std::size_t N, class M>
+    ComponentTypeBuilder& bind(std::array<S, N> C::*array, std::size_t index, M S::*field) {
+        if (index >= N)
+            throw core::Error("bind() past the end of an array member of `" + m_type.name + "`");
+        return bindWith<C>([array, index, field](C& c) -> M& { return (c.*array)[index].*field; });
     }
     ComponentTypeBuilder&
     serialization(std::function<void(Component&, const io::XmlElement&, core::Diagnostics&)> load,
