@@ -67,11 +67,13 @@ struct PlayerMotion {
  *    non-zero this tick (held, it does not jump again) and the controller can jump;
  * 4. the Transform's rotation turns to face the yaw (about +Y; the entity's −Z forward).
  *
+ * The input system (the stage before) writes the session; a headless run scripts it:
  * \code
- * session.lookYaw = 90;                       // face +X
- * session.actions["MoveForward"] = 1;
- * session.actions["Run"] = 1;
- * engine.step();                              // the player runs at 4 m/s towards +X
+ * <input>                                      <!-- kage play … --input run-east.kinput -->
+ *     <look t="0" yaw="90"/>                   <!-- face +X -->
+ *     <action t="0" name="MoveForward" value="1"/>
+ *     <action t="0" name="Run" value="1"/>     <!-- the player runs at 4 m/s towards +X -->
+ * </input>
  * \endcode
  */
 class PlayerSystem : public scene::System {

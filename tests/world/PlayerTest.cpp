@@ -31,7 +31,7 @@ glm::vec3 moveTwoSeconds(float yaw, const char* button) {
     EXPECT_TRUE(w.loaded) << w.diagnostics;
     w.steps(5); // stand on the floor first
     const glm::vec3 start = w.position("Player");
-    w.engine.session().lookYaw = yaw;
+    w.look(yaw);
     w.action("MoveForward", 1);
     if (button) w.action(button, 1);
     w.steps(kTwoSeconds);
@@ -78,7 +78,7 @@ TEST(PlayerController, RunningIsFasterAndSneakingAndCrouchingSlower) {
 TEST(PlayerController, GaitSpeedAndFacingFollowTheInput) {
     WorldScene w("WorldWall");
     ASSERT_TRUE(w.loaded) << w.diagnostics;
-    w.engine.session().lookYaw = 90;
+    w.look(90);
     w.action("MoveForward", 1);
     w.action("MoveRight", 1); // diagonal: still walking speed, not √2 of it
     w.action("Run", 1);
@@ -112,7 +112,7 @@ TEST(PlayerController, GaitSpeedAndFacingFollowTheInput) {
 TEST(PlayerController, AWallStopsTheRunningPlayer) {
     WorldScene w("WorldWall");
     ASSERT_TRUE(w.loaded) << w.diagnostics;
-    w.engine.session().lookYaw = 0; // −Z, towards the wall 4.7 m away
+    w.look(0); // −Z, towards the wall 4.7 m away
     w.action("MoveForward", 1);
     w.action("Run", 1);
     float nearest = 0;

@@ -3,6 +3,8 @@
 // Loads a Reference scene of the demo project into a real engine, for the world tests.
 
 #include "runtime/engine/Engine.h"
+#include "runtime/gameplay/InputScript.h"
+#include "runtime/gameplay/InputSystem.h"
 #include "runtime/gameplay/PhysicsSystem.h"
 #include "runtime/scene/Entity.h"
 
@@ -39,11 +41,33 @@ public:
         for (int i = 0; i < n; ++i)
             engine.step();
     }
-    void action(const std::string& name, float value) { engine.session().actions[name] = value; }
+    /** From the next step on, `name` has `value` (through the engine's input system, which
+     *  writes the session's actions each step: a script of every event so far, replayed). */
+    void action(const std::string& name, float value) {
+        gameplay::InputEvent event;
+        event.action = name;
+        event.value = value;
+        push(std::move(event));
+    }
+    /** From the next step on, the look yaw is `yaw` degrees. */
+    void look(float yaw) {
+        gameplay::InputEvent event;
+        event.kind = gameplay::InputEvent::Kind::Look;
+        event.yaw = yaw;
+        push(std::move(event));
+    }
 
     engine::Engine engine;
     bool loaded = false;
     std::string diagnostics;
+
+private:
+    void push(gameplay::InputEvent event) {
+        event.tick = engine.ticks();
+        m_script.events.push_back(std::move(event));
+        engine.input()->setScript(m_script);
+    }
+    gameplay::InputScript m_script;
 };
 
 } // namespace kage::test
