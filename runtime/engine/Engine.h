@@ -22,7 +22,7 @@
 namespace kage::gameplay {
 class PhysicsSystem;
 class InputSystem;
-}
+} // namespace kage::gameplay
 
 namespace kage::engine {
 
