@@ -46,7 +46,7 @@ std::string_view gaitName(Gait gait);
 
 /** The player's motion as the player system last commanded it. */
 struct PlayerMotion {
-    bool present = false;  // a player with a character exists
+    bool present = false; // a player with a character exists
     Gait gait = Gait::Idle;
     float speed = 0.0f;    // commanded horizontal speed, m/s
     bool grounded = false; // standing on walkable ground at the end of the last physics step
@@ -67,11 +67,13 @@ struct PlayerMotion {
  *    non-zero this tick (held, it does not jump again) and the controller can jump;
  * 4. the Transform's rotation turns to face the yaw (about +Y; the entity's −Z forward).
  *
+ * The input system (the stage before) writes the session; a headless run scripts it:
  * \code
- * session.lookYaw = 90;                       // face +X
- * session.actions["MoveForward"] = 1;
- * session.actions["Run"] = 1;
- * engine.step();                              // the player runs at 4 m/s towards +X
+ * <input>                                      <!-- kage play … --input run-east.kinput -->
+ *     <look t="0" yaw="90"/>                   <!-- face +X -->
+ *     <action t="0" name="MoveForward" value="1"/>
+ *     <action t="0" name="Run" value="1"/>     <!-- the player runs at 4 m/s towards +X -->
+ * </input>
  * \endcode
  */
 class PlayerSystem : public scene::System {
