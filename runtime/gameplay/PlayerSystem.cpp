@@ -135,13 +135,19 @@ void PlayerSystem::step(scene::WorldContext& world) {
         m_motion = {};
         return;
     }
+    physics::PhysicsWorld& physics = m_physics.world();
+    if (m_session.ended) {
+        // The end screen is up: the player no longer answers the input (it stops where it is).
+        physics.moveCharacter(character, glm::vec3(0.0f), false);
+        m_motion = {true, Gait::Idle, 0.0f, physics.grounded(character), false};
+        return;
+    }
     const PlayerController& controller = *m_controller;
     const glm::vec3 wish = wishDirection(m_session);
     const float amount = glm::length(wish);
     const Gait gait = gaitOf(m_session, amount > 1e-4f);
     const float speed = speedOf(controller, gait) * amount;
     const bool jump = jumpEdge && controller.canJump;
-    physics::PhysicsWorld& physics = m_physics.world();
     physics.moveCharacter(character, amount > 1e-4f ? speed / amount * wish : glm::vec3(0.0f),
                           jump);
     m_motion = {true, gait, speed, physics.grounded(character), jump};

@@ -67,6 +67,9 @@ struct PlayerMotion {
  *    non-zero this tick (held, it does not jump again) and the controller can jump;
  * 4. the Transform's rotation turns to face the yaw (about +Y; the entity's −Z forward).
  *
+ * Once the mission has ended (Session::ended: the end screen is up) the player stops and no
+ * longer answers the input; the rest of the world keeps running.
+ *
  * The input system (the stage before) writes the session; a headless run scripts it:
  * \code
  * <input>                                      <!-- kage play … --input run-east.kinput -->

@@ -8,6 +8,7 @@
 #include "runtime/gameplay/TriggerSystem.h"
 #include "runtime/io/File.h"
 
+#include <glm/geometric.hpp>
 #include <gtest/gtest.h>
 
 #include <cmath>
@@ -178,6 +179,10 @@ TEST(Play, TheMissionTargetEndsTheRun) {
     engine::PlayReport report = play.engine.report();
     EXPECT_EQ(report.ended, "target reached");
     EXPECT_NE(report.toJson().find("\"ended\":\"target reached\""), std::string::npos);
+    // The end screen is up: the player stops answering MoveForward where it stood.
+    glm::vec3 atEnd = report.player.position;
+    play.run(60);
+    EXPECT_LT(glm::distance(play.engine.report().player.position, atEnd), 0.02f);
     std::filesystem::remove_all(dir);
 }
 
