@@ -278,10 +278,9 @@ void Engine::hashStep() {
 std::vector<EntityState> Engine::entityStates() const {
     std::vector<EntityState> states;
     for (const scene::Entity* e : m_entities->entities()) {
-        const scene::Component* t = e->componentOfType("Transform");
+        const auto* t = e->find<scene::Transform>();
         if (!t) continue;
-        states.push_back(
-            {e->name(), t->value<glm::vec3>("position"), t->value<glm::quat>("rotation")});
+        states.push_back({e->name(), t->position, t->rotation});
     }
     return states;
 }
@@ -293,8 +292,7 @@ std::vector<AgentState> Engine::agentStates() const {
         if (!agent || !agent->brain()) continue;
         AgentState state{e->name(), agent->currentState(), agent->previousState(),
                          agent->globalState(), glm::vec3(0.0f)};
-        if (const scene::Component* t = e->componentOfType("Transform"))
-            state.position = t->value<glm::vec3>("position");
+        state.position = scene::positionOf(*e);
         states.push_back(std::move(state));
     }
     std::sort(states.begin(), states.end(),
@@ -308,8 +306,7 @@ PlayerState Engine::playerState() const {
         if (!e->componentOfType("PlayerController")) continue;
         player.present = true;
         player.name = e->name();
-        if (const scene::Component* t = e->componentOfType("Transform"))
-            player.position = t->value<glm::vec3>("position");
+        player.position = scene::positionOf(*e);
         if (const scene::Component* h = e->componentOfType("Health")) {
             player.health = float(h->value<double>("health"));
             player.maxHealth = float(h->value<double>("maxHealth"));

@@ -3,6 +3,7 @@
 #include "runtime/engine/Engine.h"
 #include "runtime/gameplay/FollowCamera.h"
 #include "runtime/render/Components.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Entity.h"
 
 #include <algorithm>
@@ -40,12 +41,6 @@ const double* number(const scene::Component& c, const char* name) {
     return index < 0 ? nullptr : std::get_if<double>(&c.get(index));
 }
 
-glm::vec3 positionOf(const scene::Entity& e) {
-    if (const scene::Component* t = e.componentOfType("Transform"))
-        if (const auto* p = std::get_if<glm::vec3>(&t->get("position"))) return *p;
-    return glm::vec3(0);
-}
-
 /** The player's loudness now: its SoundSource noises and its recent noise events, fading. */
 float playerLoudness(Engine& engine, const scene::Entity& player) {
     float loudest = 0;
@@ -79,7 +74,7 @@ render::HudValues playerHudValues(Engine& engine, glm::vec3 ambient) {
     } else {
         for (const scene::Entity* e : engine.entities().entities())
             if (!e->isPendingDestroy() && e->componentOfType("PlayerStart")) {
-                at = positionOf(*e);
+                at = scene::positionOf(*e);
                 break;
             }
     }

@@ -3,6 +3,7 @@
 #include "runtime/gameplay/PhysicsSystem.h"
 #include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/physics/Components.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/EntityManager.h"
 
 #include <glm/geometric.hpp>
@@ -16,9 +17,7 @@ namespace {
 
 glm::vec3 feetOf(const PhysicsSystem& physics, const scene::Entity& subject) {
     if (physics::CharacterId c = physics.characterOf(subject)) return physics.world().position(c);
-    if (const scene::Component* t = subject.componentOfType("Transform"))
-        return t->value<glm::vec3>("position");
-    return glm::vec3(0.0f);
+    return scene::positionOf(subject);
 }
 
 } // namespace

@@ -1,5 +1,6 @@
 #include "runtime/gameplay/Footsteps.h"
 
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Entity.h"
 
 #include <glm/geometric.hpp>
@@ -29,9 +30,9 @@ std::string_view Footsteps::gaitOf(const Session& session) {
 }
 
 void Footsteps::step(long long tick, const scene::Entity& player, std::string_view surface) {
-    const scene::Component* transform = player.componentOfType("Transform");
+    const auto* transform = player.find<scene::Transform>();
     if (!transform) return;
-    glm::vec3 feet = transform->value<glm::vec3>("position");
+    glm::vec3 feet = transform->position;
     if (m_player != player.serial()) {
         m_player = player.serial();
         m_last = feet;

@@ -7,6 +7,7 @@
 #include "runtime/gameplay/Statistics.h"
 #include "runtime/gameplay/TriggerRules.h"
 #include "runtime/physics/Components.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/EntityManager.h"
 
 #include <glm/geometric.hpp>
@@ -21,11 +22,6 @@ namespace {
 physics::CharacterDesc capsuleOf(const scene::Entity& entity) {
     const auto* character = entity.find<physics::Character>();
     return character ? character->desc : physics::CharacterDesc{};
-}
-
-glm::vec3 positionOf(const scene::Entity& entity) {
-    const scene::Component* t = entity.componentOfType("Transform");
-    return t ? t->value<glm::vec3>("position") : glm::vec3(0.0f);
 }
 
 /** Distance from a point to the player's upright capsule standing with its feet at `feet`. */
@@ -131,8 +127,8 @@ void RulesSystem::collect(scene::EntityManager& entities, scene::Entity& player,
     scene::Entity& item = pickup.entity();
     if (item.isPendingDestroy()) return;
     physics::CharacterDesc capsule = capsuleOf(player);
-    if (distanceToCapsule(positionOf(item), positionOf(player), capsule.radius, capsule.height) >
-        pickup.radius)
+    if (distanceToCapsule(scene::positionOf(item), scene::positionOf(player), capsule.radius,
+                          capsule.height) > pickup.radius)
         return;
     if (pickup.kind == PickupKind::Health)
         if (Health* health = player.find<Health>())
@@ -154,7 +150,8 @@ void RulesSystem::checkTarget(scene::Entity& player) {
     const scene::Entity* target = player.manager().find(m_score->target);
     if (!target || target->find<physics::TriggerVolume>() || !target->componentOfType("Transform"))
         return; // a volume's target is reached when the player enters it (VolumeEntered)
-    if (glm::length(positionOf(*target) - positionOf(player)) <= m_score->targetRadius)
+    if (glm::length(scene::positionOf(*target) - scene::positionOf(player)) <=
+        m_score->targetRadius)
         endMission("target reached");
 }
 

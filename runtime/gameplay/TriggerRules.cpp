@@ -7,6 +7,7 @@
 #include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/physics/Components.h"
 #include "runtime/scene/Console.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/EntityManager.h"
 #include "runtime/scene/Scene.h"
 #include "runtime/scene/System.h"
@@ -51,11 +52,6 @@ core::SourceLocation propertyLocation(const scene::WorldContext& world, const sc
     if (origin.kind != scene::ValueOrigin::Kind::TypeDefault && !origin.where.file.empty())
         return origin.where;
     return description->where;
-}
-
-glm::vec3 positionOf(const scene::Entity& entity) {
-    const scene::Component* t = entity.componentOfType("Transform");
-    return t ? t->value<glm::vec3>("position") : glm::vec3(0.0f);
 }
 
 } // namespace
@@ -153,7 +149,7 @@ void TriggerRules::runCommands(scene::WorldContext& world, const scene::Entity& 
 
 void TriggerRules::creak(scene::WorldContext& world, const physics::TriggerVolume& trigger,
                          const scene::Entity& entity) {
-    NoiseEvent noise{world.tick, positionOf(entity), creakLoudness(trigger), entity.name(),
+    NoiseEvent noise{world.tick, scene::positionOf(entity), creakLoudness(trigger), entity.name(),
                      "floorboard"};
     m_session.noises.push_back(noise);
     m_session.noiseLog.push_back(std::move(noise));

@@ -1,5 +1,6 @@
 #include "runtime/lighting/LightComponents.h"
 
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/EntityManager.h"
 
 namespace kage::lighting {
@@ -8,12 +9,6 @@ namespace {
 
 /** The entity's Transform position. Transform is the Core module's plain component (no class of
  *  its own yet), so it is still read by name. */
-glm::vec3 positionOf(const scene::Entity& entity) {
-    if (const scene::Component* t = entity.componentOfType("Transform"))
-        if (const auto* p = std::get_if<glm::vec3>(&t->get("position"))) return *p;
-    return glm::vec3(0);
-}
-
 } // namespace
 
 bool entityLight(const scene::Entity& entity, const glm::vec3& position, double time,
@@ -38,7 +33,7 @@ std::vector<geometry::Light> collectLights(const scene::EntityManager& entities,
     std::vector<geometry::Light> lights;
     for (const scene::Entity* e : entities.entities()) {
         if (e->isPendingDestroy()) continue;
-        if (geometry::Light light; entityLight(*e, positionOf(*e), time, light))
+        if (geometry::Light light; entityLight(*e, scene::positionOf(*e), time, light))
             lights.push_back(light);
     }
     return lights;

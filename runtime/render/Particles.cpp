@@ -1,6 +1,7 @@
 #include "runtime/render/Particles.h"
 
 #include "runtime/render/Components.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/EntityManager.h"
 
@@ -194,15 +195,6 @@ std::size_t ParticleWorld::particleCount() const {
     return n;
 }
 
-namespace {
-/** Transform is the Core module's plain component: still read by name. */
-glm::vec3 positionOf(const scene::Entity& entity) {
-    if (const scene::Component* t = entity.componentOfType("Transform"))
-        if (const auto* p = std::get_if<glm::vec3>(&t->get("position"))) return *p;
-    return glm::vec3(0);
-}
-} // namespace
-
 void syncParticles(scene::EntityManager& entities, ParticleWorld& world) {
     std::vector<std::string> alive;
     for (scene::Entity* e : entities.entities()) {
@@ -216,7 +208,7 @@ void syncParticles(scene::EntityManager& entities, ParticleWorld& world) {
             settings->rate = c->rate;
             settings->emitterDuration = -1;
         }
-        world.system(e->name(), *settings, positionOf(*e));
+        world.system(e->name(), *settings, scene::positionOf(*e));
         alive.push_back(e->name());
     }
     world.retireAllBut(alive);

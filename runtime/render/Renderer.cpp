@@ -11,6 +11,7 @@
 #include "runtime/render/OverlayPass.h"
 #include "runtime/render/ParticlePass.h"
 #include "runtime/render/SoundWavePass.h"
+#include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Entity.h"
 #include "runtime/scene/EntityManager.h"
 
@@ -32,17 +33,11 @@ struct Placement {
 
 Placement placementOf(const scene::Entity& entity) {
     Placement p;
-    const scene::Component* t = entity.componentOfType("Transform");
+    const auto* t = entity.find<scene::Transform>();
     if (!t) return p;
-    auto read = [t]<class T>(const char* name, T fallback) {
-        const T* v = std::get_if<T>(&t->get(name));
-        return v ? *v : fallback;
-    };
-    p.position = read("position", glm::vec3(0));
-    glm::quat rotation = read("rotation", glm::quat(1, 0, 0, 0));
-    glm::vec3 scale = read("scale", glm::vec3(1));
-    p.model = glm::translate(glm::mat4(1.0f), p.position) * glm::mat4_cast(rotation) *
-              glm::scale(glm::mat4(1.0f), scale);
+    p.position = t->position;
+    p.model = glm::translate(glm::mat4(1.0f), p.position) * glm::mat4_cast(t->rotation) *
+              glm::scale(glm::mat4(1.0f), t->scale);
     return p;
 }
 
