@@ -1,5 +1,7 @@
 #include "runtime/engine/Engine.h"
 
+#include "runtime/engine/ParticleStage.h"
+
 #include "runtime/ai/Agent.h"
 #include "runtime/ai/AgentSystem.h"
 #include "runtime/ai/Library.h"
@@ -231,6 +233,14 @@ void Engine::makeSystems() {
     m_systems.push_back(std::move(physics));
     m_systems.push_back(std::make_unique<gameplay::TriggerSystem>(m_session, *m_physics));
     m_systems.push_back(std::make_unique<ai::AgentSystem>());
+    // audio: joins with the sound work.
+    auto particles = std::make_unique<ParticleStage>();
+    m_particles = particles.get();
+    m_systems.push_back(std::move(particles));
+}
+
+const render::ParticleWorld* Engine::particles() const {
+    return m_particles ? &m_particles->particles() : nullptr;
 }
 
 gameplay::InputSystem* Engine::input() {

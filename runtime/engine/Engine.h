@@ -24,7 +24,13 @@ class PhysicsSystem;
 class InputSystem;
 } // namespace kage::gameplay
 
+namespace kage::render {
+class ParticleWorld;
+}
+
 namespace kage::engine {
+
+class ParticleStage;
 
 /** Registers every module compiled into the engine (Core, Render, Audio, Physics, Gameplay, AI). */
 void registerBuiltinModules(scene::Registries& registries);
@@ -99,7 +105,7 @@ struct PlayReport {
  * |          |                        | floorboard creaks and footsteps                        |
  * | AI       | ai::AgentSystem        | think ticks of every Agent                             |
  * | audio    | (joins with sound)     |                                                        |
- * | particles| (the View's, for now)  |                                                        |
+ * | particles| engine::ParticleStage  | particle systems of ParticleSystem components simulated |
  *
  * The order is the list makeSystems() builds, nothing else; entities created or destroyed
  * during a step settle at its end. After the systems, the step folds every entity's transform
@@ -149,6 +155,9 @@ public:
     gameplay::Session& session() { return m_session; }
     /** The physics stage (bodies, characters, trigger volumes, queries); null before a load. */
     gameplay::PhysicsSystem* physics() const { return m_physics; }
+    /** The particle systems the particles stage simulates (engine::View draws them); null before
+     *  a load. */
+    const render::ParticleWorld* particles() const;
     /** The input system (the first stage) of the loaded scene, where hosts set live input or a
      *  script; null before the first load, and a new one after each load. */
     gameplay::InputSystem* input();
@@ -192,6 +201,7 @@ private:
     std::string m_statisticsFile; // read by gameplay::RulesSystem when the mission ends
     std::vector<std::unique_ptr<scene::System>> m_systems;
     gameplay::PhysicsSystem* m_physics = nullptr; // one of m_systems
+    ParticleStage* m_particles = nullptr;         // one of m_systems
 };
 
 /**

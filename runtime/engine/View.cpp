@@ -3,6 +3,7 @@
 #include "runtime/engine/Engine.h"
 #include "runtime/gameplay/FollowCamera.h"
 #include "runtime/render/Components.h"
+#include "runtime/render/Particles.h"
 #include "runtime/scene/CoreTypes.h"
 #include "runtime/scene/Entity.h"
 
@@ -101,8 +102,7 @@ render::EndSummary endSummary(const gameplay::Session& session) {
 
 View::View(Engine& engine)
     : m_engine(engine), m_renderer(std::make_unique<render::Renderer>(engine.files())),
-      m_particleTicks(engine.ticks()), m_notificationsShown(engine.session().notifications.size()) {
-}
+      m_notificationsShown(engine.session().notifications.size()) {}
 
 View::~View() = default;
 
@@ -112,12 +112,6 @@ bool View::initialize(core::Diagnostics& diagnostics) {
 }
 
 void View::update() {
-    render::syncParticles(m_engine.entities(), m_particles);
-    long long ticks = m_engine.ticks();
-    // Particles advance by every step since the view was made (the first one included).
-    if (ticks < m_particleTicks) m_particleTicks = ticks; // a new play
-    for (; m_particleTicks < ticks; ++m_particleTicks)
-        m_particles.update(float(m_engine.fixedStep()));
     if (m_hudFromGame) updateHud();
 }
 
@@ -140,7 +134,8 @@ void View::render(const render::Camera& camera, int width, int height, double hu
     m_renderer->resize(width, height);
     m_renderer->beginFrame();
     m_renderer->submitScene(m_engine.entities(), camera, m_engine.simulatedSeconds(), diagnostics);
-    m_particles.forEach([&](const render::ParticleSystem& s) { m_renderer->submit(s); });
+    if (const render::ParticleWorld* particles = m_engine.particles())
+        particles->forEach([&](const render::ParticleSystem& s) { m_renderer->submit(s); });
     if (m_renderer->submittedLights() == 0) {
         render::Light moon;
         moon.type = render::LightType::Directional;

@@ -4,7 +4,6 @@
 #include "runtime/gameplay/Session.h"
 #include "runtime/lighting/LightComponents.h"
 #include "runtime/render/Hud.h"
-#include "runtime/render/Particles.h"
 #include "runtime/render/Renderer.h"
 
 #include <glm/vec3.hpp>
@@ -47,16 +46,12 @@ render::EndSummary endSummary(const gameplay::Session& session);
 
 /**
  * The render façade hosts draw the engine's game through (`kage play`'s window, the studio's
- * play viewport): the renderer, the particle systems of the scene's ParticleSystem entities
- * and the HUD, kept in step with the engine. It needs only a current OpenGL 3.3 core context
- * (made by the host: GLFW, a QOpenGLWidget, EGL), and draws into the bound framebuffer.
- * \code
- * engine::View view(engine);
- * if (!view.initialize(diagnostics)) return;       // with the host's context current
- * for (;;) {
- *     engine.tick(dt);
- *     view.update();                                // particles and HUD follow the ticks
- *     view.render(camera, width, height, clock, diagnostics);
+ * play viewport): the renderer, the particle systems the engine's particles stage simulates
+ * (Engine::particles) and the HUD, kept in step with the engine. It needs only a current OpenGL 3.3
+ * core context (made by the host: GLFW, a QOpenGLWidget, EGL), and draws into the bound
+ * framebuffer. \code engine::View view(engine); if (!view.initialize(diagnostics)) return;       //
+ * with the host's context current for (;;) { engine.tick(dt); view.update(); // the HUD follows the
+ * ticks view.render(camera, width, height, clock, diagnostics);
  * }
  * \endcode
  * The engine must outlive the view.
@@ -69,9 +64,7 @@ public:
     /** Compiles the base programs; false (with reasons) when the context cannot run them. */
     bool initialize(core::Diagnostics& diagnostics);
 
-    /** Advances the particle systems by the fixed steps the engine ran since the last call
-     * (systems follow the scene's ParticleSystem entities and outlive them) and, with the HUD
-     * from the game, reads its values, turns the session's new notifications into HUD
+    /** With the HUD from the game: reads its values, turns the session's new notifications into HUD
      * notifications (each once, in order) and shows the end screen once the session ended. */
     void update();
 
@@ -86,19 +79,16 @@ public:
 
     render::Renderer& renderer() { return *m_renderer; }
     render::Hud& hud() { return m_hud; }
-    const render::ParticleWorld& particles() const { return m_particles; }
     /** Whether update() reads the HUD's values from the game (on) or leaves them to the host. */
     void setHudFromGame(bool on) { m_hudFromGame = on; }
 
 private:
     Engine& m_engine;
     std::unique_ptr<render::Renderer> m_renderer;
-    render::ParticleWorld m_particles;
     render::Hud m_hud;
     /** The HUD's part of update(): values, new notifications, the end screen. */
     void updateHud();
 
-    long long m_particleTicks = 0;        // the engine step the particles have reached
     std::size_t m_notificationsShown = 0; // session notifications already handed to the HUD
     bool m_hudFromGame = true;
 };

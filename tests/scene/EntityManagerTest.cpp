@@ -1,5 +1,6 @@
 #include "TestWorld.h"
 
+#include "runtime/render/Particles.h"
 #include "runtime/scene/Scene.h"
 
 using namespace kage;
@@ -141,4 +142,27 @@ TEST(EntityManager, GenerationMovesWhenTheSetOfEntitiesChanges) {
     entities.clear();
     EXPECT_EQ(entities.size(), 0u);
     EXPECT_NE(entities.generation(), beforeClear);
+}
+
+// The step's systems run in the documented order. The particles stage is the last: it simulates the
+// scene's ParticleSystem components headless (no view, no GL), and a new load starts it empty.
+TEST(Engine, TheParticlesStageSimulatesHeadlessAsTheLastSystem) {
+    engine::Engine engine;
+    core::Diagnostics d;
+    ASSERT_TRUE(engine.loadProject(KAGE_SOURCE_DIR "/projects/SilenceOfNight",
+                                   "Reference/scenes/RenderParticles.kscene", d))
+        << d.toString();
+    ASSERT_FALSE(engine.systems().empty());
+    EXPECT_EQ(engine.systems().back()->name(), "particles");
+    std::vector<std::string> order;
+    for (const auto& system : engine.systems())
+        order.push_back(std::string(system->name()));
+    // input → gameplay (player, rules) → physics → triggers → AI → (audio) → particles.
+    EXPECT_EQ(order, (std::vector<std::string>{"input", "player", "rules", "physics", "triggers",
+                                               "ai", "particles"}));
+    ASSERT_TRUE(engine.particles());
+    EXPECT_EQ(engine.particles()->particleCount(), 0u);
+    for (int i = 0; i < 60; ++i)
+        engine.step();
+    EXPECT_GT(engine.particles()->particleCount(), 50u);
 }
