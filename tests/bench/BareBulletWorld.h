@@ -6,8 +6,8 @@
 // by contact test, step-up, collide-and-slide and step-down convex sweeps, the ground probe ray
 // on ledges) and triggers the same pair processing (ghost candidates, exact GJK overlap, sorted
 // enter/leave diff). What it leaves out is Kage: ids, records, glm conversions, event lists and
-// (for the system benchmark) the components. Copied from tests/bench/PhysicsBench.cpp's bare
-// side, which can include this header instead.
+// (for the system benchmark) the components. Both physics benchmarks (PhysicsBench.cpp,
+// PhysicsSystemBench.cpp) measure against it.
 
 #include "runtime/geometry/Mesh.h"
 #include "runtime/physics/PhysicsWorld.h"
