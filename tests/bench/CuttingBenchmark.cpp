@@ -7,6 +7,7 @@
 // memory (its Topology built beforehand, as a cuttable object keeps it) to render-ready pieces.
 // The summary prints median, p95, ns per triangle and the ratios to CGAL and to the floor.
 
+#include "tests/bench/Measure.h"
 #include "tests/cutting/CutCorpus.h"
 
 #include "runtime/cutting/PlaneCutter.h"
@@ -43,17 +44,6 @@ std::map<std::string, std::vector<double>>& samples() {
     return s;
 }
 
-/** CPU time of this thread: what one core spends, whatever else the (shared) machine runs. */
-double threadCpuSeconds() {
-    timespec t;
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + 1e-9 * double(t.tv_nsec);
-}
-
-bool smoke() {
-    return std::getenv("KAGE_BENCH_SMOKE") != nullptr;
-}
-
 std::vector<BenchMesh>& meshes() {
     static std::vector<BenchMesh> list = [] {
         std::vector<BenchMesh> out;
@@ -71,7 +61,7 @@ std::vector<BenchMesh>& meshes() {
             int torusMajor, torusMinor, tubeSegments, tubeHeight;
         };
         std::vector<Size> sizes = {{"10k", 100, 50, 100, 24}, {"100k", 400, 125, 500, 49}};
-        if (!smoke()) {
+        if (!bench::smoke()) {
             sizes.push_back({"400k", 800, 250, 1000, 99});
             sizes.push_back({"1M", 1000, 500, 2000, 124});
         }
@@ -83,12 +73,12 @@ std::vector<BenchMesh>& meshes() {
         }
         add("character/10k", corpus::characterLike(100, 51));
         add("character/60k", corpus::characterLike(250, 121));
-        if (!smoke()) {
+        if (!bench::smoke()) {
             add("character/100k", corpus::characterLike(400, 126));
             add("character/400k", corpus::characterLike(800, 251));
             add("character/1M", corpus::characterLike(1250, 401));
         }
-        if (smoke()) {
+        if (bench::smoke()) {
             std::erase_if(out, [](const BenchMesh& b) { return b.mesh.triangleCount() > 12000; });
         }
         return out;
@@ -107,11 +97,11 @@ void cutBenchmark(benchmark::State& state, const BenchMesh* b) {
     PlaneCutter cutter;
     std::size_t pieces = 0;
     for (auto _ : state) {
-        double cpu = threadCpuSeconds();
+        double cpu = bench::threadSeconds();
         auto start = std::chrono::steady_clock::now();
         CutResult r = cutter.cut(b->mesh, *b->topology, b->plane);
         double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-        cpu = threadCpuSeconds() - cpu;
+        cpu = bench::threadSeconds() - cpu;
         benchmark::DoNotOptimize(r.pieces.data());
         pieces = r.pieces.size();
         recordIteration(state, "cut " + b->name, s, cpu);
@@ -145,10 +135,10 @@ void cgalBenchmark(benchmark::State& state, const BenchMesh* b) {
     auto& clipper = clippers[b->name];
     if (!clipper) clipper = std::make_unique<reference::ReferenceClipper>(b->mesh);
     for (auto _ : state) {
-        double cpu = threadCpuSeconds();
+        double cpu = bench::threadSeconds();
         double ms = clipper->timedClipBothSides(b->plane);
         // CPU time includes the two mesh copies made before the clock of `ms` starts.
-        recordIteration(state, "cgal " + b->name, ms / 1e3, threadCpuSeconds() - cpu);
+        recordIteration(state, "cgal " + b->name, ms / 1e3, bench::threadSeconds() - cpu);
     }
 }
 
@@ -175,7 +165,7 @@ int main(int argc, char** argv) {
             ->UseManualTime()
             ->Iterations(200)
             ->Unit(benchmark::kMillisecond);
-        int cgalIterations = smoke() ? 1 : (tris >= 400000 ? 2 : 6);
+        int cgalIterations = bench::smoke() ? 1 : (tris >= 400000 ? 2 : 6);
         benchmark::RegisterBenchmark(("cgal_clip_both_sides/" + b.name).c_str(), cgalBenchmark, &b)
             ->UseManualTime()
             ->Iterations(cgalIterations)

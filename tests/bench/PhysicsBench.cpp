@@ -15,6 +15,7 @@
 //   KAGE_BENCH_SMOKE=1 bin/bench/kage_physics_benchmark   (the CTest smoke run: a small world)
 
 #include "BareBulletWorld.h"
+#include "Measure.h"
 
 #include "runtime/geometry/Primitives.h"
 #include "runtime/physics/PhysicsWorld.h"
@@ -42,22 +43,6 @@ using namespace kage::physics;
 using namespace kage::bench;
 
 namespace {
-
-bool smoke() {
-    return std::getenv("KAGE_BENCH_SMOKE") != nullptr;
-}
-
-double threadSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 Spec makeSpec() {
     const bool small = smoke();

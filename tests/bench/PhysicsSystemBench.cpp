@@ -14,6 +14,7 @@
 //   KAGE_BENCH_SMOKE=1 bin/bench/kage_physics_system_benchmark   (the CTest smoke run)
 
 #include "BareBulletWorld.h"
+#include "Measure.h"
 
 #include "runtime/engine/Engine.h"
 #include "runtime/gameplay/PhysicsSystem.h"
@@ -33,22 +34,6 @@ using namespace kage;
 using namespace kage::bench;
 
 namespace {
-
-bool smoke() {
-    return std::getenv("KAGE_BENCH_SMOKE") != nullptr;
-}
-
-double threadSeconds() {
-    timespec t{};
-    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
-    return double(t.tv_sec) + double(t.tv_nsec) * 1e-9;
-}
-
-double median(std::vector<double> v) {
-    if (v.empty()) return 0;
-    std::sort(v.begin(), v.end());
-    return v[v.size() / 2];
-}
 
 const char* kBoxMesh = "Base/meshes/unit_box.obj"; // 0.6 x 1.8 x 0.6, its bottom at y = 0
 const glm::vec3 kBoxSize{0.6f, 1.8f, 0.6f};
