@@ -10,6 +10,7 @@
 #include "runtime/audio/Module.h"
 #include "runtime/core/Profile.h"
 #include "runtime/core/Text.h"
+#include "runtime/gameplay/Components.h"
 #include "runtime/gameplay/InputSystem.h"
 #include "runtime/gameplay/Module.h"
 #include "runtime/gameplay/PhysicsSystem.h"
@@ -225,7 +226,9 @@ void Engine::tick(double dt) {
 void Engine::makeSystems() {
     m_systems.clear();
     // input → gameplay → physics → triggers → AI → audio → particles (Engine.h).
-    m_systems.push_back(std::make_unique<gameplay::InputSystem>(m_session));
+    auto input = std::make_unique<gameplay::InputSystem>(m_session);
+    m_input = input.get();
+    m_systems.push_back(std::move(input));
     auto physics = std::make_unique<gameplay::PhysicsSystem>();
     m_physics = physics.get();
     m_systems.push_back(std::make_unique<gameplay::PlayerSystem>(m_session, *physics));
@@ -241,12 +244,6 @@ void Engine::makeSystems() {
 
 const render::ParticleWorld* Engine::particles() const {
     return m_particles ? &m_particles->particles() : nullptr;
-}
-
-gameplay::InputSystem* Engine::input() {
-    for (const auto& system : m_systems)
-        if (auto* input = dynamic_cast<gameplay::InputSystem*>(system.get())) return input;
-    return nullptr;
 }
 
 scene::WorldContext Engine::worldContext() {
@@ -266,10 +263,13 @@ void Engine::step() {
 
 void Engine::hashStep() {
     fnv1a(m_hash, &m_ticks, sizeof m_ticks);
-    for (const EntityState& e : entityStates()) {
-        fnv1a(m_hash, e.name);
-        fnv1a(m_hash, &e.position, sizeof e.position);
-        fnv1a(m_hash, &e.rotation, sizeof e.rotation);
+    // Every entity with a Transform, in entity order (entityStates() without its copies).
+    for (const scene::Entity* e : m_entities->entities()) {
+        const auto* t = e->find<scene::Transform>();
+        if (!t) continue;
+        fnv1a(m_hash, e->name());
+        fnv1a(m_hash, &t->position, sizeof t->position);
+        fnv1a(m_hash, &t->rotation, sizeof t->rotation);
     }
     for (; m_hashedTriggers < m_session.triggerLog.size(); ++m_hashedTriggers) {
         const gameplay::TriggerRecord& t = m_session.triggerLog[m_hashedTriggers];
@@ -312,17 +312,15 @@ std::vector<AgentState> Engine::agentStates() const {
 
 PlayerState Engine::playerState() const {
     PlayerState player;
-    for (const scene::Entity* e : m_entities->entities()) {
-        if (!e->componentOfType("PlayerController")) continue;
-        player.present = true;
-        player.name = e->name();
-        player.position = scene::positionOf(*e);
-        if (const scene::Component* h = e->componentOfType("Health")) {
-            player.health = float(h->value<double>("health"));
-            player.maxHealth = float(h->value<double>("maxHealth"));
-            player.dead = player.health <= 0.0f;
-        }
-        break;
+    const scene::Entity* e = gameplay::findPlayer(*m_entities);
+    if (!e) return player;
+    player.present = true;
+    player.name = e->name();
+    player.position = scene::positionOf(*e);
+    if (const auto* health = e->find<gameplay::Health>()) {
+        player.health = health->health;
+        player.maxHealth = health->maxHealth;
+        player.dead = health->dead();
     }
     return player;
 }

@@ -160,7 +160,7 @@ public:
     const render::ParticleWorld* particles() const;
     /** The input system (the first stage) of the loaded scene, where hosts set live input or a
      *  script; null before the first load, and a new one after each load. */
-    gameplay::InputSystem* input();
+    gameplay::InputSystem* input() const { return m_input; }
     /** The systems in the order they step. */
     const std::vector<std::unique_ptr<scene::System>>& systems() const { return m_systems; }
     /** The run's hash so far: every tick's transforms and events (same input ⇒ same hash). */
@@ -200,6 +200,7 @@ private:
     gameplay::Session m_session;
     std::string m_statisticsFile; // read by gameplay::RulesSystem when the mission ends
     std::vector<std::unique_ptr<scene::System>> m_systems;
+    gameplay::InputSystem* m_input = nullptr;     // one of m_systems
     gameplay::PhysicsSystem* m_physics = nullptr; // one of m_systems
     ParticleStage* m_particles = nullptr;         // one of m_systems
 };

@@ -62,9 +62,7 @@ scene::Entity* FollowCamera::subject(const scene::EntityManager& entities,
             if (scene::Entity* followed = entities.find(ref->entity)) return followed;
         }
     }
-    for (scene::Entity* e : entities.entities())
-        if (e->find<PlayerController>()) return e;
-    return nullptr;
+    return findPlayer(entities);
 }
 
 } // namespace kage::gameplay

@@ -109,17 +109,21 @@ void PlayerSystem::clear() {
     m_jumpHeld = false;
 }
 
+bool isPlayer(const scene::Entity& entity) {
+    return entity.find<PlayerController>() != nullptr;
+}
+
+scene::Entity* findPlayer(const scene::EntityManager& entities) {
+    for (scene::Entity* e : entities.entities())
+        if (isPlayer(*e)) return e;
+    return nullptr;
+}
+
 scene::Entity* PlayerSystem::player(scene::EntityManager& entities) {
     if (m_generation == entities.generation()) return m_player;
-    m_player = nullptr;
-    m_controller = nullptr;
-    m_transform = nullptr;
-    for (scene::Entity* e : entities.entities())
-        if ((m_controller = e->find<PlayerController>())) {
-            m_player = e;
-            m_transform = e->componentOfType("Transform");
-            break;
-        }
+    m_player = findPlayer(entities);
+    m_controller = m_player ? m_player->find<PlayerController>() : nullptr;
+    m_transform = m_player ? m_player->componentOfType("Transform") : nullptr;
     m_generation = entities.generation();
     return m_player;
 }

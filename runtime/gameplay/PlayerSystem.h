@@ -35,6 +35,11 @@ public:
     bool canJump = true;
 };
 
+/** Whether the entity is the player: it has a PlayerController. */
+bool isPlayer(const scene::Entity& entity);
+/** The player: the first entity (in entity order) with a PlayerController; null without one. */
+scene::Entity* findPlayer(const scene::EntityManager& entities);
+
 /** Registers PlayerController (called by the Gameplay module's registration). */
 void registerPlayerTypes(scene::Registries& registries);
 

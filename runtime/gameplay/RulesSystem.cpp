@@ -4,6 +4,7 @@
 #include "runtime/core/Log.h"
 #include "runtime/gameplay/Components.h"
 #include "runtime/gameplay/Events.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/gameplay/Statistics.h"
 #include "runtime/gameplay/TriggerRules.h"
 #include "runtime/physics/Components.h"

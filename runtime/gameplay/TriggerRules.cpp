@@ -56,10 +56,6 @@ core::SourceLocation propertyLocation(const scene::WorldContext& world, const sc
 
 } // namespace
 
-bool isPlayer(const scene::Entity& entity) {
-    return entity.find<PlayerController>() != nullptr;
-}
-
 bool isGuard(const scene::Entity& entity) {
     return entity.find<ai::Agent>() != nullptr && !isPlayer(entity);
 }

@@ -92,8 +92,6 @@ private:
     std::map<std::uint64_t, std::vector<Stay>> m_surfaces; // by the visitor's serial, entry order
 };
 
-/** Whether the entity is the player: it has a component of type PlayerController. */
-bool isPlayer(const scene::Entity& entity);
 /** Whether the entity is a guard: it has an Agent and is not the player. */
 bool isGuard(const scene::Entity& entity);
 /** Whether the entity's Tags component lists `tag` (space-separated labels). */

@@ -1,6 +1,7 @@
 #include "runtime/gameplay/TriggerSystem.h"
 
 #include "runtime/gameplay/PhysicsSystem.h"
+#include "runtime/gameplay/PlayerSystem.h"
 #include "runtime/scene/EntityManager.h"
 
 #include <algorithm>
