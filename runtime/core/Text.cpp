@@ -22,6 +22,20 @@ template <class T> std::string shortest(T value) {
 
 } // namespace
 
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
+    unsigned char c = static_cast<unsigned char>(text[i]);
+    std::size_t length = c < 0x80           ? 1
+                         : (c >> 5) == 0x6  ? 2
+                         : (c >> 4) == 0xE  ? 3
+                         : (c >> 3) == 0x1E ? 4
+                                            : 0;
+    if (length == 0 || i + length > text.size()) return 0;
+    for (std::size_t k = 1; k < length; ++k)
+        if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
+    if (length == 2 && c < 0xC2) return 0; // overlong
+    return length;
+}
+
 std::string formatNumber(double value) {
     return shortest(value);
 }

@@ -22,6 +22,10 @@ std::vector<std::string_view> splitTokens(std::string_view text,
 
 std::string_view trim(std::string_view text);
 
+/** Length of the UTF-8 sequence starting at text[i] (1..4), or 0 when it is malformed there
+ *  (a stray continuation byte, a truncated or overlong sequence). */
+std::size_t utf8SequenceLength(std::string_view text, std::size_t i);
+
 /** Levenshtein distance, used for did-you-mean suggestions. */
 std::size_t editDistance(std::string_view a, std::string_view b);
 

@@ -1,5 +1,6 @@
 #include "runtime/io/Xml.h"
 
+#include "runtime/core/Text.h"
 #include "runtime/io/File.h"
 
 #include <tinyxml2.h>
@@ -106,21 +107,6 @@ private:
     std::vector<std::size_t> m_starts;
 };
 
-/** Length of the UTF-8 sequence at text[i], or 0 when it is malformed. */
-std::size_t utf8Length(std::string_view text, std::size_t i) {
-    unsigned char c = static_cast<unsigned char>(text[i]);
-    std::size_t length = c < 0x80           ? 1
-                         : (c >> 5) == 0x6  ? 2
-                         : (c >> 4) == 0xE  ? 3
-                         : (c >> 3) == 0x1E ? 4
-                                            : 0;
-    if (length == 0 || i + length > text.size()) return 0;
-    for (std::size_t k = 1; k < length; ++k)
-        if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
-    if (length == 2 && c < 0xC2) return 0; // overlong
-    return length;
-}
-
 bool startsWith(std::string_view text, std::size_t at, std::string_view prefix) {
     return text.substr(at, prefix.size()) == prefix;
 }
@@ -160,7 +146,7 @@ bool checkText(std::string_view text, const std::string& path, const LineIndex& 
             return fail(i, std::string("control character U+") + code + " is not allowed in XML"),
                    0;
         }
-        std::size_t n = utf8Length(text, i);
+        std::size_t n = core::utf8SequenceLength(text, i);
         if (n == 0) return fail(i, "the file is not valid UTF-8"), 0;
         return n;
     };

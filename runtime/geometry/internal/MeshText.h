@@ -4,6 +4,7 @@
 // a text mesh file (OBJ, OFF, ASCII PLY), checked before any reader sees them.
 
 #include "runtime/core/Error.h"
+#include "runtime/core/Text.h"
 
 #include <cfloat>
 #include <charconv>
@@ -19,21 +20,6 @@ namespace kage::geometry::detail {
 inline std::string_view withoutByteOrderMark(std::string_view text) {
     if (text.substr(0, 3) == "\xEF\xBB\xBF") text.remove_prefix(3);
     return text;
-}
-
-/** Length of the UTF-8 sequence at text[i], or 0 when it is malformed. */
-inline std::size_t utf8SequenceLength(std::string_view text, std::size_t i) {
-    unsigned char c = static_cast<unsigned char>(text[i]);
-    std::size_t length = c < 0x80           ? 1
-                         : (c >> 5) == 0x6  ? 2
-                         : (c >> 4) == 0xE  ? 3
-                         : (c >> 3) == 0x1E ? 4
-                                            : 0;
-    if (length == 0 || i + length > text.size()) return 0;
-    for (std::size_t k = 1; k < length; ++k)
-        if ((static_cast<unsigned char>(text[i + k]) >> 6) != 0x2) return 0;
-    if (length == 2 && c < 0xC2) return 0; // overlong
-    return length;
 }
 
 /**
@@ -92,7 +78,7 @@ inline bool checkMeshText(std::string_view text, const std::string& file, core::
             ++i;
             continue;
         }
-        std::size_t n = utf8SequenceLength(text, i);
+        std::size_t n = core::utf8SequenceLength(text, i);
         if (n == 0) {
             if (!comment) return fail(i, "it is not valid UTF-8 (save it as UTF-8 or ASCII)");
             n = 1;
